@@ -1,0 +1,20 @@
+set(shader_files
+  glsl/vtkHybridVolumeDisplayFS.glsl
+  glsl/vtkHybridVolumePassOneFS.glsl
+  glsl/vtkHybridVolumePassOneVS.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT "${shader_file}"
+    HEADER_OUTPUT shader_header
+    SOURCE_OUTPUT shader_source)
+  list(APPEND shader_sources "${shader_source}")
+  list(APPEND shader_headers "${shader_header}")
+endforeach ()
+
+vtk_module_add_module(HybridVolume::Rendering
+  CLASSES vtkHybridVolumeMapper
+  PRIVATE_HEADERS ${shader_headers}
+  SOURCES ${shader_sources})
+vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

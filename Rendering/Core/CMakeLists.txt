@@ -1,0 +1,38 @@
+# The core of the ray caster: plain C++17 with GLM, no VTK and no OpenGL (a plain CMake library,
+# not a VTK module, so that nothing of VTK reaches it).
+set(core_names hvCulling hvParallel hvRayCaster hvRayGeometry hvTransferTable)
+set(core_sources)
+set(core_headers hvVolume.h)
+foreach (name IN LISTS core_names)
+  list(APPEND core_sources "${name}.cxx")
+  list(APPEND core_headers "${name}.h")
+endforeach ()
+
+add_library(hvRenderingCore SHARED ${core_sources} ${core_headers})
+add_library(HybridVolume::RenderingCore ALIAS hvRenderingCore)
+set_target_properties(hvRenderingCore PROPERTIES
+  EXPORT_NAME RenderingCore
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 1
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+include(GenerateExportHeader)
+generate_export_header(hvRenderingCore
+  EXPORT_MACRO_NAME HVRENDERINGCORE_EXPORT
+  EXPORT_FILE_NAME "${CMAKE_CURRENT_BINARY_DIR}/hvRenderingCoreModule.h")
+find_package(Threads REQUIRED)
+target_link_libraries(hvRenderingCore PUBLIC glm::glm PRIVATE Threads::Threads)
+target_include_directories(hvRenderingCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/HybridVolume>")
+install(TARGETS hvRenderingCore EXPORT HybridVolumeCore
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES ${core_headers} "${CMAKE_CURRENT_BINARY_DIR}/hvRenderingCoreModule.h"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/HybridVolume")
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

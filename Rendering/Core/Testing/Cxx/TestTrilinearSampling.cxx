@@ -1,0 +1,64 @@
+// Trilinear sampling and central-difference gradients against hand-computed values.
+#include "hvTestCheck.h"
+#include "hvVolume.h"
+
+#include <cstdint>
+#include <vector>
+
+int TestTrilinearSampling(int, char*[])
+{
+  int failures = 0;
+  // 2x2x2 corners 0..7 as value = i + 2 j + 4 k: the field is f = x + 2y + 4z exactly.
+  std::vector<std::uint8_t> cube = { 0, 1, 2, 3, 4, 5, 6, 7 };
+  hv::VolumeView view{ cube.data(), hv::ScalarType::UInt8, { 2, 2, 2 } };
+  hv::Field<std::uint8_t> field(view);
+  HV_CHECK_NEAR(field.sample({ 0.0f, 0.0f, 0.0f }), 0.0, 1e-6);
+  HV_CHECK_NEAR(field.sample({ 1.0f, 1.0f, 1.0f }), 7.0, 1e-6);
+  HV_CHECK_NEAR(field.sample({ 0.5f, 0.5f, 0.5f }), 3.5, 1e-6);
+  HV_CHECK_NEAR(field.sample({ 0.25f, 0.75f, 0.1f }), 0.25 + 1.5 + 0.4, 1e-6);
+  // Clamped outside the grid.
+  HV_CHECK_NEAR(field.sample({ -1.0f, 0.0f, 0.0f }), 0.0, 1e-6);
+  HV_CHECK_NEAR(field.sample({ 3.0f, 1.0f, 1.0f }), 7.0, 1e-6);
+  // A linear field has a constant gradient (one-sided differences at the border are exact).
+  const glm::vec3 g = field.gradient({ 0.3f, 0.6f, 0.9f });
+  HV_CHECK_NEAR(g.x, 1.0, 1e-6);
+  HV_CHECK_NEAR(g.y, 2.0, 1e-6);
+  HV_CHECK_NEAR(g.z, 4.0, 1e-6);
+
+  // A non-linear case by hand: corners c000 = 10, c111 = 80, all others 0 (short data).
+  std::vector<std::int16_t> corners(8, 0);
+  corners[0] = 10;
+  corners[7] = 80;
+  hv::VolumeView shortView{ corners.data(), hv::ScalarType::Int16, { 2, 2, 2 } };
+  hv::Field<std::int16_t> shortField(shortView);
+  // f(x,y,z) = 10 (1-x)(1-y)(1-z) + 80 x y z at (0.5, 0.25, 0.75): 10*0.5*0.75*0.25 +
+  // 80*0.5*0.25*0.75
+  HV_CHECK_NEAR(shortField.sample({ 0.5f, 0.25f, 0.75f }), 0.9375 + 7.5, 1e-5);
+
+  // Central differences in the interior of a 4x1x1-in-x ramp of squares: f(i) = i^2.
+  std::vector<float> squares;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 4; ++i)
+        squares.push_back(static_cast<float>(i * i));
+  hv::VolumeView floatView{ squares.data(), hv::ScalarType::Float32, { 4, 2, 2 } };
+  hv::Field<float> squareField(floatView);
+  // Grid gradients: i=0: 1 (one-sided), i=1: (4-0)/2 = 2, i=2: (9-1)/2 = 4, i=3: 9-4 = 5.
+  HV_CHECK_NEAR(squareField.gridGradient(0, 0, 0).x, 1.0, 1e-6);
+  HV_CHECK_NEAR(squareField.gridGradient(1, 0, 0).x, 2.0, 1e-6);
+  HV_CHECK_NEAR(squareField.gridGradient(2, 1, 1).x, 4.0, 1e-6);
+  HV_CHECK_NEAR(squareField.gridGradient(3, 0, 1).x, 5.0, 1e-6);
+  // Interpolated between grid points 1 and 2 at x = 1.25: 2 + 0.25 (4 - 2) = 2.5.
+  HV_CHECK_NEAR(squareField.gradient({ 1.25f, 0.5f, 0.5f }).x, 2.5, 1e-6);
+  HV_CHECK_NEAR(squareField.sample({ 1.5f, 0.0f, 0.0f }), 2.5, 1e-6);
+
+  // unsigned short dispatch reads the right type.
+  std::vector<std::uint16_t> wide(8, 60000);
+  hv::VolumeView wideView{ wide.data(), hv::ScalarType::UInt16, { 2, 2, 2 } };
+  const float wideValue = hv::dispatchField(wideView,
+    [](const auto& f) {
+      return f.sample({ 0.5f, 0.5f, 0.5f });
+    });
+  HV_CHECK_NEAR(wideValue, 60000.0, 1e-2);
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,216 @@
+#include "hvRayCaster.h"
+
+#include "hvParallel.h"
+#include "hvRayGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace hv
+{
+namespace
+{
+constexpr int TileSize = 16;
+
+/// The part of one ray that pass 2 traverses, as world distances along the ray.
+struct Segment
+{
+  double entry = 0.0; ///< where the ray enters the volume (anchor of the sample grid)
+  double start = 0.0; ///< first distance that must be covered by samples
+  double stop = 0.0;  ///< last distance that must be covered by samples
+};
+
+class FrameCaster
+{
+public:
+  explicit FrameCaster(const RayCastFrame& frame)
+    : Frame(frame)
+    , View(frame.worldToNdc, frame.width, frame.height)
+    , WorldToIndex(glm::inverse(frame.indexToWorld))
+    , GradientToWorld(glm::transpose(glm::inverse(glm::dmat3(frame.indexToWorld))))
+    , BoxMax(glm::dvec3(frame.volume.dims - 1))
+  {
+  }
+
+  /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
+  bool segment(int px, int py, const Ray& ray, glm::dvec3& indexOrigin, glm::dvec3& indexDirection,
+    Segment& seg) const
+  {
+    indexOrigin = glm::dvec3(this->WorldToIndex * glm::dvec4(ray.origin, 1.0));
+    indexDirection = glm::dmat3(this->WorldToIndex) * ray.direction;
+    double tEnter = 0.0;
+    double tExit = 0.0;
+    if (!clipSegmentToBox(indexOrigin, indexDirection, glm::dvec3(0.0), this->BoxMax, 0.0,
+          ray.length, tEnter, tExit))
+    {
+      return false;
+    }
+    const std::size_t pixel = static_cast<std::size_t>(py) * this->Frame.width + px;
+    double tEnd = tExit;
+    if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
+    {
+      tEnd = std::min(tEnd, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
+    }
+    seg.entry = tEnter;
+    seg.start = tEnter;
+    seg.stop = tEnd;
+    if (this->Frame.usePassOneBounds)
+    {
+      this->applyBounds(px, py, pixel, ray, indexDirection, tEnter, tExit, seg);
+    }
+    return seg.stop > seg.start;
+  }
+
+  void applyBounds(int px, int py, std::size_t pixel, const Ray& ray,
+    const glm::dvec3& indexDirection, double tEnter, double tExit, Segment& seg) const
+  {
+    const PassOneBounds& b = this->Frame.bounds;
+    const int axis = b.stackAxis;
+    const double along = std::abs(indexDirection[axis]);
+    const double across =
+      std::max(std::abs(indexDirection[(axis + 1) % 3]), std::abs(indexDirection[(axis + 2) % 3]));
+    if (!(along > 0.0) || across > 2.0 * along)
+    {
+      return; // too oblique for the slab argument: cast the whole ray
+    }
+    // A ray that starts (ends) inside the volume may meet material in a slab whose centre slice
+    // was clipped by the near (far) plane: there pass 1 says nothing and that end stays open.
+    const bool nearOpen = tEnter <= 0.0;
+    const bool farOpen = tExit >= ray.length;
+    const float first = b.firstHitDepth[pixel];
+    const float last = b.lastHitDepth[pixel];
+    const bool hit = first <= 1.0f && last >= 0.0f;
+    if (!hit)
+    {
+      if (!nearOpen && !farOpen)
+      {
+        seg.stop = seg.start; // pass 1 saw no material on this ray
+      }
+      return;
+    }
+    // Half a slab along the ray, in world distance, plus a little for depth precision.
+    const double margin = b.halfSlabThickness / along * 1.0001 + 1e-6 * ray.length;
+    if (!nearOpen)
+    {
+      seg.start = std::max(seg.start, this->View.depthToDistance(ray, px, py, first) - margin);
+    }
+    if (!farOpen)
+    {
+      seg.stop = std::min(seg.stop, this->View.depthToDistance(ray, px, py, last) + margin);
+    }
+  }
+
+  template <typename T>
+  void castTile(const Field<T>& field, int tile, float* rgba, RayCastStatistics& stats) const
+  {
+    const int tilesX = (this->Frame.width + TileSize - 1) / TileSize;
+    const int x0 = (tile % tilesX) * TileSize;
+    const int y0 = (tile / tilesX) * TileSize;
+    const int x1 = std::min(x0 + TileSize, this->Frame.width);
+    const int y1 = std::min(y0 + TileSize, this->Frame.height);
+    for (int py = y0; py < y1; ++py)
+    {
+      for (int px = x0; px < x1; ++px)
+      {
+        float* out = rgba + 4 * (static_cast<std::size_t>(py) * this->Frame.width + px);
+        out[0] = out[1] = out[2] = out[3] = 0.0f;
+        const Ray ray = this->View.pixelRay(px, py);
+        glm::dvec3 origin;
+        glm::dvec3 direction;
+        Segment seg;
+        if (!this->segment(px, py, ray, origin, direction, seg))
+        {
+          continue;
+        }
+        this->castRay(field, ray, origin, direction, seg, out, stats);
+      }
+    }
+  }
+
+  template <typename T>
+  void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
+    const glm::dvec3& direction, const Segment& seg, float* out, RayCastStatistics& stats) const
+  {
+    const double step = this->Frame.sampleDistance;
+    long m = firstSampleIndex(seg.start - seg.entry, step);
+    double t = seg.entry + (m + 0.5) * step;
+    if (t >= seg.stop)
+    {
+      return;
+    }
+    ++stats.raysCast;
+    const TransferTable& table = *this->Frame.table;
+    const ShadingParameters& shading = this->Frame.shading;
+    const glm::vec3 worldDirection(ray.direction);
+    glm::vec3 p(origin + t * direction);
+    const glm::vec3 delta(step * direction);
+    const float termination = this->Frame.earlyTerminationOpacity;
+    const float minimumGradient = this->Frame.minimumGradient;
+    Accumulator acc;
+    long long samples = 0;
+    for (; t < seg.stop; t += step, p += delta)
+    {
+      ++samples;
+      const glm::vec4 classified = table.lookup(field.sample(p));
+      if (classified.a <= 0.0f)
+      {
+        continue;
+      }
+      glm::vec3 color(classified);
+      if (shading.enabled)
+      {
+        const glm::vec3 g = this->GradientToWorld * field.gradient(p);
+        const float magnitude = glm::length(g);
+        color = magnitude > minimumGradient
+          ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
+          : shadeFlat(color, shading);
+      }
+      acc.add(color, classified.a);
+      if (acc.alpha >= termination)
+      {
+        break;
+      }
+    }
+    stats.samples += samples;
+    out[0] = acc.color.r;
+    out[1] = acc.color.g;
+    out[2] = acc.color.b;
+    out[3] = acc.alpha;
+  }
+
+private:
+  const RayCastFrame& Frame;
+  ViewGeometry View;
+  glm::dmat4 WorldToIndex;
+  glm::mat3 GradientToWorld;
+  glm::dvec3 BoxMax;
+};
+}
+
+RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
+{
+  RayCastStatistics total;
+  if (frame.width <= 0 || frame.height <= 0 || !frame.table || frame.table->empty())
+  {
+    return total;
+  }
+  const FrameCaster caster(frame);
+  const int tilesX = (frame.width + TileSize - 1) / TileSize;
+  const int tilesY = (frame.height + TileSize - 1) / TileSize;
+  const int threads = frame.threads > 0 ? frame.threads : hardwareThreads();
+  std::vector<RayCastStatistics> perThread(threads);
+  dispatchField(frame.volume,
+    [&](const auto& field)
+    {
+      parallelFor(tilesX * tilesY, threads,
+        [&](int tile, int thread) { caster.castTile(field, tile, rgba, perThread[thread]); });
+    });
+  for (const RayCastStatistics& s : perThread)
+  {
+    total.raysCast += s.raysCast;
+    total.samples += s.samples;
+  }
+  return total;
+}
+}

@@ -1,0 +1,61 @@
+// Pass 2 of the hybrid method: software ray casting between the depths found by pass 1.
+#ifndef hvRayCaster_h
+#define hvRayCaster_h
+
+#include "hvRenderingCoreModule.h"
+#include "hvTransferTable.h"
+#include "hvVolume.h"
+
+#include <glm/glm.hpp>
+
+namespace hv
+{
+/**
+ * Per-pixel bounds from pass 1 (section 3.1): the window depths of the first and last slice of
+ * visible material, and the slice stack they came from. The slices sit at slab centres; a slab is
+ * at most 2 * halfSlabThickness thick (index units), so the traversal starts half a slab before the
+ * first hit and ends half a slab after the last, which keeps the skipping lossless.
+ */
+struct PassOneBounds
+{
+  const float* firstHitDepth = nullptr; ///< window depth per pixel; > 1 where nothing was hit
+  const float* lastHitDepth = nullptr;  ///< window depth per pixel; < 0 where nothing was hit
+  int stackAxis = 2;                    ///< index-space axis the slices are perpendicular to
+  double halfSlabThickness = 0.5;       ///< index units
+};
+
+/// Everything one frame of pass 2 reads. Pixels are bottom-up, x fastest (OpenGL's order).
+struct RayCastFrame
+{
+  VolumeView volume;
+  glm::dmat4 indexToWorld{ 1.0 }; ///< voxel (i,j,k) to world (volume matrix included)
+  glm::dmat4 worldToNdc{ 1.0 };   ///< camera composite projection (aspect, -1, 1)
+  int width = 0;
+  int height = 0;
+  const TransferTable* table = nullptr; ///< built for sampleDistance
+  ShadingParameters shading;
+  double sampleDistance = 0.5; ///< world units
+  float earlyTerminationOpacity = 0.95f;
+  float minimumGradient = 0.0f;      ///< world-space |grad f| below which a sample is shaded flat
+  int threads = 0;                   ///< <= 0: all hardware threads
+  const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
+  bool usePassOneBounds = false;
+  PassOneBounds bounds;
+};
+
+struct RayCastStatistics
+{
+  long long raysCast = 0; ///< rays that took at least one step inside their bounds
+  long long samples = 0;  ///< samples taken (trilinear interpolations)
+};
+
+/**
+ * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
+ * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
+ * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
+ * opacity reaches earlyTerminationOpacity.
+ */
+HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);
+}
+
+#endif

@@ -1,0 +1,822 @@
+#include "vtkHybridVolumeMapper.h"
+
+#include "hvCulling.h"
+#include "hvRayCaster.h"
+#include "hvTransferTable.h"
+#include "hvVolume.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
+
+#include "vtkHybridVolumeDisplayFS.h"
+#include "vtkHybridVolumePassOneFS.h"
+#include "vtkHybridVolumePassOneVS.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkHybridVolumeMapper);
+
+namespace
+{
+/// Entries of the pass-2 classification table over the scalar range.
+constexpr int TransferTableSize = 4096;
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+glm::dmat4 toGlm(const vtkMatrix4x4* m)
+{
+  glm::dmat4 result;
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int col = 0; col < 4; ++col)
+    {
+      result[col][row] = m->GetElement(row, col);
+    }
+  }
+  return result;
+}
+
+bool scalarTypeOf(int vtkType, hv::ScalarType& type)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      type = hv::ScalarType::UInt8;
+      return true;
+    case VTK_SHORT:
+      type = hv::ScalarType::Int16;
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      type = hv::ScalarType::UInt16;
+      return true;
+    case VTK_FLOAT:
+      type = hv::ScalarType::Float32;
+      return true;
+    default:
+      return false;
+  }
+}
+
+const char* blendModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return "COMPOSITE_BLEND";
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "MAXIMUM_INTENSITY_BLEND";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "MINIMUM_INTENSITY_BLEND";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "AVERAGE_INTENSITY_BLEND";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "ADDITIVE_BLEND";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return "ISOSURFACE_BLEND";
+    case vtkVolumeMapper::SLICE_BLEND:
+      return "SLICE_BLEND";
+    default:
+      return "an unknown blend mode";
+  }
+}
+}
+
+struct vtkHybridVolumeMapper::vtkInternals
+{
+  // Voxel storage: a view of the input's scalars, rebuilt when the input changes.
+  vtkSmartPointer<vtkDataArray> Scalars;
+  vtkMTimeType VolumeBuildTime = 0;
+  hv::VolumeView Volume;
+  double ScalarRange[2] = { 0.0, 1.0 };
+  glm::dmat4 IndexToData{ 1.0 };
+
+  // Brick ranges (transfer-function independent), rebuilt with the volume or the slice distance.
+  hv::BrickRanges Bricks;
+  vtkMTimeType BricksBuildTime = 0;
+  bool BricksUploaded = false;
+
+  // Classification, rebuilt when the property or the sample distance change.
+  hv::TransferTable Table;
+  std::vector<float> RangeOpacity;
+  vtkMTimeType TableBuildTime = 0;
+  double TableSampleDistance = -1.0;
+  bool RangeOpacityUploaded = false;
+
+  // OpenGL objects.
+  vtkNew<vtkTextureObject> BrickTexture;
+  vtkNew<vtkTextureObject> RangeOpacityTexture;
+  vtkNew<vtkTextureObject> HitTexture;
+  vtkNew<vtkTextureObject> ImageTexture;
+  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
+  vtkNew<vtkOpenGLVertexArrayObject> SliceArray;
+  std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
+
+  // Per-frame buffers.
+  std::vector<float> SceneDepth;
+  std::vector<float> HitDepths;
+  std::vector<float> FirstHit;
+  std::vector<float> LastHit;
+  std::vector<float> Image;
+
+  void ReleaseGraphicsResources(vtkWindow* window)
+  {
+    this->BrickTexture->ReleaseGraphicsResources(window);
+    this->RangeOpacityTexture->ReleaseGraphicsResources(window);
+    this->HitTexture->ReleaseGraphicsResources(window);
+    this->ImageTexture->ReleaseGraphicsResources(window);
+    this->Framebuffer->ReleaseGraphicsResources(window);
+    this->SliceArray->ReleaseGraphicsResources();
+    this->DisplayQuad.reset();
+    this->BricksUploaded = false;
+    this->RangeOpacityUploaded = false;
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkHybridVolumeMapper::vtkHybridVolumeMapper()
+  : Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkHybridVolumeMapper::~vtkHybridVolumeMapper() = default;
+
+//------------------------------------------------------------------------------
+double vtkHybridVolumeMapper::GetLastSamplesPerRay()
+{
+  return this->LastRaysCast > 0
+    ? static_cast<double>(this->LastSamples) / static_cast<double>(this->LastRaysCast)
+    : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The first reason why `mapper` cannot render `input` with `volume`, or an empty string.
+std::string findInputProblem(
+  vtkHybridVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars)
+{
+  image = nullptr;
+  scalars = nullptr;
+  if (mapper->GetNumberOfInputConnections(0) == 0 && !mapper->GetInputDataObject(0, 0))
+  {
+    return "no input: set an input connection or input data (vtkImageData)";
+  }
+  if (mapper->GetNumberOfInputConnections(0) > 0 && mapper->GetInputAlgorithm())
+  {
+    mapper->GetInputAlgorithm()->Update();
+  }
+  image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  if (!image)
+  {
+    return "the input is not a vtkImageData";
+  }
+  const int* extent = image->GetExtent();
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    return "the input has an empty extent";
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    std::ostringstream s;
+    s << "the input has " << dims[0] << " x " << dims[1] << " x " << dims[2]
+      << " points: at least 2 along each axis are needed";
+    return s.str();
+  }
+  int cellFlag = 0;
+  scalars = vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (!scalars)
+  {
+    return "the input has no scalars to render";
+  }
+  if (cellFlag)
+  {
+    return "the input's scalars are cell data: point scalars are needed";
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream s;
+    s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
+      << scalars->GetNumberOfComponents() << " components: only one is supported";
+    return s.str();
+  }
+  hv::ScalarType type;
+  if (!scalarTypeOf(scalars->GetDataType(), type))
+  {
+    std::ostringstream s;
+    s << "scalars of type " << scalars->GetDataTypeAsString()
+      << " are not supported (unsigned char, short, unsigned short or float)";
+    return s.str();
+  }
+  if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+  {
+    return "the number of scalars does not match the image dimensions";
+  }
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return std::string("blend mode ") + blendModeName(mapper->GetBlendMode()) +
+      " is not supported: use COMPOSITE_BLEND";
+  }
+  if (mapper->GetCropping())
+  {
+    return "cropping is not supported: turn Cropping off";
+  }
+  if (mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
+  {
+    return "clipping planes are not supported: remove them";
+  }
+  vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
+  if (!property)
+  {
+    return "the volume has no property";
+  }
+  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
+  }
+  if (property->GetColorChannels(0) != 3)
+  {
+    return "a gray transfer function is not supported: set a vtkColorTransferFunction";
+  }
+  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  {
+    return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
+  }
+  if (property->GetScalarOpacityUnitDistance(0) <= 0.0)
+  {
+    return "the property's ScalarOpacityUnitDistance must be positive";
+  }
+  return std::string();
+}
+
+/// Why `window` cannot run pass 1, or an empty string.
+std::string findContextProblem(vtkRenderWindow* window)
+{
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!glWindow)
+  {
+    return window ? std::string("the render window is a ") + window->GetClassName() +
+        ", not a vtkOpenGLRenderWindow"
+                  : std::string("the renderer has no render window");
+  }
+  int major = 0;
+  int minor = 0;
+  glWindow->GetOpenGLVersion(major, minor);
+  if (major < 3 || (major == 3 && minor < 2))
+  {
+    std::ostringstream s;
+    s << "the render window's OpenGL context is version " << major << "." << minor
+      << ": OpenGL 3.2 or later is needed";
+    return s.str();
+  }
+  return std::string();
+}
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// Warns (once per configuration) when the renderer's lights are not the single white headlight
+/// that pass 2 shades with.
+bool lightsAreOneHeadlight(vtkRenderer* ren)
+{
+  vtkLightCollection* lights = ren->GetLights();
+  int switchedOn = 0;
+  bool headlight = false;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    ++switchedOn;
+    const double* color = light->GetDiffuseColor();
+    headlight = light->LightTypeIsHeadlight() && light->GetIntensity() == 1.0 && color[0] == 1.0 &&
+      color[1] == 1.0 && color[2] == 1.0;
+  }
+  return switchedOn == 1 && headlight;
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scalars)
+{
+  vtkInternals& in = *this->Internals;
+  const vtkMTimeType inputTime = std::max(image->GetMTime(), scalars->GetMTime());
+  if (in.Scalars != scalars || inputTime > in.VolumeBuildTime)
+  {
+    in.Scalars = scalars;
+    int dims[3];
+    image->GetDimensions(dims);
+    in.Volume.data = scalars->GetVoidPointer(0);
+    scalarTypeOf(scalars->GetDataType(), in.Volume.type);
+    in.Volume.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+    scalars->GetRange(in.ScalarRange, 0);
+
+    // Voxel (i, j, k) of the array sits at origin + D (spacing * (extent start + (i, j, k))).
+    const double* origin = image->GetOrigin();
+    const double* spacing = image->GetSpacing();
+    const int* extent = image->GetExtent();
+    vtkMatrix3x3* direction = image->GetDirectionMatrix();
+    in.IndexToData = glm::dmat4(1.0);
+    for (int row = 0; row < 3; ++row)
+    {
+      double offset = origin[row];
+      for (int col = 0; col < 3; ++col)
+      {
+        const double d = direction->GetElement(row, col) * spacing[col];
+        in.IndexToData[col][row] = d;
+        offset += d * extent[2 * col];
+      }
+      in.IndexToData[3][row] = offset;
+    }
+    in.VolumeBuildTime = inputTime;
+    in.BricksBuildTime = 0;
+    in.TableBuildTime = 0;
+  }
+  if (in.BricksBuildTime == 0 || in.Bricks.brickSize != this->SliceDistance)
+  {
+    in.Bricks = hv::computeBrickRanges(in.Volume, this->SliceDistance,
+      hv::ValueBins(in.ScalarRange[0], in.ScalarRange[1]), this->NumberOfThreads);
+    in.BricksBuildTime = in.VolumeBuildTime;
+    in.BricksUploaded = false;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  // Default step: half the smallest voxel edge in world space (volume matrix included).
+  const glm::dmat3 indexToWorld(toGlm(vol->GetMatrix()) * in.IndexToData);
+  double step = this->SampleDistance;
+  if (step <= 0.0)
+  {
+    step = 0.5 *
+      std::min({ glm::length(indexToWorld[0]), glm::length(indexToWorld[1]),
+        glm::length(indexToWorld[2]) });
+  }
+  this->LastSampleDistance = step;
+
+  vtkColorTransferFunction* color = property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  const vtkMTimeType tableTime =
+    std::max({ property->GetMTime(), color->GetMTime(), opacity->GetMTime() });
+  if (tableTime <= in.TableBuildTime && step == in.TableSampleDistance)
+  {
+    return;
+  }
+  const double low = in.ScalarRange[0];
+  const double high = in.ScalarRange[1];
+  std::vector<double> rgb(3 * TransferTableSize);
+  std::vector<double> alpha(TransferTableSize);
+  color->GetTable(low, high, TransferTableSize, rgb.data());
+  opacity->GetTable(low, high, TransferTableSize, alpha.data());
+  const std::vector<float> rgbFloat(rgb.begin(), rgb.end());
+  const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
+  in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
+    property->GetScalarOpacityUnitDistance(0));
+
+  // Largest opacity of each value bin: the function's values at the bin's ends and at the nodes
+  // inside it (each segment of a vtkPiecewiseFunction is monotonic, midpoints and sharpness
+  // included), so that pass 1 culls only material that is truly transparent.
+  const hv::ValueBins bins(low, high);
+  std::vector<double> nodeX(opacity->GetSize());
+  std::vector<double> nodeY(opacity->GetSize());
+  for (int i = 0; i < opacity->GetSize(); ++i)
+  {
+    double node[4];
+    opacity->GetNodeValue(i, node);
+    nodeX[i] = node[0];
+    nodeY[i] = node[1];
+  }
+  std::vector<float> binMax(hv::ValueBins::Count);
+  for (int b = 0; b < hv::ValueBins::Count; ++b)
+  {
+    const double a = bins.binLow(b);
+    const double z = bins.binHigh(b);
+    double largest = std::max(opacity->GetValue(a), opacity->GetValue(z));
+    for (std::size_t i = 0; i < nodeX.size(); ++i)
+    {
+      if (nodeX[i] > a && nodeX[i] < z)
+      {
+        largest = std::max(largest, nodeY[i]);
+      }
+    }
+    binMax[b] = static_cast<float>(largest);
+  }
+  in.RangeOpacity = hv::rangeMaxOpacity(binMax);
+  in.RangeOpacityUploaded = false;
+  in.TableBuildTime = tableTime;
+  in.TableSampleDistance = step;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::CheckLights(vtkRenderer* ren)
+{
+  const bool ok = lightsAreOneHeadlight(ren);
+  if (!ok && !this->WarnedAboutLights)
+  {
+    vtkWarningMacro(<< "Shading uses one white headlight of intensity 1; the renderer's lights "
+                       "differ and are not used.");
+  }
+  this->WarnedAboutLights = !ok;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::ReadSceneDepth(
+  vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* state = renWin->GetState();
+  vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+  // Read the framebuffer being drawn into (it may be a render pass's own) where it is single-
+  // sampled; otherwise let the window resolve its multisampled buffer.
+  GLint drawFramebuffer = 0;
+  GLint sampleBuffers = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
+  glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  bool ok = false;
+  if (sampleBuffers == 0)
+  {
+    state->PushReadFramebufferBinding();
+    state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
+    state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, in.SceneDepth.data());
+    state->PopReadFramebufferBinding();
+    ok = glGetError() == GL_NO_ERROR;
+  }
+  else
+  {
+    ok =
+      renWin->GetZbufferData(x, y, x + width - 1, y + height - 1, in.SceneDepth.data()) == VTK_OK;
+  }
+  if (!ok)
+  {
+    std::fill(in.SceneDepth.begin(), in.SceneDepth.end(), 1.0f);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::RenderPassOne(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height)
+{
+  vtkInternals& in = *this->Internals;
+  const Clock::time_point start = Clock::now();
+  vtkOpenGLState* state = renWin->GetState();
+
+  // The stack most parallel to the viewing direction, measured in index space.
+  const glm::dmat4 indexToWorld = toGlm(vol->GetMatrix()) * in.IndexToData;
+  vtkCamera* camera = ren->GetActiveCamera();
+  glm::dvec3 view;
+  if (camera->GetParallelProjection())
+  {
+    const double* dop = camera->GetDirectionOfProjection();
+    view = glm::dvec3(dop[0], dop[1], dop[2]);
+  }
+  else
+  {
+    const glm::dvec3 centre(indexToWorld * glm::dvec4(0.5 * glm::dvec3(in.Volume.dims - 1), 1.0));
+    const double* position = camera->GetPosition();
+    view = centre - glm::dvec3(position[0], position[1], position[2]);
+  }
+  const glm::dvec3 viewIndex = glm::inverse(glm::dmat3(indexToWorld)) * view;
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if (std::abs(viewIndex[a]) > std::abs(viewIndex[axis]))
+    {
+      axis = a;
+    }
+  }
+  this->LastStackAxis = axis;
+
+  // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF).
+  if (!in.BricksUploaded)
+  {
+    in.BrickTexture->SetContext(renWin);
+    in.BrickTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.BrickTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.BrickTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.BrickTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.BrickTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+    if (!in.BrickTexture->Create3DFromRaw(in.Bricks.bricks.x, in.Bricks.bricks.y,
+          in.Bricks.bricks.z, 2, VTK_UNSIGNED_CHAR, in.Bricks.ranges.data()))
+    {
+      vtkErrorMacro(<< "Cannot render: could not create the " << in.Bricks.bricks.x << " x "
+                    << in.Bricks.bricks.y << " x " << in.Bricks.bricks.z
+                    << " brick-range texture of pass 1.");
+      return false;
+    }
+    in.BricksUploaded = true;
+  }
+  if (!in.RangeOpacityUploaded)
+  {
+    in.RangeOpacityTexture->SetContext(renWin);
+    in.RangeOpacityTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.RangeOpacityTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.RangeOpacityTexture->Create2DFromRaw(
+      hv::ValueBins::Count, hv::ValueBins::Count, 1, VTK_FLOAT, in.RangeOpacity.data());
+    in.RangeOpacityUploaded = true;
+  }
+
+  // A framebuffer of the mapper's own with one RG32F target: red the nearest, green one minus
+  // the farthest depth of the slices that pass the alpha test (GL_MIN blending).
+  state->PushFramebufferBindings();
+  in.Framebuffer->SetContext(renWin);
+  in.Framebuffer->Bind();
+  if (in.HitTexture->GetWidth() != static_cast<unsigned int>(width) ||
+    in.HitTexture->GetHeight() != static_cast<unsigned int>(height) || !in.HitTexture->GetHandle())
+  {
+    in.HitTexture->SetContext(renWin);
+    in.HitTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.HitTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT);
+  }
+  in.Framebuffer->AddColorAttachment(0, in.HitTexture);
+  in.Framebuffer->ActivateDrawBuffers(1);
+  in.Framebuffer->ActivateReadBuffer(0);
+  if (!in.Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
+  {
+    state->PopFramebufferBindings();
+    vtkErrorMacro(<< "Cannot render: the pass-1 framebuffer (" << width << " x " << height
+                  << ", RG32F) is incomplete.");
+    return false;
+  }
+
+  {
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglClearColor clearColor(state);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+    vtkOpenGLState::ScopedglDepthMask depthMask(state);
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
+    state->vtkglViewport(0, 0, width, height);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_CULL_FACE);
+    state->vtkglDepthMask(GL_FALSE);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglClearColor(2.0f, 2.0f, 0.0f, 0.0f);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFunc(GL_ONE, GL_ONE);
+    state->vtkglBlendEquation(GL_MIN);
+
+    vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
+      vtkHybridVolumePassOneVS, vtkHybridVolumePassOneFS, "");
+    if (!program)
+    {
+      state->vtkglBlendEquation(GL_FUNC_ADD);
+      state->PopFramebufferBindings();
+      vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
+      return false;
+    }
+    const glm::dmat4 worldToNdc =
+      toGlm(camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
+    const glm::mat4 indexToClip(worldToNdc * indexToWorld);
+    const float dims[3] = { static_cast<float>(in.Volume.dims.x),
+      static_cast<float>(in.Volume.dims.y), static_cast<float>(in.Volume.dims.z) };
+    const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
+      1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
+      1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
+    float matrix[16];
+    for (int i = 0; i < 16; ++i)
+    {
+      matrix[i] = indexToClip[i / 4][i % 4];
+    }
+    in.BrickTexture->Activate();
+    in.RangeOpacityTexture->Activate();
+    program->SetUniformMatrix4x4("indexToClip", matrix);
+    program->SetUniform3f("dims", dims);
+    program->SetUniformi("stackAxis", axis);
+    program->SetUniformi("brickSize", in.Bricks.brickSize);
+    program->SetUniform3f("textureScale", textureScale);
+    program->SetUniformi("brickRanges", in.BrickTexture->GetTextureUnit());
+    program->SetUniformi("rangeOpacity", in.RangeOpacityTexture->GetTextureUnit());
+    program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
+    in.SliceArray->Bind();
+    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, in.Bricks.bricks[axis]);
+    in.SliceArray->Release();
+    in.BrickTexture->Deactivate();
+    in.RangeOpacityTexture->Deactivate();
+    state->vtkglBlendEquation(GL_FUNC_ADD);
+    glFinish(); // so that TexRnd and ZbOps are measured apart
+  }
+  this->LastPassOneTime = secondsSince(start);
+
+  const Clock::time_point readStart = Clock::now();
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  in.HitDepths.resize(2 * pixels);
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RG, GL_FLOAT, in.HitDepths.data());
+  state->PopFramebufferBindings();
+  in.FirstHit.resize(pixels);
+  in.LastHit.resize(pixels);
+  for (std::size_t p = 0; p < pixels; ++p)
+  {
+    in.FirstHit[p] = in.HitDepths[2 * p];
+    in.LastHit[p] = 1.0f - in.HitDepths[2 * p + 1];
+  }
+  this->LastReadBackTime += secondsSince(readStart);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height)
+{
+  vtkInternals& in = *this->Internals;
+  vtkOpenGLState* state = renWin->GetState();
+  in.ImageTexture->SetContext(renWin);
+  in.ImageTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+  in.ImageTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  in.ImageTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, in.Image.data());
+  if (!in.DisplayQuad)
+  {
+    in.DisplayQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkHybridVolumeDisplayFS, ""));
+  }
+  else
+  {
+    renWin->GetShaderCache()->ReadyShaderProgram(in.DisplayQuad->Program);
+  }
+  if (!in.DisplayQuad->Program)
+  {
+    vtkErrorMacro(<< "Cannot display the ray-cast image: its shader did not compile.");
+    return;
+  }
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_FALSE);
+  in.ImageTexture->Activate();
+  in.DisplayQuad->Program->SetUniformi("image", in.ImageTexture->GetTextureUnit());
+  in.DisplayQuad->Render();
+  in.ImageTexture->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  const Clock::time_point frameStart = Clock::now();
+  this->LastPassOneTime = this->LastReadBackTime = this->LastRayCastTime = 0.0;
+  this->LastDisplayTime = this->LastTotalTime = 0.0;
+  this->LastRaysCast = this->LastSamples = 0;
+
+  vtkImageData* image = nullptr;
+  vtkDataArray* scalars = nullptr;
+  std::string problem = findContextProblem(ren ? ren->GetRenderWindow() : nullptr);
+  if (problem.empty())
+  {
+    problem = findInputProblem(this, vol, image, scalars);
+  }
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "Cannot render: " << problem << ".");
+    return;
+  }
+  auto* renWin = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  vtkVolumeProperty* property = vol->GetProperty();
+  vtkInternals& in = *this->Internals;
+
+  this->UpdateVolume(image, scalars);
+  this->UpdateTables(property, vol);
+
+  int width = 0;
+  int height = 0;
+  int originX = 0;
+  int originY = 0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width <= 0 || height <= 0)
+  {
+    return;
+  }
+  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+
+  hv::RayCastFrame frame;
+  frame.volume = in.Volume;
+  frame.indexToWorld = toGlm(vol->GetMatrix()) * in.IndexToData;
+  frame.worldToNdc = toGlm(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    ren->GetTiledAspectRatio(), -1, 1));
+  frame.width = width;
+  frame.height = height;
+  frame.table = &in.Table;
+  frame.shading.enabled = property->GetShade(0) != 0;
+  frame.shading.ambient = static_cast<float>(property->GetAmbient(0));
+  frame.shading.diffuse = static_cast<float>(property->GetDiffuse(0));
+  frame.shading.specular = static_cast<float>(property->GetSpecular(0));
+  frame.shading.specularPower = static_cast<float>(property->GetSpecularPower(0));
+  frame.sampleDistance = this->LastSampleDistance;
+  frame.earlyTerminationOpacity = static_cast<float>(this->EarlyRayTerminationOpacity);
+  frame.minimumGradient = static_cast<float>(1e-6 * (in.ScalarRange[1] - in.ScalarRange[0]));
+  frame.threads = this->NumberOfThreads;
+  if (frame.shading.enabled)
+  {
+    this->CheckLights(ren);
+  }
+
+  // Depth of the opaque geometry already in the window: rays end there.
+  Clock::time_point start = Clock::now();
+  in.SceneDepth.resize(pixels);
+  this->ReadSceneDepth(renWin, originX, originY, width, height);
+  frame.sceneDepth = in.SceneDepth.data();
+  this->LastReadBackTime += secondsSince(start);
+
+  if (this->UsePassOneBounds)
+  {
+    if (!this->RenderPassOne(renWin, ren, vol, width, height))
+    {
+      return;
+    }
+    frame.usePassOneBounds = true;
+    frame.bounds.firstHitDepth = in.FirstHit.data();
+    frame.bounds.lastHitDepth = in.LastHit.data();
+    frame.bounds.halfSlabThickness = in.Bricks.halfSlabThickness();
+    frame.bounds.stackAxis = this->LastStackAxis;
+  }
+
+  start = Clock::now();
+  in.Image.resize(4 * pixels);
+  const hv::RayCastStatistics stats = hv::castRays(frame, in.Image.data());
+  this->LastRayCastTime = secondsSince(start);
+  this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
+  this->LastSamples = static_cast<vtkIdType>(stats.samples);
+
+  start = Clock::now();
+  this->DisplayImage(renWin, width, height);
+  this->LastDisplayTime = secondsSince(start);
+  this->LastTotalTime = secondsSince(frameStart);
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleDistance: " << this->SampleDistance
+     << (this->SampleDistance == 0.0 ? " (automatic)" : "") << "\n";
+  os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
+  os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
+  os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads
+     << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
+  os << indent << "UsePassOneBounds: " << (this->UsePassOneBounds ? "On" : "Off") << "\n";
+  os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
+  os << indent << "LastPassOneTime: " << this->LastPassOneTime << " s\n";
+  os << indent << "LastReadBackTime: " << this->LastReadBackTime << " s\n";
+  os << indent << "LastRayCastTime: " << this->LastRayCastTime << " s\n";
+  os << indent << "LastDisplayTime: " << this->LastDisplayTime << " s\n";
+  os << indent << "LastTotalTime: " << this->LastTotalTime << " s\n";
+  os << indent << "LastRaysCast: " << this->LastRaysCast << "\n";
+  os << indent << "LastSamples: " << this->LastSamples << "\n";
+  os << indent << "LastSamplesPerRay: " << this->GetLastSamplesPerRay() << "\n";
+}

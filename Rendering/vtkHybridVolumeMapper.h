@@ -1,0 +1,180 @@
+/**
+ * @class   vtkHybridVolumeMapper
+ * @brief   Hybrid volume ray caster: an OpenGL pass finds where material is, the CPU casts rays.
+ *
+ * vtkHybridVolumeMapper implements Westermann and Sevenich, "Accelerated Volume Ray-Casting using
+ * Texture Mapping" (IEEE Visualization 2001). Each frame has three parts:
+ *
+ * 1. Pass 1, in the render window's OpenGL context, into a framebuffer of the mapper's own:
+ *    object-aligned slices from the stack most parallel to the viewing direction, textured with
+ *    the scalar range of each brick of SliceDistance^3 cells (dilated by one brick) and classified
+ *    through a lookup table of the largest transfer-function opacity over that range. Fragments at
+ *    or below AlphaTestThreshold are discarded (the alpha test); min/max blending keeps, per
+ *    pixel, the depth of the first and of the last slice of visible material (section 3.1, in a
+ *    single pass). The depths are read back once per frame. Because each slice carries the range
+ *    of the bricks around it, a ray started half a slab before the first hit and stopped half a
+ *    slab after the last misses no material: the skipping is lossless.
+ * 2. Pass 2, on the CPU on all cores: per pixel a ray through the pixel centre, traversed only
+ *    between those depths (and the depth of opaque geometry already drawn), with trilinear
+ *    interpolation, post-classification, opacity correction for the step, on-the-fly
+ *    central-difference gradients, Phong shading under the headlight, opacity-weighted
+ *    front-to-back compositing and early ray termination (section 3.2).
+ * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
+ *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
+ *
+ * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
+ * short or float. Only the composite blend mode is supported; cropping and clipping planes are
+ * not (each is reported as an error, and nothing is drawn).
+ *
+ * The statistics of the last frame (the paper's Table 1 columns) are available through the
+ * GetLast...() methods.
+ *
+ * @sa vtkVolumeMapper vtkFixedPointVolumeRayCastMapper vtkGPUVolumeRayCastMapper
+ */
+#ifndef vtkHybridVolumeMapper_h
+#define vtkHybridVolumeMapper_h
+
+#include "hvRenderingModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkDataArray;
+class vtkImageData;
+class vtkOpenGLRenderWindow;
+class vtkVolumeProperty;
+
+class HVRENDERING_EXPORT vtkHybridVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkHybridVolumeMapper* New();
+  vtkTypeMacro(vtkHybridVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Distance between samples along a ray, in world units. 0 (the default) picks half the
+   * smallest voxel spacing in world space, as in the paper.
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  /// The sample distance used by the last frame (world units).
+  vtkGetMacro(LastSampleDistance, double);
+
+  ///@{
+  /**
+   * Distance between the slices of pass 1, in voxels (an integer: 1 to 64, default 1). It is also
+   * the edge of the bricks whose value ranges classify the slices; it sets how closely pass 1
+   * bounds the rays, independently of SampleDistance (section 3.2, last paragraph).
+   */
+  vtkSetClampMacro(SliceDistance, int, 1, 64);
+  vtkGetMacro(SliceDistance, int);
+  ///@}
+
+  ///@{
+  /**
+   * Pass 1 discards fragments whose largest transfer-function opacity is at or below this value
+   * (the alpha test), in [0, 1]. Default 0: only material of zero opacity is skipped.
+   */
+  vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
+  vtkGetMacro(AlphaTestThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * A ray stops once its accumulated opacity reaches this value, in [0, 1]. Default 0.95, as in
+   * the paper; 1 turns early ray termination off.
+   */
+  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  vtkGetMacro(EarlyRayTerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /**
+   * Number of CPU threads of pass 2. 0 (the default) uses every hardware thread.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether rays are bounded by pass 1 (default on). Off, pass 1 is skipped and every ray runs
+   * from its entry into the volume to its exit: the same ray caster without skipping.
+   */
+  vtkSetMacro(UsePassOneBounds, vtkTypeBool);
+  vtkGetMacro(UsePassOneBounds, vtkTypeBool);
+  vtkBooleanMacro(UsePassOneBounds, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Statistics of the last frame. Times in seconds: pass 1 rendering (the paper's TexRnd), read
+   * back of the depths (ZbOps, which includes reading the scene's depth), ray casting (RayCast),
+   * drawing the image into the window (Display) and the whole Render call (Total).
+   */
+  vtkGetMacro(LastPassOneTime, double);
+  vtkGetMacro(LastReadBackTime, double);
+  vtkGetMacro(LastRayCastTime, double);
+  vtkGetMacro(LastDisplayTime, double);
+  vtkGetMacro(LastTotalTime, double);
+  ///@}
+
+  ///@{
+  /**
+   * Counts of the last frame: rays cast (pixels whose ray took at least one sample), samples
+   * taken, and their ratio.
+   */
+  vtkGetMacro(LastRaysCast, vtkIdType);
+  vtkGetMacro(LastSamples, vtkIdType);
+  double GetLastSamplesPerRay();
+  ///@}
+
+  /// Renders the volume into the renderer's viewport. Called by vtkVolume.
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /// Frees every OpenGL object of the mapper.
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkHybridVolumeMapper();
+  ~vtkHybridVolumeMapper() override;
+
+  double SampleDistance = 0.0;
+  int SliceDistance = 1;
+  double AlphaTestThreshold = 0.0;
+  double EarlyRayTerminationOpacity = 0.95;
+  int NumberOfThreads = 0;
+  vtkTypeBool UsePassOneBounds = 1;
+
+  double LastSampleDistance = 0.0;
+  double LastPassOneTime = 0.0;
+  double LastReadBackTime = 0.0;
+  double LastRayCastTime = 0.0;
+  double LastDisplayTime = 0.0;
+  double LastTotalTime = 0.0;
+  vtkIdType LastRaysCast = 0;
+  vtkIdType LastSamples = 0;
+
+private:
+  vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;
+  void operator=(const vtkHybridVolumeMapper&) = delete;
+
+  void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
+  void UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
+  void CheckLights(vtkRenderer* ren);
+  void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
+  bool RenderPassOne(
+    vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height);
+  void DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height);
+
+  int LastStackAxis = 2;
+  bool WarnedAboutLights = false;
+
+  struct vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
