@@ -14,7 +14,7 @@ foreach (shader_file IN LISTS shader_files)
 endforeach ()
 
 vtk_module_add_module(HybridVolume::Rendering
-  CLASSES vtkHybridVolumeMapper
+  CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets
   PRIVATE_HEADERS ${shader_headers}
   SOURCES ${shader_sources})
 vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

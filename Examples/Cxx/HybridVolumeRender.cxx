@@ -9,16 +9,15 @@
 // folder configured at build time); where no file is found it says so and renders a built-in
 // analytic volume instead.
 #include "vtkHybridVolumeMapper.h"
+#include "vtkHybridVolumePresets.h"
 
 #include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNew.h"
 #include "vtkNrrdReader.h"
 #include "vtkPNGWriter.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRTAnalyticSource.h"
 #include "vtkRenderWindow.h"
@@ -89,52 +88,6 @@ vtkSmartPointer<vtkImageData> readVolume(const std::string& path)
   return image;
 }
 
-/// A steep (iso-like) or smooth transfer function placed by the data's scalar range and a
-/// threshold: known data sets get a threshold that shows their structure.
-void applyTransferFunction(vtkVolumeProperty* property, const double range[2],
-  const std::string& name, const std::string& kind)
-{
-  double threshold = range[0] + 0.3 * (range[1] - range[0]);
-  if (name.find("aneurism") != std::string::npos)
-  {
-    threshold = 60;
-  }
-  else if (name.find("engine") != std::string::npos)
-  {
-    threshold = 90;
-  }
-  else if (name.find("cthead") != std::string::npos || name.find("mrhead") != std::string::npos)
-  {
-    threshold = 70;
-  }
-  else if (name.find("cranium") != std::string::npos)
-  {
-    threshold = 300;
-  }
-  const double width = range[1] - range[0];
-  vtkNew<vtkPiecewiseFunction> opacity;
-  vtkNew<vtkColorTransferFunction> color;
-  if (kind == "steep")
-  {
-    opacity->AddPoint(range[0], 0.0);
-    opacity->AddPoint(threshold, 0.0);
-    opacity->AddPoint(threshold + 0.02 * width, 1.0);
-    opacity->AddPoint(range[1], 1.0);
-  }
-  else
-  {
-    opacity->AddPoint(range[0], 0.0);
-    opacity->AddPoint(threshold, 0.0);
-    opacity->AddPoint(threshold + 0.3 * (range[1] - threshold), 0.15);
-    opacity->AddPoint(range[1], 0.6);
-  }
-  color->AddRGBPoint(range[0], 0.3, 0.1, 0.05);
-  color->AddRGBPoint(threshold, 0.9, 0.5, 0.3);
-  color->AddRGBPoint(threshold + 0.5 * (range[1] - threshold), 1.0, 0.9, 0.75);
-  color->AddRGBPoint(range[1], 1.0, 1.0, 1.0);
-  property->SetScalarOpacity(opacity);
-  property->SetColor(color);
-}
 }
 
 int main(int argc, char* argv[])
@@ -237,13 +190,10 @@ int main(int argc, char* argv[])
   vtkNew<vtkHybridVolumeMapper> mapper;
   mapper->SetInputData(image);
   vtkNew<vtkVolumeProperty> property;
-  applyTransferFunction(property, range, input, kind);
-  property->SetInterpolationTypeToLinear();
+  vtkHybridVolumePresets::ApplyTransferFunction(
+    property, input.c_str(), range[0], range[1], kind.c_str());
+  vtkHybridVolumePresets::ApplyShading(property);
   property->SetShade(shade);
-  property->SetAmbient(0.2);
-  property->SetDiffuse(0.7);
-  property->SetSpecular(0.3);
-  property->SetSpecularPower(20.0);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);

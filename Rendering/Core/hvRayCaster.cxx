@@ -133,9 +133,11 @@ public:
     const glm::dvec3& direction, const Segment& seg, float* out, RayCastStatistics& stats) const
   {
     const double step = this->Frame.sampleDistance;
-    long m = firstSampleIndex(seg.start - seg.entry, step);
-    double t = seg.entry + (m + 0.5) * step;
-    if (t >= seg.stop)
+    // Sample m lies at entry + (m + 1/2) step. Positions are computed from m, never accumulated,
+    // so that a ray that skips takes bit-identical samples to one that does not.
+    const long firstSample = firstSampleIndex(seg.start - seg.entry, step);
+    const long endSample = static_cast<long>(std::ceil((seg.stop - seg.entry) / step - 0.5));
+    if (firstSample >= endSample)
     {
       return;
     }
@@ -143,15 +145,16 @@ public:
     const TransferTable& table = *this->Frame.table;
     const ShadingParameters& shading = this->Frame.shading;
     const glm::vec3 worldDirection(ray.direction);
-    glm::vec3 p(origin + t * direction);
+    const glm::vec3 entryPoint(origin + seg.entry * direction);
     const glm::vec3 delta(step * direction);
     const float termination = this->Frame.earlyTerminationOpacity;
     const float minimumGradient = this->Frame.minimumGradient;
     Accumulator acc;
     long long samples = 0;
-    for (; t < seg.stop; t += step, p += delta)
+    for (long m = firstSample; m < endSample; ++m)
     {
       ++samples;
+      const glm::vec3 p = entryPoint + (static_cast<float>(m) + 0.5f) * delta;
       const glm::vec4 classified = table.lookup(field.sample(p));
       if (classified.a <= 0.0f)
       {

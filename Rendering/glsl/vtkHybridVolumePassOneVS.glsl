@@ -23,10 +23,15 @@ void main()
 
   int axisU = (stackAxis + 1) - 3 * ((stackAxis + 1) / 3);
   int axisV = (stackAxis + 2) - 3 * ((stackAxis + 2) / 3);
+  // The quad reaches one brick beyond the volume on each side: a ray that enters or leaves
+  // through a side face crosses the slab's centre plane outside the volume, within one brick of
+  // it (its slope against the stack axis is at most 2). Texture coordinates clamp to the edge
+  // bricks, whose dilated ranges cover what the ray meets inside.
+  float margin = float(brickSize);
   vec3 p = vec3(0.0);
   p[stackAxis] = centre;
-  p[axisU] = u * (dims[axisU] - 1.0);
-  p[axisV] = v * (dims[axisV] - 1.0);
+  p[axisU] = -margin + u * (dims[axisU] - 1.0 + 2.0 * margin);
+  p[axisV] = -margin + v * (dims[axisV] - 1.0 + 2.0 * margin);
 
   brickCoord = p * textureScale;
   gl_Position = indexToClip * vec4(p, 1.0);

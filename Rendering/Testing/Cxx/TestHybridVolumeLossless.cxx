@@ -1,0 +1,62 @@
+// Skipping is lossless: on real data, with steep and smooth transfer functions, under
+// perspective and parallel projection, the frame bounded by pass 1 equals the frame of the same
+// ray caster run from entry to exit within 1/255 per channel, with fewer samples.
+#include "hvTestScenes.h"
+
+int TestHybridVolumeLossless(int argc, char* argv[])
+{
+  int failures = 0;
+  vtkNew<vtkRenderer> renderer;
+  vtkSmartPointer<vtkRenderWindow> window = hvtest::makeWindow(160, 160);
+  window->AddRenderer(renderer);
+  for (const char* data : { "aneurism", "engine", "cthead8" })
+  {
+    vtkSmartPointer<vtkImageData> image = hvtest::readDataSet(argc, argv, data);
+    if (!image)
+    {
+      return EXIT_FAILURE;
+    }
+    for (const char* tf : { "steep", "smooth" })
+    {
+      for (bool parallel : { false, true })
+      {
+        for (int sliceDistance : { 1, 3 })
+        {
+          vtkNew<vtkHybridVolumeMapper> mapper;
+          mapper->SetSliceDistance(sliceDistance);
+          vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, data, tf);
+          renderer->RemoveAllViewProps();
+          renderer->AddVolume(volume);
+          hvtest::obliqueView(renderer, parallel);
+
+          mapper->UsePassOneBoundsOff();
+          window->Render();
+          const std::vector<unsigned char> full = hvtest::readPixels(window);
+          const vtkIdType fullSamples = mapper->GetLastSamples();
+
+          mapper->UsePassOneBoundsOn();
+          window->Render();
+          const std::vector<unsigned char> bounded = hvtest::readPixels(window);
+          const vtkIdType boundedSamples = mapper->GetLastSamples();
+
+          const int difference = hvtest::maxDifference(full, bounded);
+          std::cout << data << " " << tf << (parallel ? " parallel" : " perspective")
+                    << " slice distance " << sliceDistance << ": max difference " << difference
+                    << "/255, samples " << boundedSamples << " bounded vs " << fullSamples
+                    << " entry-to-exit\n";
+          if (difference > 1)
+          {
+            std::cerr << "  skipping changed the image by " << difference << "/255\n";
+            ++failures;
+          }
+          if (!(boundedSamples < fullSamples))
+          {
+            std::cerr << "  pass 1 did not reduce the samples\n";
+            ++failures;
+          }
+        }
+      }
+    }
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,46 @@
+// Regression image of a real data set rendered with vtkHybridVolumeMapper:
+//   --data aneurism|engine|cthead8  --tf steep|smooth  --projection perspective|parallel
+#include "hvTestScenes.h"
+
+#include "vtkRegressionTestImage.h"
+
+int TestHybridVolumeRealData(int argc, char* argv[])
+{
+  const std::string data = hvtest::option(argc, argv, "--data", "engine");
+  const std::string tf = hvtest::option(argc, argv, "--tf", "steep");
+  const bool parallel = hvtest::option(argc, argv, "--projection", "perspective") == "parallel";
+  vtkSmartPointer<vtkImageData> image = hvtest::readDataSet(argc, argv, data);
+  if (!image)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkHybridVolumeMapper> mapper;
+  vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, data, tf.c_str());
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkSmartPointer<vtkRenderWindow> window = hvtest::makeWindow(300, 300);
+  window->AddRenderer(renderer);
+  hvtest::obliqueView(renderer, parallel);
+  window->Render();
+  hvtest::printStatistics((data + " " + tf).c_str(), mapper);
+
+  // The frame cast rays, fewer than one per pixel (pass 1 skipped the empty ones), and the
+  // default step is half the smallest spacing.
+  int failures = 0;
+  const vtkIdType pixels = 300 * 300;
+  if (mapper->GetLastRaysCast() <= 0 || mapper->GetLastRaysCast() >= pixels)
+  {
+    std::cerr << "rays cast " << mapper->GetLastRaysCast() << " not in (0, " << pixels << ")\n";
+    ++failures;
+  }
+  const double* spacing = image->GetSpacing();
+  const double expectedStep = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
+  if (std::abs(mapper->GetLastSampleDistance() - expectedStep) > 1e-12)
+  {
+    std::cerr << "sample distance " << mapper->GetLastSampleDistance() << ", expected "
+              << expectedStep << "\n";
+    ++failures;
+  }
+  const int result = vtkRegressionTestImage(window);
+  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+}

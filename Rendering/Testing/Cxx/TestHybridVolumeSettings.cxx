@@ -1,0 +1,126 @@
+// Each setting of vtkHybridVolumeMapper has the effect it documents, PrintSelf reports it, and
+// ReleaseGraphicsResources leaves the mapper able to render the same image again.
+#include "hvTestScenes.h"
+
+#include "vtkTransform.h"
+
+#include <sstream>
+
+int TestHybridVolumeSettings(int argc, char* argv[])
+{
+  vtkSmartPointer<vtkImageData> image = hvtest::readDataSet(argc, argv, "cthead8");
+  if (!image)
+  {
+    return EXIT_FAILURE;
+  }
+  int failures = 0;
+  auto expect = [&](bool ok, const std::string& what)
+  {
+    std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
+    failures += ok ? 0 : 1;
+  };
+  vtkNew<vtkHybridVolumeMapper> mapper;
+  vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, "cthead8", "steep");
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkSmartPointer<vtkRenderWindow> window = hvtest::makeWindow(128, 128);
+  window->AddRenderer(renderer);
+  hvtest::obliqueView(renderer, false);
+
+  // Defaults.
+  expect(mapper->GetSampleDistance() == 0.0 && mapper->GetSliceDistance() == 1 &&
+      mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 0.95 &&
+      mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1,
+    "defaults: automatic step, slice distance 1, threshold 0, termination 0.95, all threads");
+  window->Render();
+  const std::vector<unsigned char> reference = hvtest::readPixels(window);
+  const vtkIdType referenceSamples = mapper->GetLastSamples();
+  expect(mapper->GetLastSampleDistance() == 0.5, "automatic step: half the smallest spacing (0.5)");
+  expect(std::abs(mapper->GetLastSamplesPerRay() -
+           double(mapper->GetLastSamples()) / double(mapper->GetLastRaysCast())) < 1e-12,
+    "samples per ray = samples / rays");
+  expect(mapper->GetLastTotalTime() >= mapper->GetLastRayCastTime() &&
+      mapper->GetLastRayCastTime() > 0.0 && mapper->GetLastPassOneTime() > 0.0,
+    "times: total covers the ray casting; pass 1 and ray casting took time");
+
+  // The automatic step follows the volume's scale (world units).
+  vtkNew<vtkTransform> scale;
+  scale->Scale(2.0, 2.0, 2.0);
+  volume->SetUserTransform(scale);
+  hvtest::obliqueView(renderer, false);
+  window->Render();
+  expect(mapper->GetLastSampleDistance() == 1.0, "automatic step under a 2x scale: 1.0");
+  volume->SetUserTransform(nullptr);
+  hvtest::obliqueView(renderer, false);
+
+  // An explicit step is used as given; a coarser step takes fewer samples.
+  mapper->SetSampleDistance(2.0);
+  window->Render();
+  expect(mapper->GetLastSampleDistance() == 2.0 && mapper->GetLastSamples() < referenceSamples,
+    "SampleDistance 2: used, fewer samples");
+  mapper->SetSampleDistance(0.0);
+
+  // Early ray termination off: more samples.
+  mapper->SetEarlyRayTerminationOpacity(1.0);
+  window->Render();
+  expect(mapper->GetLastSamples() > referenceSamples, "termination opacity 1: more samples");
+  mapper->SetEarlyRayTerminationOpacity(0.95);
+
+  // One thread gives the same image as all of them.
+  mapper->SetNumberOfThreads(1);
+  window->Render();
+  expect(hvtest::maxDifference(hvtest::readPixels(window), reference) == 0 &&
+      mapper->GetLastSamples() == referenceSamples,
+    "one thread: identical image and samples");
+  mapper->SetNumberOfThreads(0);
+
+  // The alpha test threshold culls low-opacity material in pass 1 (smooth TF peaks at 0.6).
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  vtkHybridVolumePresets::ApplyTransferFunction(
+    volume->GetProperty(), "cthead8", range[0], range[1], "smooth");
+  window->Render();
+  const vtkIdType smoothSamples = mapper->GetLastSamples();
+  const vtkIdType smoothRays = mapper->GetLastRaysCast();
+  mapper->SetAlphaTestThreshold(0.3);
+  window->Render();
+  expect(mapper->GetLastSamples() < smoothSamples && mapper->GetLastRaysCast() < smoothRays,
+    "alpha test threshold 0.3: fewer rays and samples");
+  mapper->SetAlphaTestThreshold(0.0);
+  vtkHybridVolumePresets::ApplyTransferFunction(
+    volume->GetProperty(), "cthead8", range[0], range[1], "steep");
+
+  // A coarser slice distance bounds the rays less tightly: more samples, same image.
+  mapper->SetSliceDistance(4);
+  window->Render();
+  expect(mapper->GetLastSamples() > referenceSamples &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) <= 1,
+    "slice distance 4: more samples, same image");
+  mapper->SetSliceDistance(1);
+
+  // Clamped ranges.
+  mapper->SetAlphaTestThreshold(7.0);
+  mapper->SetSliceDistance(0);
+  expect(mapper->GetAlphaTestThreshold() == 1.0 && mapper->GetSliceDistance() == 1,
+    "settings clamp to their ranges");
+  mapper->SetAlphaTestThreshold(0.0);
+
+  // PrintSelf reports the settings and the statistics.
+  mapper->SetSliceDistance(3);
+  std::ostringstream printed;
+  mapper->Print(printed);
+  for (const char* word :
+    { "SampleDistance", "SliceDistance: 3", "AlphaTestThreshold", "EarlyRayTerminationOpacity",
+      "NumberOfThreads", "UsePassOneBounds", "LastRayCastTime", "LastSamplesPerRay" })
+  {
+    expect(printed.str().find(word) != std::string::npos, std::string("PrintSelf: ") + word);
+  }
+  mapper->SetSliceDistance(1);
+
+  // Releasing the graphics resources, then rendering again: the same image.
+  mapper->ReleaseGraphicsResources(window);
+  window->Render();
+  expect(hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "after ReleaseGraphicsResources: identical image");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
