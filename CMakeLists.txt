@@ -14,6 +14,8 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 include(GNUInstallDirs)
+# Installed binaries, libraries and the Python package find the project's libraries.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../../..")
 include(CTest)
 
 option(HYBRIDVOLUME_USE_PARAVIEW_VTK

@@ -1,1 +1,34 @@
+# Tests across modules.
 
+# The installed CMake package and Python package work for a downstream project.
+add_test(NAME Package.Downstream
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Downstream"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Downstream"
+    "-DPYTHON=${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "-DPYTHON_DESTINATION=${hybridvolume_python_destination}"
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Downstream/RunDownstream.cmake")
+set_tests_properties(Package.Downstream PROPERTIES LABELS "HybridVolume;package" TIMEOUT 600)
+
+# The Python example renders a real data set to a file.
+add_test(NAME Examples.Python.RenderVolume
+  COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Examples/Python/render_volume.py"
+    "${HYBRIDVOLUME_DATA_DIR}/engine.vti" --size 96 --output
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/example_python.png")
+set_tests_properties(Examples.Python.RenderVolume PROPERTIES LABELS "HybridVolume;examples"
+  ENVIRONMENT "PYTHONPATH=${HYBRIDVOLUME_PYTHON_BUILD_DIR}"
+  PASS_REGULAR_EXPRESSION "Wrote .*example_python.png")
+# The C++ example, and its fallback to the analytic volume where no data file exists.
+add_test(NAME Examples.Cxx.RenderVolume
+  COMMAND HybridVolumeRender "${HYBRIDVOLUME_DATA_DIR}/cthead8.vti" --size 96 --frames 1
+    --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_cxx.png")
+set_tests_properties(Examples.Cxx.RenderVolume PROPERTIES LABELS "HybridVolume;examples"
+  PASS_REGULAR_EXPRESSION "rays cast [1-9][0-9]*.*Wrote")
+add_test(NAME Examples.Cxx.RenderVolumeAnalytic
+  COMMAND HybridVolumeRender "${CMAKE_BINARY_DIR}/no-such-volume.vti" --size 64 --frames 1
+    --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_analytic.png")
+set_tests_properties(Examples.Cxx.RenderVolumeAnalytic PROPERTIES LABELS "HybridVolume;examples"
+  PASS_REGULAR_EXPRESSION "No data file at .*analytic volume.*rays cast [1-9][0-9]*.*Wrote")
