@@ -14,7 +14,8 @@ foreach (shader_file IN LISTS shader_files)
 endforeach ()
 
 vtk_module_add_module(HybridVolume::Rendering
-  CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets
+  CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets vtkHybridVolumeReference
+  PRIVATE_CLASSES vtkHybridVolumeScene
   PRIVATE_HEADERS ${shader_headers}
   SOURCES ${shader_sources})
 vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

@@ -1,5 +1,7 @@
 #include "vtkHybridVolumeMapper.h"
 
+#include "vtkHybridVolumeScene.h"
+
 #include "hvCulling.h"
 #include "hvRayCaster.h"
 #include "hvTransferTable.h"
@@ -53,62 +55,6 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-glm::dmat4 toGlm(const vtkMatrix4x4* m)
-{
-  glm::dmat4 result;
-  for (int row = 0; row < 4; ++row)
-  {
-    for (int col = 0; col < 4; ++col)
-    {
-      result[col][row] = m->GetElement(row, col);
-    }
-  }
-  return result;
-}
-
-bool scalarTypeOf(int vtkType, hv::ScalarType& type)
-{
-  switch (vtkType)
-  {
-    case VTK_UNSIGNED_CHAR:
-      type = hv::ScalarType::UInt8;
-      return true;
-    case VTK_SHORT:
-      type = hv::ScalarType::Int16;
-      return true;
-    case VTK_UNSIGNED_SHORT:
-      type = hv::ScalarType::UInt16;
-      return true;
-    case VTK_FLOAT:
-      type = hv::ScalarType::Float32;
-      return true;
-    default:
-      return false;
-  }
-}
-
-const char* blendModeName(int mode)
-{
-  switch (mode)
-  {
-    case vtkVolumeMapper::COMPOSITE_BLEND:
-      return "COMPOSITE_BLEND";
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      return "MAXIMUM_INTENSITY_BLEND";
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      return "MINIMUM_INTENSITY_BLEND";
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-      return "AVERAGE_INTENSITY_BLEND";
-    case vtkVolumeMapper::ADDITIVE_BLEND:
-      return "ADDITIVE_BLEND";
-    case vtkVolumeMapper::ISOSURFACE_BLEND:
-      return "ISOSURFACE_BLEND";
-    case vtkVolumeMapper::SLICE_BLEND:
-      return "SLICE_BLEND";
-    default:
-      return "an unknown blend mode";
-  }
-}
 }
 
 struct vtkHybridVolumeMapper::vtkInternals
@@ -116,9 +62,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   // Voxel storage: a view of the input's scalars, rebuilt when the input changes.
   vtkSmartPointer<vtkDataArray> Scalars;
   vtkMTimeType VolumeBuildTime = 0;
-  hv::VolumeView Volume;
-  double ScalarRange[2] = { 0.0, 1.0 };
-  glm::dmat4 IndexToData{ 1.0 };
+  hvvtk::VolumeData Data;
 
   // Brick ranges (transfer-function independent), rebuilt with the volume or the slice distance.
   hv::BrickRanges Bricks;
@@ -180,6 +124,14 @@ double vtkHybridVolumeMapper::GetLastSamplesPerRay()
 }
 
 //------------------------------------------------------------------------------
+double vtkHybridVolumeMapper::GetLastOracleSamplesPerRay()
+{
+  return this->LastRaysCast > 0
+    ? static_cast<double>(this->LastOracleSamples) / static_cast<double>(this->LastRaysCast)
+    : 0.0;
+}
+
+//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->ReleaseGraphicsResources(window);
@@ -188,106 +140,6 @@ void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 namespace
 {
-/// The first reason why `mapper` cannot render `input` with `volume`, or an empty string.
-std::string findInputProblem(
-  vtkHybridVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars)
-{
-  image = nullptr;
-  scalars = nullptr;
-  if (mapper->GetNumberOfInputConnections(0) == 0 && !mapper->GetInputDataObject(0, 0))
-  {
-    return "no input: set an input connection or input data (vtkImageData)";
-  }
-  if (mapper->GetNumberOfInputConnections(0) > 0 && mapper->GetInputAlgorithm())
-  {
-    mapper->GetInputAlgorithm()->Update();
-  }
-  image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
-  if (!image)
-  {
-    return "the input is not a vtkImageData";
-  }
-  const int* extent = image->GetExtent();
-  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
-  {
-    return "the input has an empty extent";
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
-  {
-    std::ostringstream s;
-    s << "the input has " << dims[0] << " x " << dims[1] << " x " << dims[2]
-      << " points: at least 2 along each axis are needed";
-    return s.str();
-  }
-  int cellFlag = 0;
-  scalars = vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
-    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
-  if (!scalars)
-  {
-    return "the input has no scalars to render";
-  }
-  if (cellFlag)
-  {
-    return "the input's scalars are cell data: point scalars are needed";
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    std::ostringstream s;
-    s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-      << scalars->GetNumberOfComponents() << " components: only one is supported";
-    return s.str();
-  }
-  hv::ScalarType type;
-  if (!scalarTypeOf(scalars->GetDataType(), type))
-  {
-    std::ostringstream s;
-    s << "scalars of type " << scalars->GetDataTypeAsString()
-      << " are not supported (unsigned char, short, unsigned short or float)";
-    return s.str();
-  }
-  if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
-  {
-    return "the number of scalars does not match the image dimensions";
-  }
-  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    return std::string("blend mode ") + blendModeName(mapper->GetBlendMode()) +
-      " is not supported: use COMPOSITE_BLEND";
-  }
-  if (mapper->GetCropping())
-  {
-    return "cropping is not supported: turn Cropping off";
-  }
-  if (mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
-  {
-    return "clipping planes are not supported: remove them";
-  }
-  vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
-  if (!property)
-  {
-    return "the volume has no property";
-  }
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
-  {
-    return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
-  }
-  if (property->GetColorChannels(0) != 3)
-  {
-    return "a gray transfer function is not supported: set a vtkColorTransferFunction";
-  }
-  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
-  {
-    return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
-  }
-  if (property->GetScalarOpacityUnitDistance(0) <= 0.0)
-  {
-    return "the property's ScalarOpacityUnitDistance must be positive";
-  }
-  return std::string();
-}
-
 /// Why `window` cannot run pass 1, or an empty string.
 std::string findContextProblem(vtkRenderWindow* window)
 {
@@ -347,38 +199,15 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
   if (in.Scalars != scalars || inputTime > in.VolumeBuildTime)
   {
     in.Scalars = scalars;
-    int dims[3];
-    image->GetDimensions(dims);
-    in.Volume.data = scalars->GetVoidPointer(0);
-    scalarTypeOf(scalars->GetDataType(), in.Volume.type);
-    in.Volume.dims = glm::ivec3(dims[0], dims[1], dims[2]);
-    scalars->GetRange(in.ScalarRange, 0);
-
-    // Voxel (i, j, k) of the array sits at origin + D (spacing * (extent start + (i, j, k))).
-    const double* origin = image->GetOrigin();
-    const double* spacing = image->GetSpacing();
-    const int* extent = image->GetExtent();
-    vtkMatrix3x3* direction = image->GetDirectionMatrix();
-    in.IndexToData = glm::dmat4(1.0);
-    for (int row = 0; row < 3; ++row)
-    {
-      double offset = origin[row];
-      for (int col = 0; col < 3; ++col)
-      {
-        const double d = direction->GetElement(row, col) * spacing[col];
-        in.IndexToData[col][row] = d;
-        offset += d * extent[2 * col];
-      }
-      in.IndexToData[3][row] = offset;
-    }
+    in.Data = hvvtk::describeVolume(image, scalars);
     in.VolumeBuildTime = inputTime;
     in.BricksBuildTime = 0;
     in.TableBuildTime = 0;
   }
   if (in.BricksBuildTime == 0 || in.Bricks.brickSize != this->SliceDistance)
   {
-    in.Bricks = hv::computeBrickRanges(in.Volume, this->SliceDistance,
-      hv::ValueBins(in.ScalarRange[0], in.ScalarRange[1]), this->NumberOfThreads);
+    in.Bricks = hv::computeBrickRanges(in.Data.view, this->SliceDistance,
+      hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->NumberOfThreads);
     in.BricksBuildTime = in.VolumeBuildTime;
     in.BricksUploaded = false;
   }
@@ -389,14 +218,9 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
 {
   vtkInternals& in = *this->Internals;
   // Default step: half the smallest voxel edge in world space (volume matrix included).
-  const glm::dmat3 indexToWorld(toGlm(vol->GetMatrix()) * in.IndexToData);
-  double step = this->SampleDistance;
-  if (step <= 0.0)
-  {
-    step = 0.5 *
-      std::min({ glm::length(indexToWorld[0]), glm::length(indexToWorld[1]),
-        glm::length(indexToWorld[2]) });
-  }
+  const double step = this->SampleDistance > 0.0
+    ? this->SampleDistance
+    : hvvtk::halfSmallestSpacing(hvvtk::indexToWorld(vol, in.Data));
   this->LastSampleDistance = step;
 
   vtkColorTransferFunction* color = property->GetRGBTransferFunction(0);
@@ -407,8 +231,8 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   {
     return;
   }
-  const double low = in.ScalarRange[0];
-  const double high = in.ScalarRange[1];
+  const double low = in.Data.scalarRange[0];
+  const double high = in.Data.scalarRange[1];
   std::vector<double> rgb(3 * TransferTableSize);
   std::vector<double> alpha(TransferTableSize);
   color->GetTable(low, high, TransferTableSize, rgb.data());
@@ -510,7 +334,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   vtkOpenGLState* state = renWin->GetState();
 
   // The stack most parallel to the viewing direction, measured in index space.
-  const glm::dmat4 indexToWorld = toGlm(vol->GetMatrix()) * in.IndexToData;
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
   vtkCamera* camera = ren->GetActiveCamera();
   glm::dvec3 view;
   if (camera->GetParallelProjection())
@@ -520,7 +344,8 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   }
   else
   {
-    const glm::dvec3 centre(indexToWorld * glm::dvec4(0.5 * glm::dvec3(in.Volume.dims - 1), 1.0));
+    const glm::dvec3 centre(
+      indexToWorld * glm::dvec4(0.5 * glm::dvec3(in.Data.view.dims - 1), 1.0));
     const double* position = camera->GetPosition();
     view = centre - glm::dvec3(position[0], position[1], position[2]);
   }
@@ -619,11 +444,8 @@ bool vtkHybridVolumeMapper::RenderPassOne(
       vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
       return false;
     }
-    const glm::dmat4 worldToNdc =
-      toGlm(camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
-    const glm::mat4 indexToClip(worldToNdc * indexToWorld);
-    const float dims[3] = { static_cast<float>(in.Volume.dims.x),
-      static_cast<float>(in.Volume.dims.y), static_cast<float>(in.Volume.dims.z) };
+    const glm::mat4 indexToClip(hvvtk::worldToNdc(ren) * indexToWorld);
+    const glm::vec3 dims(in.Data.view.dims);
     const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
       1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
       1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
@@ -635,7 +457,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     in.BrickTexture->Activate();
     in.RangeOpacityTexture->Activate();
     program->SetUniformMatrix4x4("indexToClip", matrix);
-    program->SetUniform3f("dims", dims);
+    program->SetUniform3f("dims", &dims.x);
     program->SetUniformi("stackAxis", axis);
     program->SetUniformi("brickSize", in.Bricks.brickSize);
     program->SetUniform3f("textureScale", textureScale);
@@ -711,14 +533,14 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const Clock::time_point frameStart = Clock::now();
   this->LastPassOneTime = this->LastReadBackTime = this->LastRayCastTime = 0.0;
   this->LastDisplayTime = this->LastTotalTime = 0.0;
-  this->LastRaysCast = this->LastSamples = 0;
+  this->LastRaysCast = this->LastSamples = this->LastOracleSamples = 0;
 
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
   std::string problem = findContextProblem(ren ? ren->GetRenderWindow() : nullptr);
   if (problem.empty())
   {
-    problem = findInputProblem(this, vol, image, scalars);
+    problem = hvvtk::findInputProblem(this, vol, image, scalars);
   }
   if (!problem.empty())
   {
@@ -744,10 +566,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
 
   hv::RayCastFrame frame;
-  frame.volume = in.Volume;
-  frame.indexToWorld = toGlm(vol->GetMatrix()) * in.IndexToData;
-  frame.worldToNdc = toGlm(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-    ren->GetTiledAspectRatio(), -1, 1));
+  frame.volume = in.Data.view;
+  frame.indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  frame.worldToNdc = hvvtk::worldToNdc(ren);
   frame.width = width;
   frame.height = height;
   frame.table = &in.Table;
@@ -758,7 +579,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.shading.specularPower = static_cast<float>(property->GetSpecularPower(0));
   frame.sampleDistance = this->LastSampleDistance;
   frame.earlyTerminationOpacity = static_cast<float>(this->EarlyRayTerminationOpacity);
-  frame.minimumGradient = static_cast<float>(1e-6 * (in.ScalarRange[1] - in.ScalarRange[0]));
+  frame.refinementThreshold = static_cast<float>(this->RefinementThreshold);
+  frame.minimumGradient =
+    static_cast<float>(1e-6 * (in.Data.scalarRange[1] - in.Data.scalarRange[0]));
   frame.threads = this->NumberOfThreads;
   if (frame.shading.enabled)
   {
@@ -791,6 +614,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastRayCastTime = secondsSince(start);
   this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
   this->LastSamples = static_cast<vtkIdType>(stats.samples);
+  this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
 
   start = Clock::now();
   this->DisplayImage(renWin, width, height);
@@ -807,6 +631,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
   os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
   os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
+  os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads
      << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
   os << indent << "UsePassOneBounds: " << (this->UsePassOneBounds ? "On" : "Off") << "\n";
@@ -819,4 +644,5 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastRaysCast: " << this->LastRaysCast << "\n";
   os << indent << "LastSamples: " << this->LastSamples << "\n";
   os << indent << "LastSamplesPerRay: " << this->GetLastSamplesPerRay() << "\n";
+  os << indent << "LastOracleSamples: " << this->LastOracleSamples << "\n";
 }

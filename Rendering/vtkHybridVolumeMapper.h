@@ -93,6 +93,17 @@ public:
 
   ///@{
   /**
+   * A segment between two consecutive samples whose (step-corrected) opacities differ by more
+   * than this is integrated with sub-steps, up to 16 (difference / threshold of them): a steep
+   * transfer function crossing the ray is located to a fraction of the step. In [0, 1], default
+   * 1/16; 0 turns refinement off (one sample per step, as in the paper).
+   */
+  vtkSetClampMacro(RefinementThreshold, double, 0.0, 1.0);
+  vtkGetMacro(RefinementThreshold, double);
+  ///@}
+
+  ///@{
+  /**
    * Number of CPU threads of pass 2. 0 (the default) uses every hardware thread.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
@@ -132,6 +143,16 @@ public:
   double GetLastSamplesPerRay();
   ///@}
 
+  ///@{
+  /**
+   * The samples an ideal skipper would still have taken in the last frame: per ray, from the
+   * first to the last sample with non-zero opacity before termination, summed over the rays; and
+   * per ray cast.
+   */
+  vtkGetMacro(LastOracleSamples, vtkIdType);
+  double GetLastOracleSamplesPerRay();
+  ///@}
+
   /// Renders the volume into the renderer's viewport. Called by vtkVolume.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
@@ -146,6 +167,7 @@ protected:
   int SliceDistance = 1;
   double AlphaTestThreshold = 0.0;
   double EarlyRayTerminationOpacity = 0.95;
+  double RefinementThreshold = 1.0 / 16.0;
   int NumberOfThreads = 0;
   vtkTypeBool UsePassOneBounds = 1;
 
@@ -157,6 +179,7 @@ protected:
   double LastTotalTime = 0.0;
   vtkIdType LastRaysCast = 0;
   vtkIdType LastSamples = 0;
+  vtkIdType LastOracleSamples = 0;
 
 private:
   vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;

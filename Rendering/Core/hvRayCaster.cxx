@@ -91,13 +91,16 @@ public:
     }
     // Half a slab along the ray, in world distance, plus a little for depth precision.
     const double margin = b.halfSlabThickness / along * 1.0001 + 1e-6 * ray.length;
+    // One step more at each end: the segment that straddles a bound is integrated as the
+    // unbounded ray integrates it (its refinement looks at both of its ends).
+    const double slack = margin + this->Frame.sampleDistance;
     if (!nearOpen)
     {
-      seg.start = std::max(seg.start, this->View.depthToDistance(ray, px, py, first) - margin);
+      seg.start = std::max(seg.start, this->View.depthToDistance(ray, px, py, first) - slack);
     }
     if (!farOpen)
     {
-      seg.stop = std::min(seg.stop, this->View.depthToDistance(ray, px, py, last) + margin);
+      seg.stop = std::min(seg.stop, this->View.depthToDistance(ray, px, py, last) + slack);
     }
   }
 
@@ -128,6 +131,24 @@ public:
     }
   }
 
+  /// Colour of a classified sample at p, shaded when shading is on.
+  template <typename T>
+  glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p, const glm::vec4& classified,
+    const glm::vec3& worldDirection) const
+  {
+    const glm::vec3 color(classified);
+    const ShadingParameters& shading = this->Frame.shading;
+    if (!shading.enabled)
+    {
+      return color;
+    }
+    const glm::vec3 g = this->GradientToWorld * field.gradient(p);
+    const float magnitude = glm::length(g);
+    return magnitude > this->Frame.minimumGradient
+      ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
+      : shadeFlat(color, shading);
+  }
+
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
     const glm::dvec3& direction, const Segment& seg, float* out, RayCastStatistics& stats) const
@@ -143,39 +164,69 @@ public:
     }
     ++stats.raysCast;
     const TransferTable& table = *this->Frame.table;
-    const ShadingParameters& shading = this->Frame.shading;
     const glm::vec3 worldDirection(ray.direction);
     const glm::vec3 entryPoint(origin + seg.entry * direction);
     const glm::vec3 delta(step * direction);
     const float termination = this->Frame.earlyTerminationOpacity;
-    const float minimumGradient = this->Frame.minimumGradient;
+    const float refinement = this->Frame.refinementThreshold;
+    auto position = [&](float m) { return entryPoint + (m + 0.5f) * delta; };
+
+    // The ray is a chain of segments [sample m, sample m + 1]. A segment whose two ends differ
+    // in opacity by more than the refinement threshold (a steep transfer function crossing the
+    // ray: a surface) is integrated with sub-steps; any other is represented by its first sample.
     Accumulator acc;
-    long long samples = 0;
+    long long samples = 1;
+    glm::vec3 p = position(static_cast<float>(firstSample));
+    glm::vec4 current = table.lookup(field.sample(p));
+    long long firstVisible = -1;
+    long long lastVisible = -1;
     for (long m = firstSample; m < endSample; ++m)
     {
-      ++samples;
-      const glm::vec3 p = entryPoint + (static_cast<float>(m) + 0.5f) * delta;
-      const glm::vec4 classified = table.lookup(field.sample(p));
-      if (classified.a <= 0.0f)
+      const bool hasNext = m + 1 < endSample;
+      glm::vec3 nextP(0.0f);
+      glm::vec4 next(0.0f);
+      if (hasNext)
       {
-        continue;
+        nextP = position(static_cast<float>(m + 1));
+        next = table.lookup(field.sample(nextP));
+        ++samples;
       }
-      glm::vec3 color(classified);
-      if (shading.enabled)
+      const float change = hasNext ? std::abs(next.a - current.a) : 0.0f;
+      if (refinement > 0.0f && change > refinement)
       {
-        const glm::vec3 g = this->GradientToWorld * field.gradient(p);
-        const float magnitude = glm::length(g);
-        color = magnitude > minimumGradient
-          ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
-          : shadeFlat(color, shading);
+        const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
+        const float inverse = 1.0f / static_cast<float>(substeps);
+        for (int j = 0; j < substeps && acc.alpha < termination; ++j)
+        {
+          const glm::vec3 q = position(static_cast<float>(m) + (j + 0.5f) * inverse);
+          const glm::vec4 classified = table.lookup(field.sample(q));
+          ++samples;
+          if (classified.a <= 0.0f)
+          {
+            continue;
+          }
+          // Opacity of a sub-step: 1 - (1 - alpha)^(1 / substeps).
+          const float alpha = 1.0f - std::pow(1.0f - classified.a, inverse);
+          acc.add(this->sampleColor(field, q, classified, worldDirection), alpha);
+          lastVisible = m;
+          firstVisible = firstVisible < 0 ? m : firstVisible;
+        }
       }
-      acc.add(color, classified.a);
+      else if (current.a > 0.0f)
+      {
+        acc.add(this->sampleColor(field, p, current, worldDirection), current.a);
+        lastVisible = m;
+        firstVisible = firstVisible < 0 ? m : firstVisible;
+      }
       if (acc.alpha >= termination)
       {
         break;
       }
+      p = nextP;
+      current = next;
     }
     stats.samples += samples;
+    stats.oracleSamples += firstVisible < 0 ? 0 : lastVisible - firstVisible + 1;
     out[0] = acc.color.r;
     out[1] = acc.color.g;
     out[2] = acc.color.b;
@@ -213,6 +264,7 @@ RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
   {
     total.raysCast += s.raysCast;
     total.samples += s.samples;
+    total.oracleSamples += s.oracleSamples;
   }
   return total;
 }

@@ -36,6 +36,9 @@ struct RayCastFrame
   ShadingParameters shading;
   double sampleDistance = 0.5; ///< world units
   float earlyTerminationOpacity = 0.95f;
+  /// A segment between two samples whose opacities differ by more than this is integrated with
+  /// up to 16 sub-steps (change / threshold of them); 0 turns refinement off.
+  float refinementThreshold = 1.0f / 16.0f;
   float minimumGradient = 0.0f;      ///< world-space |grad f| below which a sample is shaded flat
   int threads = 0;                   ///< <= 0: all hardware threads
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
@@ -47,13 +50,17 @@ struct RayCastStatistics
 {
   long long raysCast = 0; ///< rays that took at least one step inside their bounds
   long long samples = 0;  ///< samples taken (trilinear interpolations)
+  /// Samples an ideal skipper would still take: per ray, from the first to the last sample with
+  /// non-zero opacity before termination.
+  long long oracleSamples = 0;
 };
 
 /**
  * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
  * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
- * opacity reaches earlyTerminationOpacity.
+ * opacity reaches earlyTerminationOpacity. Segments between samples across which the opacity
+ * changes sharply are refined (refinementThreshold).
  */
 HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);
 }

@@ -54,24 +54,26 @@ public:
     return static_cast<float>(this->Values[i + j * this->StrideY + k * this->StrideZ]);
   }
 
-  /// Trilinear interpolation at index-space position p (clamped into the grid).
-  float sample(const glm::vec3& p) const
+  /// Trilinear interpolation at index-space position p (clamped into the grid), in the precision
+  /// of p: float for the ray caster, double for the reference integrator.
+  template <typename Real>
+  Real sample(const glm::vec<3, Real>& p) const
   {
     int cell[3];
-    float w[3];
+    Real w[3];
     this->locate(p, cell, w);
     const T* c = this->Values + cell[0] + cell[1] * this->StrideY + cell[2] * this->StrideZ;
     const std::ptrdiff_t sy = this->StrideY;
     const std::ptrdiff_t sz = this->StrideZ;
-    const float x00 = lerp(c[0], c[1], w[0]);
-    const float x10 = lerp(c[sy], c[sy + 1], w[0]);
-    const float x01 = lerp(c[sz], c[sz + 1], w[0]);
-    const float x11 = lerp(c[sy + sz], c[sy + sz + 1], w[0]);
-    return lerp(lerp(x00, x10, w[1]), lerp(x01, x11, w[1]), w[2]);
+    const Real x00 = lerp<Real>(c[0], c[1], w[0]);
+    const Real x10 = lerp<Real>(c[sy], c[sy + 1], w[0]);
+    const Real x01 = lerp<Real>(c[sz], c[sz + 1], w[0]);
+    const Real x11 = lerp<Real>(c[sy + sz], c[sy + sz + 1], w[0]);
+    return lerp<Real>(lerp<Real>(x00, x10, w[1]), lerp<Real>(x01, x11, w[1]), w[2]);
   }
 
   /// Index-space gradient (scalar units per voxel) at p: central differences at the grid points,
-  /// interpolated trilinearly.
+  /// interpolated trilinearly (paper section 3.2).
   glm::vec3 gradient(const glm::vec3& p) const
   {
     int cell[3];
@@ -94,6 +96,22 @@ public:
     return result;
   }
 
+  /// Index-space gradient of the trilinear field by central differences of one voxel at p itself
+  /// (the optical model's reference gradient), in double precision.
+  glm::dvec3 centralDifference(const glm::dvec3& p) const
+  {
+    glm::dvec3 g;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      glm::dvec3 lo = p;
+      glm::dvec3 hi = p;
+      lo[axis] -= 1.0;
+      hi[axis] += 1.0;
+      g[axis] = 0.5 * (this->sample(hi) - this->sample(lo));
+    }
+    return g;
+  }
+
   /// Central-difference gradient at grid point (i, j, k), one-sided at the border.
   glm::vec3 gridGradient(int i, int j, int k) const
   {
@@ -112,15 +130,21 @@ public:
   }
 
 private:
-  static float lerp(float a, float b, float t) { return a + t * (b - a); }
+  template <typename Real>
+  static Real lerp(Real a, Real b, Real t)
+  {
+    return a + t * (b - a);
+  }
 
-  void locate(const glm::vec3& p, int cell[3], float w[3]) const
+  template <typename Real>
+  void locate(const glm::vec<3, Real>& p, int cell[3], Real w[3]) const
   {
     for (int axis = 0; axis < 3; ++axis)
     {
-      const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(this->Dims[axis] - 1));
+      const Real last = static_cast<Real>(this->Dims[axis] - 1);
+      const Real x = std::min(std::max(p[axis], Real(0)), last);
       cell[axis] = std::min(static_cast<int>(x), this->Dims[axis] - 2);
-      w[axis] = x - static_cast<float>(cell[axis]);
+      w[axis] = x - static_cast<Real>(cell[axis]);
     }
   }
 

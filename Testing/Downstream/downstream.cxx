@@ -24,7 +24,8 @@ int main()
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
       {
-        const double r2 = (i - 15.5) * (i - 15.5) + (j - 15.5) * (j - 15.5) + (k - 15.5) * (k - 15.5);
+        const double r2 =
+          (i - 15.5) * (i - 15.5) + (j - 15.5) * (j - 15.5) + (k - 15.5) * (k - 15.5);
         scalars->SetValue(i + n * (j + n * k), r2 < 144.0 ? 255 : 0);
       }
   image->GetPointData()->SetScalars(scalars);

@@ -30,7 +30,8 @@ int TestHybridVolumeSettings(int argc, char* argv[])
   // Defaults.
   expect(mapper->GetSampleDistance() == 0.0 && mapper->GetSliceDistance() == 1 &&
       mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 0.95 &&
-      mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1,
+      mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1 &&
+      mapper->GetRefinementThreshold() == 1.0 / 16.0,
     "defaults: automatic step, slice distance 1, threshold 0, termination 0.95, all threads");
   window->Render();
   const std::vector<unsigned char> reference = hvtest::readPixels(window);
@@ -59,6 +60,20 @@ int TestHybridVolumeSettings(int argc, char* argv[])
   expect(mapper->GetLastSampleDistance() == 2.0 && mapper->GetLastSamples() < referenceSamples,
     "SampleDistance 2: used, fewer samples");
   mapper->SetSampleDistance(0.0);
+
+  // The oracle never needs more samples than were taken.
+  expect(mapper->GetLastOracleSamples() > 0 && mapper->GetLastOracleSamples() <= referenceSamples &&
+      mapper->GetLastOracleSamplesPerRay() <= mapper->GetLastSamplesPerRay(),
+    "oracle samples: positive, at most the samples taken");
+
+  // Refinement off: fewer samples (no sub-steps at the surfaces), a different image.
+  expect(mapper->GetRefinementThreshold() == 1.0 / 16.0, "default refinement threshold 1/16");
+  mapper->SetRefinementThreshold(0.0);
+  window->Render();
+  expect(mapper->GetLastSamples() < referenceSamples &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) > 0,
+    "refinement off: fewer samples, a different image");
+  mapper->SetRefinementThreshold(1.0 / 16.0);
 
   // Early ray termination off: more samples.
   mapper->SetEarlyRayTerminationOpacity(1.0);

@@ -5,7 +5,8 @@ set(core_tests
   TestTrilinearSampling
   TestCompositing
   TestFirstSampleAlignment
-  TestBrickRanges)
+  TestBrickRanges
+  TestReferenceClosedForm)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")

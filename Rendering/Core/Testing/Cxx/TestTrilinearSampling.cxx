@@ -12,13 +12,15 @@ int TestTrilinearSampling(int, char*[])
   std::vector<std::uint8_t> cube = { 0, 1, 2, 3, 4, 5, 6, 7 };
   hv::VolumeView view{ cube.data(), hv::ScalarType::UInt8, { 2, 2, 2 } };
   hv::Field<std::uint8_t> field(view);
-  HV_CHECK_NEAR(field.sample({ 0.0f, 0.0f, 0.0f }), 0.0, 1e-6);
-  HV_CHECK_NEAR(field.sample({ 1.0f, 1.0f, 1.0f }), 7.0, 1e-6);
-  HV_CHECK_NEAR(field.sample({ 0.5f, 0.5f, 0.5f }), 3.5, 1e-6);
-  HV_CHECK_NEAR(field.sample({ 0.25f, 0.75f, 0.1f }), 0.25 + 1.5 + 0.4, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ 0.0f, 0.0f, 0.0f }), 0.0, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ 1.0f, 1.0f, 1.0f }), 7.0, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ 0.5f, 0.5f, 0.5f }), 3.5, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ 0.25f, 0.75f, 0.1f }), 0.25 + 1.5 + 0.4, 1e-6);
   // Clamped outside the grid.
-  HV_CHECK_NEAR(field.sample({ -1.0f, 0.0f, 0.0f }), 0.0, 1e-6);
-  HV_CHECK_NEAR(field.sample({ 3.0f, 1.0f, 1.0f }), 7.0, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ -1.0f, 0.0f, 0.0f }), 0.0, 1e-6);
+  HV_CHECK_NEAR(field.sample(glm::vec3{ 3.0f, 1.0f, 1.0f }), 7.0, 1e-6);
+  // The double-precision path gives the same field.
+  HV_CHECK_NEAR(field.sample(glm::dvec3{ 0.25, 0.75, 0.1 }), 0.25 + 1.5 + 0.4, 1e-12);
   // A linear field has a constant gradient (one-sided differences at the border are exact).
   const glm::vec3 g = field.gradient({ 0.3f, 0.6f, 0.9f });
   HV_CHECK_NEAR(g.x, 1.0, 1e-6);
@@ -33,7 +35,7 @@ int TestTrilinearSampling(int, char*[])
   hv::Field<std::int16_t> shortField(shortView);
   // f(x,y,z) = 10 (1-x)(1-y)(1-z) + 80 x y z at (0.5, 0.25, 0.75): 10*0.5*0.75*0.25 +
   // 80*0.5*0.25*0.75
-  HV_CHECK_NEAR(shortField.sample({ 0.5f, 0.25f, 0.75f }), 0.9375 + 7.5, 1e-5);
+  HV_CHECK_NEAR(shortField.sample(glm::vec3{ 0.5f, 0.25f, 0.75f }), 0.9375 + 7.5, 1e-5);
 
   // Central differences in the interior of a 4x1x1-in-x ramp of squares: f(i) = i^2.
   std::vector<float> squares;
@@ -50,14 +52,19 @@ int TestTrilinearSampling(int, char*[])
   HV_CHECK_NEAR(squareField.gridGradient(3, 0, 1).x, 5.0, 1e-6);
   // Interpolated between grid points 1 and 2 at x = 1.25: 2 + 0.25 (4 - 2) = 2.5.
   HV_CHECK_NEAR(squareField.gradient({ 1.25f, 0.5f, 0.5f }).x, 2.5, 1e-6);
-  HV_CHECK_NEAR(squareField.sample({ 1.5f, 0.0f, 0.0f }), 2.5, 1e-6);
+  HV_CHECK_NEAR(squareField.sample(glm::vec3{ 1.5f, 0.0f, 0.0f }), 2.5, 1e-6);
+
+  // The reference's central difference at the sample itself: (f(x+1) - f(x-1)) / 2 of the
+  // trilinear field, at x = 1.5: (f(2.5) - f(0.5)) / 2 = (6.5 - 0.5) / 2 = 3.
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 1.5, 0.5, 0.5 }).x, 3.0, 1e-12);
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 1.5, 0.5, 0.5 }).y, 0.0, 1e-12);
 
   // unsigned short dispatch reads the right type.
   std::vector<std::uint16_t> wide(8, 60000);
   hv::VolumeView wideView{ wide.data(), hv::ScalarType::UInt16, { 2, 2, 2 } };
   const float wideValue = hv::dispatchField(wideView,
     [](const auto& f) {
-      return f.sample({ 0.5f, 0.5f, 0.5f });
+      return f.sample(glm::vec3{ 0.5f, 0.5f, 0.5f });
     });
   HV_CHECK_NEAR(wideValue, 60000.0, 1e-2);
   return failures == 0 ? 0 : 1;

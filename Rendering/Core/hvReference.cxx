@@ -1,0 +1,120 @@
+#include "hvReference.h"
+
+#include "hvCulling.h"
+#include "hvParallel.h"
+#include "hvRayGeometry.h"
+#include "hvTransferTable.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hv
+{
+double PiecewiseLinear::operator()(double v) const
+{
+  if (!this->clamp && (this->x.empty() || v < this->x.front() || v > this->x.back()))
+  {
+    return 0.0;
+  }
+  return evaluatePiecewiseLinear(this->x, this->y, v);
+}
+
+namespace
+{
+template <typename T>
+void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
+  const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step, int py,
+  float* rgb)
+{
+  const glm::dvec3 boxMax(frame.volume.dims - 1);
+  const double minimumGradient = 1e-6 * (frame.scalarRange[1] - frame.scalarRange[0]);
+  for (int px = 0; px < frame.width; ++px)
+  {
+    const std::size_t pixel = static_cast<std::size_t>(py) * frame.width + px;
+    const Ray ray = view.pixelRay(px, py);
+    const glm::dvec3 origin(worldToIndex * glm::dvec4(ray.origin, 1.0));
+    const glm::dvec3 direction = glm::dmat3(worldToIndex) * ray.direction;
+    glm::dvec3 color(0.0);
+    double transmittance = 1.0;
+    double tEnter = 0.0;
+    double tExit = 0.0;
+    if (clipSegmentToBox(
+          origin, direction, glm::dvec3(0.0), boxMax, 0.0, ray.length, tEnter, tExit))
+    {
+      if (frame.sceneDepth && frame.sceneDepth[pixel] < 1.0f)
+      {
+        tExit = std::min(tExit, view.depthToDistance(ray, px, py, frame.sceneDepth[pixel]));
+      }
+      // Segment m is [t0 + m d, t0 + (m + 1) d], the last one cut at the exit; each is sampled
+      // at its midpoint and weighted by its length, so a homogeneous slab of any thickness is
+      // integrated exactly.
+      for (long m = 0;; ++m)
+      {
+        const double segmentStart = tEnter + m * step;
+        if (segmentStart >= tExit)
+        {
+          break;
+        }
+        const double segmentLength = std::min(step, tExit - segmentStart);
+        const double t = segmentStart + 0.5 * segmentLength;
+        const glm::dvec3 p = origin + t * direction;
+        const double v = field.sample(p);
+        const double a = frame.opacity(v);
+        if (a <= 0.0)
+        {
+          continue;
+        }
+        const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
+        glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
+        if (frame.shade)
+        {
+          const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
+          const double magnitude = glm::length(g);
+          if (magnitude > minimumGradient)
+          {
+            const double nDotL = std::abs(glm::dot(g, ray.direction)) / magnitude;
+            c = c * (frame.ambient + frame.diffuse * nDotL) +
+              glm::dvec3(frame.specular * std::pow(nDotL, frame.specularPower));
+          }
+          else
+          {
+            c = c * (frame.ambient + frame.diffuse);
+          }
+          c = glm::clamp(c, 0.0, 1.0);
+        }
+        color += transmittance * alpha * c;
+        transmittance *= 1.0 - alpha;
+      }
+    }
+    color += transmittance * frame.background;
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      rgb[3 * pixel + channel] = static_cast<float>(color[channel]);
+    }
+  }
+}
+}
+
+double renderReference(const ReferenceFrame& frame, float* rgb)
+{
+  const glm::dmat3 linear(frame.indexToWorld);
+  const double spacing =
+    std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  const double step = spacing * frame.stepFraction;
+  if (frame.width <= 0 || frame.height <= 0 || !(step > 0.0))
+  {
+    return step;
+  }
+  const ViewGeometry view(frame.worldToNdc, frame.width, frame.height);
+  const glm::dmat4 worldToIndex = glm::inverse(frame.indexToWorld);
+  const glm::dmat3 gradientToWorld = glm::transpose(glm::inverse(linear));
+  dispatchField(frame.volume,
+    [&](const auto& field)
+    {
+      parallelFor(frame.height, frame.threads,
+        [&](int py, int)
+        { referenceRow(field, frame, view, worldToIndex, gradientToWorld, step, py, rgb); });
+    });
+  return step;
+}
+}

@@ -1,0 +1,177 @@
+#include "vtkHybridVolumeReference.h"
+
+#include "vtkHybridVolumeScene.h"
+
+#include "hvReference.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+#include <chrono>
+#include <string>
+
+vtkStandardNewMacro(vtkHybridVolumeReference);
+
+namespace
+{
+/// The nodes of `f` as a piecewise-linear function; false where a node bends the segment.
+bool nodesOf(vtkPiecewiseFunction* f, hv::PiecewiseLinear& out)
+{
+  out = hv::PiecewiseLinear();
+  out.clamp = f->GetClamping() != 0;
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double node[4];
+    f->GetNodeValue(i, node);
+    if (node[2] != 0.5 || node[3] != 0.0)
+    {
+      return false;
+    }
+    out.x.push_back(node[0]);
+    out.y.push_back(node[1]);
+  }
+  return true;
+}
+
+bool nodesOf(vtkColorTransferFunction* f, hv::PiecewiseLinear rgb[3])
+{
+  if (f->GetColorSpace() != VTK_CTF_RGB)
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = hv::PiecewiseLinear();
+    rgb[c].clamp = f->GetClamping() != 0;
+  }
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    double node[6];
+    f->GetNodeValue(i, node);
+    if (node[4] != 0.5 || node[5] != 0.0)
+    {
+      return false;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c].x.push_back(node[0]);
+      rgb[c].y.push_back(node[1 + c]);
+    }
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkHybridVolumeReference::vtkHybridVolumeReference()
+  : Output(vtkSmartPointer<vtkImageData>::New())
+{
+}
+
+//------------------------------------------------------------------------------
+vtkHybridVolumeReference::~vtkHybridVolumeReference() = default;
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkHybridVolumeReference::GetOutput()
+{
+  return this->Output;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
+{
+  const auto start = std::chrono::steady_clock::now();
+  if (!renderer || !renderer->GetRenderWindow())
+  {
+    vtkErrorMacro(<< "Cannot compute the reference: the renderer is not in a render window.");
+    return false;
+  }
+  auto* mapper = volume ? vtkVolumeMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  if (!mapper)
+  {
+    vtkErrorMacro(<< "Cannot compute the reference: the volume has no vtkVolumeMapper.");
+    return false;
+  }
+  vtkImageData* image = nullptr;
+  vtkDataArray* scalars = nullptr;
+  const std::string problem = hvvtk::findInputProblem(mapper, volume, image, scalars);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "Cannot compute the reference: " << problem << ".");
+    return false;
+  }
+  vtkVolumeProperty* property = volume->GetProperty();
+  hv::ReferenceFrame frame;
+  hv::PiecewiseLinear rgb[3];
+  if (!nodesOf(property->GetRGBTransferFunction(0), rgb) ||
+    !nodesOf(property->GetScalarOpacity(0), frame.opacity))
+  {
+    vtkErrorMacro(<< "Cannot compute the reference: the transfer functions must be RGB and "
+                     "piecewise linear (midpoint 0.5, sharpness 0 at every node).");
+    return false;
+  }
+  frame.red = rgb[0];
+  frame.green = rgb[1];
+  frame.blue = rgb[2];
+
+  const hvvtk::VolumeData data = hvvtk::describeVolume(image, scalars);
+  int width = 0;
+  int height = 0;
+  int x0 = 0;
+  int y0 = 0;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &x0, &y0);
+  frame.volume = data.view;
+  frame.indexToWorld = hvvtk::indexToWorld(volume, data);
+  frame.worldToNdc = hvvtk::worldToNdc(renderer);
+  frame.width = width;
+  frame.height = height;
+  frame.unitDistance = property->GetScalarOpacityUnitDistance(0);
+  frame.shade = property->GetShade(0) != 0;
+  frame.ambient = property->GetAmbient(0);
+  frame.diffuse = property->GetDiffuse(0);
+  frame.specular = property->GetSpecular(0);
+  frame.specularPower = property->GetSpecularPower(0);
+  frame.scalarRange[0] = data.scalarRange[0];
+  frame.scalarRange[1] = data.scalarRange[1];
+  const double* background = renderer->GetBackground();
+  frame.background = glm::dvec3(background[0], background[1], background[2]);
+  frame.stepFraction = this->StepFraction;
+  frame.threads = this->NumberOfThreads;
+
+  vtkNew<vtkFloatArray> pixels;
+  pixels->SetName("reference");
+  pixels->SetNumberOfComponents(3);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  this->LastStep = hv::renderReference(frame, pixels->GetPointer(0));
+
+  auto output = vtkSmartPointer<vtkImageData>::New();
+  output->SetDimensions(width, height, 1);
+  output->GetPointData()->SetScalars(pixels);
+  this->Output = output;
+  this->LastComputeTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeReference::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "StepFraction: " << this->StepFraction << " of the smallest spacing\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads
+     << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
+  os << indent << "LastComputeTime: " << this->LastComputeTime << " s\n";
+  os << indent << "LastStep: " << this->LastStep << "\n";
+}

@@ -1,0 +1,221 @@
+#include "vtkHybridVolumeScene.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <sstream>
+
+namespace hvvtk
+{
+glm::dmat4 toGlm(const vtkMatrix4x4* m)
+{
+  glm::dmat4 result;
+  for (int row = 0; row < 4; ++row)
+  {
+    for (int col = 0; col < 4; ++col)
+    {
+      result[col][row] = m->GetElement(row, col);
+    }
+  }
+  return result;
+}
+
+bool scalarTypeOf(int vtkType, hv::ScalarType& type)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      type = hv::ScalarType::UInt8;
+      return true;
+    case VTK_SHORT:
+      type = hv::ScalarType::Int16;
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      type = hv::ScalarType::UInt16;
+      return true;
+    case VTK_FLOAT:
+      type = hv::ScalarType::Float32;
+      return true;
+    default:
+      return false;
+  }
+}
+
+namespace
+{
+const char* blendModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return "COMPOSITE_BLEND";
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "MAXIMUM_INTENSITY_BLEND";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "MINIMUM_INTENSITY_BLEND";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "AVERAGE_INTENSITY_BLEND";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "ADDITIVE_BLEND";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return "ISOSURFACE_BLEND";
+    case vtkVolumeMapper::SLICE_BLEND:
+      return "SLICE_BLEND";
+    default:
+      return "an unknown blend mode";
+  }
+}
+}
+
+std::string findInputProblem(
+  vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars)
+{
+  image = nullptr;
+  scalars = nullptr;
+  if (mapper->GetNumberOfInputConnections(0) == 0 && !mapper->GetInputDataObject(0, 0))
+  {
+    return "no input: set an input connection or input data (vtkImageData)";
+  }
+  if (mapper->GetNumberOfInputConnections(0) > 0 && mapper->GetInputAlgorithm())
+  {
+    mapper->GetInputAlgorithm()->Update();
+  }
+  image = vtkImageData::SafeDownCast(mapper->GetInputDataObject(0, 0));
+  if (!image)
+  {
+    return "the input is not a vtkImageData";
+  }
+  const int* extent = image->GetExtent();
+  if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
+  {
+    return "the input has an empty extent";
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    std::ostringstream s;
+    s << "the input has " << dims[0] << " x " << dims[1] << " x " << dims[2]
+      << " points: at least 2 along each axis are needed";
+    return s.str();
+  }
+  int cellFlag = 0;
+  scalars = vtkAbstractMapper::GetScalars(image, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (!scalars)
+  {
+    return "the input has no scalars to render";
+  }
+  if (cellFlag)
+  {
+    return "the input's scalars are cell data: point scalars are needed";
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream s;
+    s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
+      << scalars->GetNumberOfComponents() << " components: only one is supported";
+    return s.str();
+  }
+  hv::ScalarType type;
+  if (!scalarTypeOf(scalars->GetDataType(), type))
+  {
+    std::ostringstream s;
+    s << "scalars of type " << scalars->GetDataTypeAsString()
+      << " are not supported (unsigned char, short, unsigned short or float)";
+    return s.str();
+  }
+  if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+  {
+    return "the number of scalars does not match the image dimensions";
+  }
+  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    return std::string("blend mode ") + blendModeName(mapper->GetBlendMode()) +
+      " is not supported: use COMPOSITE_BLEND";
+  }
+  if (mapper->GetCropping())
+  {
+    return "cropping is not supported: turn Cropping off";
+  }
+  if (mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
+  {
+    return "clipping planes are not supported: remove them";
+  }
+  vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
+  if (!property)
+  {
+    return "the volume has no property";
+  }
+  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  {
+    return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
+  }
+  if (property->GetColorChannels(0) != 3)
+  {
+    return "a gray transfer function is not supported: set a vtkColorTransferFunction";
+  }
+  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  {
+    return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
+  }
+  if (property->GetScalarOpacityUnitDistance(0) <= 0.0)
+  {
+    return "the property's ScalarOpacityUnitDistance must be positive";
+  }
+  return std::string();
+}
+
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
+{
+  VolumeData data;
+  int dims[3];
+  image->GetDimensions(dims);
+  data.view.data = scalars->GetVoidPointer(0);
+  scalarTypeOf(scalars->GetDataType(), data.view.type);
+  data.view.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+  scalars->GetRange(data.scalarRange, 0);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  const int* extent = image->GetExtent();
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  for (int row = 0; row < 3; ++row)
+  {
+    double offset = origin[row];
+    for (int col = 0; col < 3; ++col)
+    {
+      const double d = direction->GetElement(row, col) * spacing[col];
+      data.indexToData[col][row] = d;
+      offset += d * extent[2 * col];
+    }
+    data.indexToData[3][row] = offset;
+  }
+  return data;
+}
+
+glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data)
+{
+  return toGlm(volume->GetMatrix()) * data.indexToData;
+}
+
+glm::dmat4 worldToNdc(vtkRenderer* renderer)
+{
+  return toGlm(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    renderer->GetTiledAspectRatio(), -1, 1));
+}
+
+double halfSmallestSpacing(const glm::dmat4& indexToWorld)
+{
+  const glm::dmat3 linear(indexToWorld);
+  return 0.5 * std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+}
+}

@@ -1,0 +1,56 @@
+// Private to HybridVolume::Rendering: what the mapper and the reference integrator both read from
+// a VTK scene (input checks, voxel views, matrices). Not wrapped, not installed.
+#ifndef vtkHybridVolumeScene_h
+#define vtkHybridVolumeScene_h
+
+#include "hvVolume.h"
+
+#include <glm/glm.hpp>
+
+#include <string>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+
+namespace hvvtk
+{
+/// VTK's row-major 4x4 matrix as GLM's column-major one.
+glm::dmat4 toGlm(const vtkMatrix4x4* m);
+
+/// The core's scalar type of a VTK data type; false where the core cannot read it.
+bool scalarTypeOf(int vtkType, hv::ScalarType& type);
+
+/**
+ * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
+ * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
+ * one-component point scalars (unsigned char, short, unsigned short, float), composite blending,
+ * no cropping, no clipping planes, 1D transfer functions with RGB colour, no gradient opacity.
+ */
+std::string findInputProblem(
+  vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars);
+
+/// The voxels of `image` as the core sees them, and where they are.
+struct VolumeData
+{
+  hv::VolumeView view;
+  double scalarRange[2] = { 0.0, 1.0 };
+  /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)).
+  glm::dmat4 indexToData{ 1.0 };
+};
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
+
+/// Voxel index space to world (the volume's matrix included).
+glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data);
+
+/// World to NDC for the renderer's active camera and tiled aspect (optical model, "Geometry").
+glm::dmat4 worldToNdc(vtkRenderer* renderer);
+
+/// Half the smallest voxel edge in world space: the default sample distance.
+double halfSmallestSpacing(const glm::dmat4& indexToWorld);
+}
+
+#endif
