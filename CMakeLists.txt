@@ -58,7 +58,8 @@ export(EXPORT HybridVolumeCore NAMESPACE HybridVolume::
 vtk_module_scan(
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/Rendering/vtk.module"
-  REQUEST_MODULES HybridVolume::Rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES HybridVolume::Rendering HybridVolume::Filters
   PROVIDES_MODULES hybridvolume_modules
   ENABLE_TESTS "${BUILD_TESTING}")
 

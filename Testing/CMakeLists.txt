@@ -1,4 +1,5 @@
 # Tests across modules.
+add_subdirectory(Accuracy)
 
 # The installed CMake package and Python package work for a downstream project.
 add_test(NAME Package.Downstream
