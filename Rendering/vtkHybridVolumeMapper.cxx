@@ -55,6 +55,29 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// Everything a frame's image depends on, to recognise a frame that would repeat the last one.
+struct FrameKey
+{
+  vtkMTimeType mapperTime = 0;
+  vtkMTimeType volumeTime = 0;
+  vtkMTimeType tableTime = 0;
+  glm::dmat4 indexToWorld{ 0.0 };
+  glm::dmat4 worldToNdc{ 0.0 };
+  int width = 0;
+  int height = 0;
+  hv::ShadingParameters shading;
+  std::vector<float> sceneDepth;
+
+  bool operator==(const FrameKey& o) const
+  {
+    return this->mapperTime == o.mapperTime && this->volumeTime == o.volumeTime &&
+      this->tableTime == o.tableTime && this->indexToWorld == o.indexToWorld &&
+      this->worldToNdc == o.worldToNdc && this->width == o.width && this->height == o.height &&
+      this->shading.enabled == o.shading.enabled && this->shading.ambient == o.shading.ambient &&
+      this->shading.diffuse == o.shading.diffuse && this->shading.specular == o.shading.specular &&
+      this->shading.specularPower == o.shading.specularPower && this->sceneDepth == o.sceneDepth;
+  }
+};
 }
 
 struct vtkHybridVolumeMapper::vtkInternals
@@ -84,6 +107,10 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkOpenGLVertexArrayObject> SliceArray;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
+
+  // The last frame's inputs, to reuse its image when a frame would repeat it.
+  FrameKey LastKey;
+  bool LastImageValid = false;
 
   // Per-frame buffers.
   std::vector<float> SceneDepth;
@@ -534,6 +561,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastPassOneTime = this->LastReadBackTime = this->LastRayCastTime = 0.0;
   this->LastDisplayTime = this->LastTotalTime = 0.0;
   this->LastRaysCast = this->LastSamples = this->LastOracleSamples = 0;
+  this->LastFrameReused = 0;
 
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
@@ -595,26 +623,46 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.sceneDepth = in.SceneDepth.data();
   this->LastReadBackTime += secondsSince(start);
 
-  if (this->UsePassOneBounds)
+  FrameKey key;
+  key.mapperTime = this->GetMTime();
+  key.volumeTime = in.VolumeBuildTime;
+  key.tableTime = in.TableBuildTime;
+  key.indexToWorld = frame.indexToWorld;
+  key.worldToNdc = frame.worldToNdc;
+  key.width = width;
+  key.height = height;
+  key.shading = frame.shading;
+  key.sceneDepth = in.SceneDepth;
+  if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey)
   {
-    if (!this->RenderPassOne(renWin, ren, vol, width, height))
-    {
-      return;
-    }
-    frame.usePassOneBounds = true;
-    frame.bounds.firstHitDepth = in.FirstHit.data();
-    frame.bounds.lastHitDepth = in.LastHit.data();
-    frame.bounds.halfSlabThickness = in.Bricks.halfSlabThickness();
-    frame.bounds.stackAxis = this->LastStackAxis;
+    this->LastFrameReused = 1;
   }
+  else
+  {
+    in.LastImageValid = false;
+    if (this->UsePassOneBounds)
+    {
+      if (!this->RenderPassOne(renWin, ren, vol, width, height))
+      {
+        return;
+      }
+      frame.usePassOneBounds = true;
+      frame.bounds.firstHitDepth = in.FirstHit.data();
+      frame.bounds.lastHitDepth = in.LastHit.data();
+      frame.bounds.halfSlabThickness = in.Bricks.halfSlabThickness();
+      frame.bounds.stackAxis = this->LastStackAxis;
+    }
 
-  start = Clock::now();
-  in.Image.resize(4 * pixels);
-  const hv::RayCastStatistics stats = hv::castRays(frame, in.Image.data());
-  this->LastRayCastTime = secondsSince(start);
-  this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
-  this->LastSamples = static_cast<vtkIdType>(stats.samples);
-  this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
+    start = Clock::now();
+    in.Image.resize(4 * pixels);
+    const hv::RayCastStatistics stats = hv::castRays(frame, in.Image.data());
+    this->LastRayCastTime = secondsSince(start);
+    this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
+    this->LastSamples = static_cast<vtkIdType>(stats.samples);
+    this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
+    in.LastKey = std::move(key);
+    in.LastImageValid = true;
+  }
 
   start = Clock::now();
   this->DisplayImage(renWin, width, height);
@@ -635,6 +683,8 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads
      << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
   os << indent << "UsePassOneBounds: " << (this->UsePassOneBounds ? "On" : "Off") << "\n";
+  os << indent << "ReuseUnchangedFrames: " << (this->ReuseUnchangedFrames ? "On" : "Off") << "\n";
+  os << indent << "LastFrameReused: " << (this->LastFrameReused ? "yes" : "no") << "\n";
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "LastPassOneTime: " << this->LastPassOneTime << " s\n";
   os << indent << "LastReadBackTime: " << this->LastReadBackTime << " s\n";

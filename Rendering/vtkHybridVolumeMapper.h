@@ -122,6 +122,21 @@ public:
 
   ///@{
   /**
+   * Whether a frame whose inputs are all unchanged since the last one (data, property, volume
+   * matrix, camera, viewport, the mapper's settings and the depth of the opaque geometry drawn
+   * before it) shows the last image again instead of casting rays (default on). A benchmark that
+   * times repeated frames of one view turns it off.
+   */
+  vtkSetMacro(ReuseUnchangedFrames, vtkTypeBool);
+  vtkGetMacro(ReuseUnchangedFrames, vtkTypeBool);
+  vtkBooleanMacro(ReuseUnchangedFrames, vtkTypeBool);
+  ///@}
+
+  /// Whether the last frame reused the image before it (no pass 1, no rays).
+  vtkGetMacro(LastFrameReused, vtkTypeBool);
+
+  ///@{
+  /**
    * Statistics of the last frame. Times in seconds: pass 1 rendering (the paper's TexRnd), read
    * back of the depths (ZbOps, which includes reading the scene's depth), ray casting (RayCast),
    * drawing the image into the window (Display) and the whole Render call (Total).
@@ -170,6 +185,8 @@ protected:
   double RefinementThreshold = 1.0 / 16.0;
   int NumberOfThreads = 0;
   vtkTypeBool UsePassOneBounds = 1;
+  vtkTypeBool ReuseUnchangedFrames = 1;
+  vtkTypeBool LastFrameReused = 0;
 
   double LastSampleDistance = 0.0;
   double LastPassOneTime = 0.0;

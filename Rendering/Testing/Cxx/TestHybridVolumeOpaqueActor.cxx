@@ -58,12 +58,24 @@ int TestHybridVolumeOpaqueActor(int argc, char* argv[])
 
   window->Render();
   hvtest::printStatistics("engine with geometry", mapper);
+  const vtkIdType samplesWithGeometry = mapper->GetLastSamples();
+  // Moving the sphere changes the depth the rays end at: the frame is cast again, not reused.
+  sphereActor->SetPosition(0.0, -5.0, 0.0);
+  window->Render();
+  const bool recast = !mapper->GetLastFrameReused() && mapper->GetLastRaysCast() > 0;
+  sphereActor->SetPosition(0.0, 0.0, 0.0);
+  window->Render();
   int failures = 0;
   // Rays end at the slab: far fewer samples than without it.
-  if (!(mapper->GetLastSamples() < 0.8 * samplesAlone))
+  if (!(samplesWithGeometry < 0.8 * samplesAlone))
   {
-    std::cerr << "samples with geometry " << mapper->GetLastSamples() << " not below 80% of "
+    std::cerr << "samples with geometry " << samplesWithGeometry << " not below 80% of "
               << samplesAlone << "\n";
+    ++failures;
+  }
+  if (!recast)
+  {
+    std::cerr << "moving opaque geometry did not make the mapper cast rays again\n";
     ++failures;
   }
   const int result = vtkRegressionTestImage(window);

@@ -2,6 +2,7 @@
 // ReleaseGraphicsResources leaves the mapper able to render the same image again.
 #include "hvTestScenes.h"
 
+#include "vtkPiecewiseFunction.h"
 #include "vtkTransform.h"
 
 #include <sstream>
@@ -43,6 +44,30 @@ int TestHybridVolumeSettings(int argc, char* argv[])
   expect(mapper->GetLastTotalTime() >= mapper->GetLastRayCastTime() &&
       mapper->GetLastRayCastTime() > 0.0 && mapper->GetLastPassOneTime() > 0.0,
     "times: total covers the ray casting; pass 1 and ray casting took time");
+
+  // A frame that repeats the last one reuses its image; any change of camera, transfer function
+  // or setting casts rays again; with reuse off every frame casts rays.
+  window->Render();
+  expect(mapper->GetLastFrameReused() && mapper->GetLastRaysCast() == 0 &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "unchanged frame: image reused, no rays, same pixels");
+  renderer->GetActiveCamera()->Azimuth(1.0);
+  window->Render();
+  expect(!mapper->GetLastFrameReused() && mapper->GetLastRaysCast() > 0,
+    "camera moved: rays cast again");
+  renderer->GetActiveCamera()->Azimuth(-1.0);
+  window->Render();
+  volume->GetProperty()->GetScalarOpacity()->AddPoint(250.0, 1.0);
+  window->Render();
+  expect(!mapper->GetLastFrameReused() && mapper->GetLastRaysCast() > 0,
+    "transfer function edited: rays cast again");
+  volume->GetProperty()->GetScalarOpacity()->RemovePoint(250.0);
+  mapper->ReuseUnchangedFramesOff();
+  window->Render();
+  window->Render();
+  expect(!mapper->GetLastFrameReused() && mapper->GetLastSamples() == referenceSamples,
+    "reuse off: repeated frames cast rays");
+  mapper->ReuseUnchangedFramesOn();
 
   // The automatic step follows the volume's scale (world units).
   vtkNew<vtkTransform> scale;
