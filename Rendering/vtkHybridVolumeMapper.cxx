@@ -9,6 +9,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -94,6 +95,8 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
+  std::vector<double> IsoValues; // iso-surface mode: the property's iso values
+  std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
   vtkMTimeType TableBuildTime = 0;
   double TableSampleDistance = -1.0;
@@ -250,10 +253,11 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
     : hvvtk::halfSmallestSpacing(hvvtk::indexToWorld(vol, in.Data));
   this->LastSampleDistance = step;
 
-  vtkColorTransferFunction* color = property->GetRGBTransferFunction(0);
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  const vtkMTimeType tableTime =
-    std::max({ property->GetMTime(), color->GetMTime(), opacity->GetMTime() });
+  const bool isoSurface = this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  vtkContourValues* isoValues = property->GetIsoSurfaceValues();
+  const vtkMTimeType tableTime = std::max({ property->GetMTime(), hvvtk::colorTime(property),
+    opacity->GetMTime(), isoValues->GetMTime(), this->GetMTime() });
   if (tableTime <= in.TableBuildTime && step == in.TableSampleDistance)
   {
     return;
@@ -262,7 +266,7 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   const double high = in.Data.scalarRange[1];
   std::vector<double> rgb(3 * TransferTableSize);
   std::vector<double> alpha(TransferTableSize);
-  color->GetTable(low, high, TransferTableSize, rgb.data());
+  hvvtk::sampleColor(property, low, high, TransferTableSize, rgb.data());
   opacity->GetTable(low, high, TransferTableSize, alpha.data());
   const std::vector<float> rgbFloat(rgb.begin(), rgb.end());
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
@@ -271,31 +275,53 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
 
   // Largest opacity of each value bin: the function's values at the bin's ends and at the nodes
   // inside it (each segment of a vtkPiecewiseFunction is monotonic, midpoints and sharpness
-  // included), so that pass 1 culls only material that is truly transparent.
+  // included), so that pass 1 culls only material that is truly transparent. In iso-surface mode
+  // a bin is visible (1) where it holds an iso value, so that pass 1 keeps every cell a surface
+  // can cross.
   const hv::ValueBins bins(low, high);
-  std::vector<double> nodeX(opacity->GetSize());
-  std::vector<double> nodeY(opacity->GetSize());
-  for (int i = 0; i < opacity->GetSize(); ++i)
+  std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
+  in.IsoValues.clear();
+  in.IsoColors.clear();
+  if (isoSurface)
   {
-    double node[4];
-    opacity->GetNodeValue(i, node);
-    nodeX[i] = node[0];
-    nodeY[i] = node[1];
-  }
-  std::vector<float> binMax(hv::ValueBins::Count);
-  for (int b = 0; b < hv::ValueBins::Count; ++b)
-  {
-    const double a = bins.binLow(b);
-    const double z = bins.binHigh(b);
-    double largest = std::max(opacity->GetValue(a), opacity->GetValue(z));
-    for (std::size_t i = 0; i < nodeX.size(); ++i)
+    for (int i = 0; i < isoValues->GetNumberOfContours(); ++i)
     {
-      if (nodeX[i] > a && nodeX[i] < z)
+      const double value = isoValues->GetValue(i);
+      in.IsoValues.push_back(value);
+      double rgbAtIso[3];
+      hvvtk::colorAt(property, value, rgbAtIso);
+      in.IsoColors.emplace_back(rgbAtIso[0], rgbAtIso[1], rgbAtIso[2]);
+      if (value >= low && value <= high)
       {
-        largest = std::max(largest, nodeY[i]);
+        binMax[bins.bin(value)] = 1.0f;
       }
     }
-    binMax[b] = static_cast<float>(largest);
+  }
+  else
+  {
+    std::vector<double> nodeX(opacity->GetSize());
+    std::vector<double> nodeY(opacity->GetSize());
+    for (int i = 0; i < opacity->GetSize(); ++i)
+    {
+      double node[4];
+      opacity->GetNodeValue(i, node);
+      nodeX[i] = node[0];
+      nodeY[i] = node[1];
+    }
+    for (int b = 0; b < hv::ValueBins::Count; ++b)
+    {
+      const double a = bins.binLow(b);
+      const double z = bins.binHigh(b);
+      double largest = std::max(opacity->GetValue(a), opacity->GetValue(z));
+      for (std::size_t i = 0; i < nodeX.size(); ++i)
+      {
+        if (nodeX[i] > a && nodeX[i] < z)
+        {
+          largest = std::max(largest, nodeY[i]);
+        }
+      }
+      binMax[b] = static_cast<float>(largest);
+    }
   }
   in.RangeOpacity = hv::rangeMaxOpacity(binMax);
   in.RangeOpacityUploaded = false;
@@ -568,7 +594,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   std::string problem = findContextProblem(ren ? ren->GetRenderWindow() : nullptr);
   if (problem.empty())
   {
-    problem = hvvtk::findInputProblem(this, vol, image, scalars);
+    problem = hvvtk::findInputProblem(this, vol, true, image, scalars);
   }
   if (!problem.empty())
   {
@@ -611,6 +637,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.minimumGradient =
     static_cast<float>(1e-6 * (in.Data.scalarRange[1] - in.Data.scalarRange[0]));
   frame.threads = this->NumberOfThreads;
+  frame.isoValues = in.IsoValues.data();
+  frame.isoColors = in.IsoColors.data();
+  frame.isoCount = static_cast<int>(in.IsoValues.size());
   if (frame.shading.enabled)
   {
     this->CheckLights(ren);

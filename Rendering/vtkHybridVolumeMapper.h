@@ -23,8 +23,12 @@
  *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
  *
  * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
- * short or float. Only the composite blend mode is supported; cropping and clipping planes are
- * not (each is reported as an error, and nothing is drawn).
+ * short or float. Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * the property's iso values: from the first hit, cells are walked until one whose corners span an
+ * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
+ * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
+ * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
+ * supported (each is reported as an error, and nothing is drawn).
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.

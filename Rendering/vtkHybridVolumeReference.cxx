@@ -44,8 +44,15 @@ bool nodesOf(vtkPiecewiseFunction* f, hv::PiecewiseLinear& out)
   return true;
 }
 
-bool nodesOf(vtkColorTransferFunction* f, hv::PiecewiseLinear rgb[3])
+bool nodesOf(vtkVolumeProperty* property, hv::PiecewiseLinear rgb[3])
 {
+  if (property->GetColorChannels(0) == 1)
+  {
+    const bool ok = nodesOf(property->GetGrayTransferFunction(0), rgb[0]);
+    rgb[1] = rgb[2] = rgb[0];
+    return ok;
+  }
+  vtkColorTransferFunction* f = property->GetRGBTransferFunction(0);
   if (f->GetColorSpace() != VTK_CTF_RGB)
   {
     return false;
@@ -105,7 +112,7 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   }
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string problem = hvvtk::findInputProblem(mapper, volume, image, scalars);
+  const std::string problem = hvvtk::findInputProblem(mapper, volume, false, image, scalars);
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot compute the reference: " << problem << ".");
@@ -114,11 +121,10 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   vtkVolumeProperty* property = volume->GetProperty();
   hv::ReferenceFrame frame;
   hv::PiecewiseLinear rgb[3];
-  if (!nodesOf(property->GetRGBTransferFunction(0), rgb) ||
-    !nodesOf(property->GetScalarOpacity(0), frame.opacity))
+  if (!nodesOf(property, rgb) || !nodesOf(property->GetScalarOpacity(0), frame.opacity))
   {
-    vtkErrorMacro(<< "Cannot compute the reference: the transfer functions must be RGB and "
-                     "piecewise linear (midpoint 0.5, sharpness 0 at every node).");
+    vtkErrorMacro(<< "Cannot compute the reference: the transfer functions must be RGB (or gray) "
+                     "and piecewise linear (midpoint 0.5, sharpness 0 at every node).");
     return false;
   }
   frame.red = rgb[0];

@@ -13,8 +13,8 @@
  * included), so that every renderer's error is measured against the same image.
  *
  * It is slow by design (minutes for 512x512 on 256^3 data, on all cores); cache its output.
- * Transfer functions must be RGB with default midpoints and sharpness (anything else is reported
- * as an error, not approximated).
+ * Transfer functions must be RGB (or gray) with default midpoints and sharpness (anything else is
+ * reported as an error, not approximated).
  *
  * @sa vtkHybridVolumeMapper vtkHybridVolumeImageCompare
  */

@@ -1,10 +1,13 @@
 #include "vtkHybridVolumeScene.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -13,6 +16,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <vector>
 
 namespace hvvtk
 {
@@ -76,8 +80,8 @@ const char* blendModeName(int mode)
 }
 }
 
-std::string findInputProblem(
-  vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars)
+std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
+  vtkImageData*& image, vtkDataArray*& scalars)
 {
   image = nullptr;
   scalars = nullptr;
@@ -138,10 +142,12 @@ std::string findInputProblem(
   {
     return "the number of scalars does not match the image dimensions";
   }
-  if (mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  const int blendMode = mapper->GetBlendMode();
+  const bool isoSurface = allowIsoSurface && blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
   {
-    return std::string("blend mode ") + blendModeName(mapper->GetBlendMode()) +
-      " is not supported: use COMPOSITE_BLEND";
+    return std::string("blend mode ") + blendModeName(blendMode) + " is not supported: use " +
+      (allowIsoSurface ? "COMPOSITE_BLEND or ISOSURFACE_BLEND" : "COMPOSITE_BLEND");
   }
   if (mapper->GetCropping())
   {
@@ -156,13 +162,14 @@ std::string findInputProblem(
   {
     return "the volume has no property";
   }
+  if (isoSurface && property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
+  {
+    return "ISOSURFACE_BLEND needs at least one iso value "
+           "(vtkVolumeProperty::GetIsoSurfaceValues()->SetValue)";
+  }
   if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
   {
     return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
-  }
-  if (property->GetColorChannels(0) != 3)
-  {
-    return "a gray transfer function is not supported: set a vtkColorTransferFunction";
   }
   if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
   {
@@ -211,6 +218,37 @@ glm::dmat4 worldToNdc(vtkRenderer* renderer)
 {
   return toGlm(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     renderer->GetTiledAspectRatio(), -1, 1));
+}
+
+void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb)
+{
+  if (property->GetColorChannels(0) == 3)
+  {
+    property->GetRGBTransferFunction(0)->GetTable(low, high, count, rgb);
+    return;
+  }
+  std::vector<double> gray(count);
+  property->GetGrayTransferFunction(0)->GetTable(low, high, count, gray.data());
+  for (int i = 0; i < count; ++i)
+  {
+    rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];
+  }
+}
+
+void colorAt(vtkVolumeProperty* property, double value, double rgb[3])
+{
+  if (property->GetColorChannels(0) == 3)
+  {
+    property->GetRGBTransferFunction(0)->GetColor(value, rgb);
+    return;
+  }
+  rgb[0] = rgb[1] = rgb[2] = property->GetGrayTransferFunction(0)->GetValue(value);
+}
+
+vtkMTimeType colorTime(vtkVolumeProperty* property)
+{
+  return property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0)->GetMTime()
+                                            : property->GetGrayTransferFunction(0)->GetMTime();
 }
 
 double halfSmallestSpacing(const glm::dmat4& indexToWorld)

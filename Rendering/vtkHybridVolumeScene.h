@@ -15,6 +15,9 @@ class vtkMatrix4x4;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeMapper;
+class vtkVolumeProperty;
+
+#include "vtkType.h" // For vtkMTimeType
 
 namespace hvvtk
 {
@@ -27,11 +30,12 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
 /**
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
- * one-component point scalars (unsigned char, short, unsigned short, float), composite blending,
- * no cropping, no clipping planes, 1D transfer functions with RGB colour, no gradient opacity.
+ * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
+ * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
+ * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
  */
-std::string findInputProblem(
-  vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData*& image, vtkDataArray*& scalars);
+std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
+  vtkImageData*& image, vtkDataArray*& scalars);
 
 /// The voxels of `image` as the core sees them, and where they are.
 struct VolumeData
@@ -48,6 +52,18 @@ glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data);
 
 /// World to NDC for the renderer's active camera and tiled aspect (optical model, "Geometry").
 glm::dmat4 worldToNdc(vtkRenderer* renderer);
+
+/**
+ * The property's colour as RGB samples: 3 * count values over [low, high], from its
+ * vtkColorTransferFunction or, for a gray property, its gray vtkPiecewiseFunction.
+ */
+void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb);
+
+/// The colour of the property at one scalar value (RGB or gray).
+void colorAt(vtkVolumeProperty* property, double value, double rgb[3]);
+
+/// Modification time of the property's colour function (RGB or gray).
+vtkMTimeType colorTime(vtkVolumeProperty* property);
 
 /// Half the smallest voxel edge in world space: the default sample distance.
 double halfSmallestSpacing(const glm::dmat4& indexToWorld);

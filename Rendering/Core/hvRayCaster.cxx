@@ -1,5 +1,6 @@
 #include "hvRayCaster.h"
 
+#include "hvIsoSurface.h"
 #include "hvParallel.h"
 #include "hvRayGeometry.h"
 
@@ -118,6 +119,13 @@ public:
       {
         float* out = rgba + 4 * (static_cast<std::size_t>(py) * this->Frame.width + px);
         out[0] = out[1] = out[2] = out[3] = 0.0f;
+        float* hitDistance = this->Frame.firstHitDistance
+          ? this->Frame.firstHitDistance + static_cast<std::size_t>(py) * this->Frame.width + px
+          : nullptr;
+        if (hitDistance)
+        {
+          *hitDistance = -1.0f;
+        }
         const Ray ray = this->View.pixelRay(px, py);
         glm::dvec3 origin;
         glm::dvec3 direction;
@@ -126,7 +134,14 @@ public:
         {
           continue;
         }
-        this->castRay(field, ray, origin, direction, seg, out, stats);
+        if (this->Frame.isoCount > 0)
+        {
+          this->castIsoRay(field, ray, origin, direction, seg, out, hitDistance, stats);
+        }
+        else
+        {
+          this->castRay(field, ray, origin, direction, seg, out, hitDistance, stats);
+        }
       }
     }
   }
@@ -149,9 +164,43 @@ public:
       : shadeFlat(color, shading);
   }
 
+  /// Iso-surface mode: cell traversal from the segment's start to the first crossing.
+  template <typename T>
+  void castIsoRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
+    const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
+    RayCastStatistics& stats) const
+  {
+    if (!(seg.stop > seg.start))
+    {
+      return;
+    }
+    ++stats.raysCast;
+    const IsoHit hit = firstIsoCrossing(
+      field, origin, direction, seg.start, seg.stop, this->Frame.isoValues, this->Frame.isoCount);
+    stats.cellsVisited += hit.cells;
+    if (!hit.found)
+    {
+      return;
+    }
+    ++stats.samples;
+    ++stats.oracleSamples;
+    const glm::vec3 p(origin + hit.t * direction);
+    const glm::vec4 classified(this->Frame.isoColors[hit.isoIndex], 1.0f);
+    const glm::vec3 color = this->sampleColor(field, p, classified, glm::vec3(ray.direction));
+    out[0] = color.r;
+    out[1] = color.g;
+    out[2] = color.b;
+    out[3] = 1.0f;
+    if (hitDistance)
+    {
+      *hitDistance = static_cast<float>(hit.t);
+    }
+  }
+
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
-    const glm::dvec3& direction, const Segment& seg, float* out, RayCastStatistics& stats) const
+    const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
+    RayCastStatistics& stats) const
   {
     const double step = this->Frame.sampleDistance;
     // Sample m lies at entry + (m + 1/2) step. Positions are computed from m, never accumulated,
@@ -227,6 +276,10 @@ public:
     }
     stats.samples += samples;
     stats.oracleSamples += firstVisible < 0 ? 0 : lastVisible - firstVisible + 1;
+    if (hitDistance && firstVisible >= 0)
+    {
+      *hitDistance = static_cast<float>(seg.entry + (firstVisible + 0.5) * step);
+    }
     out[0] = acc.color.r;
     out[1] = acc.color.g;
     out[2] = acc.color.b;
@@ -265,6 +318,7 @@ RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
     total.raysCast += s.raysCast;
     total.samples += s.samples;
     total.oracleSamples += s.oracleSamples;
+    total.cellsVisited += s.cellsVisited;
   }
   return total;
 }

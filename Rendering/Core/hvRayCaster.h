@@ -44,12 +44,26 @@ struct RayCastFrame
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
   bool usePassOneBounds = false;
   PassOneBounds bounds;
+
+  /// Iso-surface mode (section 4): the nearest crossing of any iso value, shaded with its colour,
+  /// ends the ray at full opacity. isoCount = 0: composite mode.
+  const double* isoValues = nullptr;
+  const glm::vec3* isoColors = nullptr;
+  int isoCount = 0;
+
+  /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
+  /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
+  /// where there is none.
+  float* firstHitDistance = nullptr;
 };
 
 struct RayCastStatistics
 {
   long long raysCast = 0; ///< rays that took at least one step inside their bounds
-  long long samples = 0;  ///< samples taken (trilinear interpolations)
+  /// Samples taken: trilinear interpolations in composite mode; shaded intersections (one per
+  /// ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
+  long long samples = 0;
+  long long cellsVisited = 0; ///< iso-surface mode: cells whose corners were examined
   /// Samples an ideal skipper would still take: per ray, from the first to the last sample with
   /// non-zero opacity before termination.
   long long oracleSamples = 0;

@@ -41,7 +41,8 @@ endfunction ()
 foreach (case IN ITEMS
     "aneurism steep perspective" "aneurism smooth parallel"
     "engine steep parallel" "engine smooth perspective"
-    "cthead8 steep perspective" "cthead8 smooth parallel")
+    "cthead8 steep perspective" "cthead8 smooth parallel"
+    "aneurism iso perspective" "engine iso parallel")
   string(REPLACE " " ";" fields "${case}")
   list(GET fields 0 data)
   list(GET fields 1 tf)

@@ -5,6 +5,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -135,13 +136,19 @@ int TestHybridVolumeBadInput(int, char*[])
   {
     const char* name;
     const char* expected;
-  } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" }, { "cropping", "cropping" } };
+  } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
+    { "iso-surface without values", "needs at least one iso value" }, { "cropping", "cropping" } };
   for (const auto& s : settings)
   {
     errors->Clear();
     if (std::string(s.name) == "blend mode")
     {
       mapper->SetBlendModeToMaximumIntensity();
+    }
+    else if (std::string(s.name) == "iso-surface without values")
+    {
+      mapper->SetBlendModeToIsoSurface();
+      volume->GetProperty()->GetIsoSurfaceValues()->SetNumberOfContours(0);
     }
     else
     {
@@ -178,6 +185,28 @@ int TestHybridVolumeBadInput(int, char*[])
   {
     std::cerr << "the valid frame after the bad inputs did not render (" << covered
               << " pixels covered)\n";
+    ++failures;
+  }
+
+  // A property with a gray transfer function only (VTK's default colour) renders in gray.
+  vtkNew<vtkVolumeProperty> grayProperty;
+  grayProperty->SetScalarOpacity(property->GetScalarOpacity());
+  vtkNew<vtkPiecewiseFunction> gray;
+  gray->AddPoint(0.0, 0.0);
+  gray->AddPoint(255.0, 1.0);
+  grayProperty->SetColor(gray);
+  volume->SetProperty(grayProperty);
+  errors->Clear();
+  window->Render();
+  const std::vector<unsigned char> grayPixels = hvtest::readPixels(window);
+  bool allGray = true;
+  for (std::size_t i = 0; i + 2 < grayPixels.size(); i += 3)
+  {
+    allGray = allGray && grayPixels[i] == grayPixels[i + 1] && grayPixels[i] == grayPixels[i + 2];
+  }
+  if (errors->GetError() || hvtest::coveredPixels(grayPixels, black) == 0 || !allGray)
+  {
+    std::cerr << "a gray transfer function did not render in gray\n";
     ++failures;
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -1,6 +1,7 @@
-// Skipping is lossless: on real data, with steep and smooth transfer functions, under
-// perspective and parallel projection, the frame bounded by pass 1 equals the frame of the same
-// ray caster run from entry to exit within 1/255 per channel, with fewer samples.
+// Skipping is lossless: on real data, with steep and smooth transfer functions and in
+// iso-surface mode, under perspective and parallel projection, the frame bounded by pass 1 equals
+// the frame of the same ray caster run from entry to exit within 1/255 per channel, with fewer
+// samples.
 #include "hvTestScenes.h"
 
 int TestHybridVolumeLossless(int argc, char* argv[])
@@ -16,7 +17,7 @@ int TestHybridVolumeLossless(int argc, char* argv[])
     {
       return EXIT_FAILURE;
     }
-    for (const char* tf : { "steep", "smooth" })
+    for (const char* tf : { "steep", "smooth", "iso" })
     {
       for (bool parallel : { false, true })
       {
@@ -24,7 +25,13 @@ int TestHybridVolumeLossless(int argc, char* argv[])
         {
           vtkNew<vtkHybridVolumeMapper> mapper;
           mapper->SetSliceDistance(sliceDistance);
-          vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, data, tf);
+          const bool iso = std::string(tf) == "iso";
+          vtkSmartPointer<vtkVolume> volume =
+            hvtest::makeVolume(image, mapper, data, iso ? "steep" : tf);
+          if (iso)
+          {
+            hvtest::makeIsoSurface(image, mapper, volume, data);
+          }
           renderer->RemoveAllViewProps();
           renderer->AddVolume(volume);
           hvtest::obliqueView(renderer, parallel);
@@ -49,9 +56,10 @@ int TestHybridVolumeLossless(int argc, char* argv[])
             std::cerr << "  skipping changed the image by " << difference << "/255\n";
             ++failures;
           }
-          if (!(boundedSamples < fullSamples))
+          // Iso-surface mode counts shaded intersections, the same with and without skipping.
+          if (iso ? boundedSamples != fullSamples : !(boundedSamples < fullSamples))
           {
-            std::cerr << "  pass 1 did not reduce the samples\n";
+            std::cerr << "  unexpected sample counts\n";
             ++failures;
           }
         }

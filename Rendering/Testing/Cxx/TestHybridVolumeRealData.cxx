@@ -1,5 +1,6 @@
 // Regression image of a real data set rendered with vtkHybridVolumeMapper:
-//   --data aneurism|engine|cthead8  --tf steep|smooth  --projection perspective|parallel
+//   --data aneurism|engine|cthead8  --tf steep|smooth|iso  --projection perspective|parallel
+// (--tf iso: ISOSURFACE_BLEND at the data set's threshold, the paper's Figure 7, left column).
 #include "hvTestScenes.h"
 
 #include "vtkRegressionTestImage.h"
@@ -15,7 +16,13 @@ int TestHybridVolumeRealData(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   vtkNew<vtkHybridVolumeMapper> mapper;
-  vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, data, tf.c_str());
+  const bool iso = tf == "iso";
+  vtkSmartPointer<vtkVolume> volume =
+    hvtest::makeVolume(image, mapper, data, iso ? "steep" : tf.c_str());
+  if (iso)
+  {
+    hvtest::makeIsoSurface(image, mapper, volume, data);
+  }
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   vtkSmartPointer<vtkRenderWindow> window = hvtest::makeWindow(300, 300);
@@ -39,6 +46,13 @@ int TestHybridVolumeRealData(int argc, char* argv[])
   {
     std::cerr << "sample distance " << mapper->GetLastSampleDistance() << ", expected "
               << expectedStep << "\n";
+    ++failures;
+  }
+  // In iso-surface mode a ray that hits takes one shaded sample (the paper's Table 1 shows 1).
+  if (iso && !(mapper->GetLastSamplesPerRay() > 0.0 && mapper->GetLastSamplesPerRay() <= 1.0))
+  {
+    std::cerr << "iso-surface samples per ray " << mapper->GetLastSamplesPerRay()
+              << " not in (0, 1]\n";
     ++failures;
   }
   const int result = vtkRegressionTestImage(window);

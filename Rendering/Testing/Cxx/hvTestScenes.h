@@ -4,6 +4,7 @@
 #define hvTestScenes_h
 
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkHybridVolumeMapper.h"
 #include "vtkHybridVolumePresets.h"
 #include "vtkImageData.h"
@@ -78,6 +79,18 @@ inline vtkSmartPointer<vtkVolume> makeVolume(
   volume->SetMapper(mapper);
   volume->SetProperty(property);
   return volume;
+}
+
+/// Iso-surface blending at the data set's threshold plus 1% of its range.
+inline void makeIsoSurface(
+  vtkImageData* image, vtkHybridVolumeMapper* mapper, vtkVolume* volume, const std::string& name)
+{
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  const double threshold = vtkHybridVolumePresets::GetThreshold(name.c_str(), range[0], range[1]);
+  volume->GetProperty()->GetIsoSurfaceValues()->SetValue(
+    0, threshold + 0.01 * (range[1] - range[0]));
+  mapper->SetBlendModeToIsoSurface();
 }
 
 /// The oblique view of the tests, the same whatever the camera did before: looking down -z with

@@ -6,7 +6,8 @@ set(core_tests
   TestCompositing
   TestFirstSampleAlignment
   TestBrickRanges
-  TestReferenceClosedForm)
+  TestReferenceClosedForm
+  TestIsoSurface)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
