@@ -143,7 +143,13 @@ vtkHybridVolumeMapper::vtkHybridVolumeMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkHybridVolumeMapper::~vtkHybridVolumeMapper() = default;
+vtkHybridVolumeMapper::~vtkHybridVolumeMapper()
+{
+  this->SetCullingFunction(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkHybridVolumeMapper, CullingFunction, vtkPiecewiseFunction);
 
 //------------------------------------------------------------------------------
 double vtkHybridVolumeMapper::GetLastSamplesPerRay()
@@ -256,8 +262,9 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   const bool isoSurface = this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
   vtkContourValues* isoValues = property->GetIsoSurfaceValues();
+  vtkPiecewiseFunction* culling = this->CullingFunction ? this->CullingFunction : opacity;
   const vtkMTimeType tableTime = std::max({ property->GetMTime(), hvvtk::colorTime(property),
-    opacity->GetMTime(), isoValues->GetMTime(), this->GetMTime() });
+    opacity->GetMTime(), culling->GetMTime(), isoValues->GetMTime(), this->GetMTime() });
   if (tableTime <= in.TableBuildTime && step == in.TableSampleDistance)
   {
     return;
@@ -273,7 +280,8 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
 
-  // Largest opacity of each value bin: the function's values at the bin's ends and at the nodes
+  // Largest opacity of each value bin of the culling function (the property's scalar opacity
+  // unless one is set): the function's values at the bin's ends and at the nodes
   // inside it (each segment of a vtkPiecewiseFunction is monotonic, midpoints and sharpness
   // included), so that pass 1 culls only material that is truly transparent. In iso-surface mode
   // a bin is visible (1) where it holds an iso value, so that pass 1 keeps every cell a surface
@@ -299,12 +307,12 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   }
   else
   {
-    std::vector<double> nodeX(opacity->GetSize());
-    std::vector<double> nodeY(opacity->GetSize());
-    for (int i = 0; i < opacity->GetSize(); ++i)
+    std::vector<double> nodeX(culling->GetSize());
+    std::vector<double> nodeY(culling->GetSize());
+    for (int i = 0; i < culling->GetSize(); ++i)
     {
       double node[4];
-      opacity->GetNodeValue(i, node);
+      culling->GetNodeValue(i, node);
       nodeX[i] = node[0];
       nodeY[i] = node[1];
     }
@@ -312,7 +320,7 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
     {
       const double a = bins.binLow(b);
       const double z = bins.binHigh(b);
-      double largest = std::max(opacity->GetValue(a), opacity->GetValue(z));
+      double largest = std::max(culling->GetValue(a), culling->GetValue(z));
       for (std::size_t i = 0; i < nodeX.size(); ++i)
       {
         if (nodeX[i] > a && nodeX[i] < z)
@@ -706,6 +714,8 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance == 0.0 ? " (automatic)" : "") << "\n";
   os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
+  os << indent << "CullingFunction: " << this->CullingFunction
+     << (this->CullingFunction ? "" : " (the property's scalar opacity)") << "\n";
   os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
   os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
   os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";

@@ -46,6 +46,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 class HVRENDERING_EXPORT vtkHybridVolumeMapper : public vtkVolumeMapper
@@ -84,6 +85,18 @@ public:
    */
   vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlphaTestThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * The transfer function pass 1 classifies with (the paper's section 4: one function culls,
+   * the property's functions shade). Null (the default): the property's scalar opacity. Pass 2
+   * always uses the property's functions on the original values, so material this function
+   * makes transparent is skipped, whatever the property says. Ignored in iso-surface mode, where
+   * pass 1 keeps the cells that hold an iso value.
+   */
+  virtual void SetCullingFunction(vtkPiecewiseFunction* function);
+  vtkGetObjectMacro(CullingFunction, vtkPiecewiseFunction);
   ///@}
 
   ///@{
@@ -184,6 +197,7 @@ protected:
 
   double SampleDistance = 0.0;
   int SliceDistance = 1;
+  vtkPiecewiseFunction* CullingFunction = nullptr;
   double AlphaTestThreshold = 0.0;
   double EarlyRayTerminationOpacity = 0.95;
   double RefinementThreshold = 1.0 / 16.0;

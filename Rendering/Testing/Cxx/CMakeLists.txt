@@ -3,6 +3,7 @@
 # Xvfb (see the README).
 set(rendering_tests
   TestHybridVolumeBadInput
+  TestHybridVolumeCulling
   TestHybridVolumeLossless
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
@@ -55,6 +56,7 @@ hybridvolume_rendering_test(TestHybridVolumeViewports TestHybridVolumeViewports)
 hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
 hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
+hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
 hybridvolume_rendering_test(TestHybridVolumeOldContext TestHybridVolumeOldContext)
 set_tests_properties(Rendering.TestHybridVolumeOldContext PROPERTIES
   ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.1"
