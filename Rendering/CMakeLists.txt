@@ -1,7 +1,10 @@
 set(shader_files
   glsl/vtkHybridVolumeDisplayFS.glsl
   glsl/vtkHybridVolumePassOneFS.glsl
-  glsl/vtkHybridVolumePassOneVS.glsl)
+  glsl/vtkHybridVolumePassOneVS.glsl
+  glsl/vtkHybridVolumePreviewFS.glsl
+  glsl/vtkHybridVolumeSliceHitsFS.glsl
+  glsl/vtkHybridVolumeSlicesVS.glsl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader_file IN LISTS shader_files)

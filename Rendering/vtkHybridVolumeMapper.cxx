@@ -11,6 +11,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -35,6 +36,9 @@
 #include "vtkHybridVolumeDisplayFS.h"
 #include "vtkHybridVolumePassOneFS.h"
 #include "vtkHybridVolumePassOneVS.h"
+#include "vtkHybridVolumePreviewFS.h"
+#include "vtkHybridVolumeSliceHitsFS.h"
+#include "vtkHybridVolumeSlicesVS.h"
 
 #include <algorithm>
 #include <chrono>
@@ -49,6 +53,8 @@ namespace
 {
 /// Entries of the pass-2 classification table over the scalar range.
 constexpr int TransferTableSize = 4096;
+/// Entries of the transfer-function texture of the scalar slices (pass 1 SCALAR_SLICES, preview).
+constexpr int SliceTableSize = 1024;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start)
@@ -107,6 +113,14 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkNew<vtkTextureObject> RangeOpacityTexture;
   vtkNew<vtkTextureObject> HitTexture;
   vtkNew<vtkTextureObject> ImageTexture;
+  vtkNew<vtkTextureObject> ScalarTexture;   // the voxels, normalized (scalar slices, preview)
+  vtkNew<vtkTextureObject> TransferTexture; // row 0: colour + opacity, row 1: culling opacity
+  bool ScalarsUploaded = false;
+  bool TransferUploaded = false;
+  std::vector<float> SliceTable;           // SliceTableSize x 2 RGBA
+  float ScalarToTable[2] = { 0.0f, 1.0f }; // texture value -> table coordinate
+  bool HitsValid = false;                  // FirstHit/LastHit hold the last pass 1
+  double PassOneMargin = 0.5;              // index units before the first / after the last hit
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkOpenGLVertexArrayObject> SliceArray;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
@@ -128,6 +142,10 @@ struct vtkHybridVolumeMapper::vtkInternals
     this->RangeOpacityTexture->ReleaseGraphicsResources(window);
     this->HitTexture->ReleaseGraphicsResources(window);
     this->ImageTexture->ReleaseGraphicsResources(window);
+    this->ScalarTexture->ReleaseGraphicsResources(window);
+    this->TransferTexture->ReleaseGraphicsResources(window);
+    this->ScalarsUploaded = false;
+    this->TransferUploaded = false;
     this->Framebuffer->ReleaseGraphicsResources(window);
     this->SliceArray->ReleaseGraphicsResources();
     this->DisplayQuad.reset();
@@ -236,6 +254,7 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
   {
     in.Scalars = scalars;
     in.Data = hvvtk::describeVolume(image, scalars);
+    in.ScalarsUploaded = false;
     in.VolumeBuildTime = inputTime;
     in.BricksBuildTime = 0;
     in.TableBuildTime = 0;
@@ -250,7 +269,7 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume* vol)
+bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
   // Default step: half the smallest voxel edge in world space (volume matrix included).
@@ -267,7 +286,7 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
     opacity->GetMTime(), culling->GetMTime(), isoValues->GetMTime(), this->GetMTime() });
   if (tableTime <= in.TableBuildTime && step == in.TableSampleDistance)
   {
-    return;
+    return false;
   }
   const double low = in.Data.scalarRange[0];
   const double high = in.Data.scalarRange[1];
@@ -333,8 +352,29 @@ void vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   }
   in.RangeOpacity = hv::rangeMaxOpacity(binMax);
   in.RangeOpacityUploaded = false;
+
+  // The scalar slices' table: colour and opacity of the property, and the culling opacity.
+  std::vector<double> sliceRgb(3 * SliceTableSize);
+  std::vector<double> sliceOpacity(SliceTableSize);
+  std::vector<double> sliceCulling(SliceTableSize);
+  hvvtk::sampleColor(property, low, high, SliceTableSize, sliceRgb.data());
+  opacity->GetTable(low, high, SliceTableSize, sliceOpacity.data());
+  culling->GetTable(low, high, SliceTableSize, sliceCulling.data());
+  in.SliceTable.assign(8 * SliceTableSize, 0.0f);
+  for (int i = 0; i < SliceTableSize; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      in.SliceTable[4 * i + c] = static_cast<float>(sliceRgb[3 * i + c]);
+    }
+    in.SliceTable[4 * i + 3] = static_cast<float>(sliceOpacity[i]);
+    in.SliceTable[4 * (SliceTableSize + i)] = static_cast<float>(sliceCulling[i]);
+  }
+  in.TransferUploaded = false;
+  const bool edited = in.TableBuildTime != 0;
   in.TableBuildTime = tableTime;
   in.TableSampleDistance = step;
+  return edited;
 }
 
 //------------------------------------------------------------------------------
@@ -387,15 +427,10 @@ void vtkHybridVolumeMapper::ReadSceneDepth(
 }
 
 //------------------------------------------------------------------------------
-bool vtkHybridVolumeMapper::RenderPassOne(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height)
+int vtkHybridVolumeMapper::ChooseStackAxis(vtkRenderer* ren, vtkVolume* vol)
 {
-  vtkInternals& in = *this->Internals;
-  const Clock::time_point start = Clock::now();
-  vtkOpenGLState* state = renWin->GetState();
-
   // The stack most parallel to the viewing direction, measured in index space.
-  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, this->Internals->Data);
   vtkCamera* camera = ren->GetActiveCamera();
   glm::dvec3 view;
   if (camera->GetParallelProjection())
@@ -406,7 +441,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   else
   {
     const glm::dvec3 centre(
-      indexToWorld * glm::dvec4(0.5 * glm::dvec3(in.Data.view.dims - 1), 1.0));
+      indexToWorld * glm::dvec4(0.5 * glm::dvec3(this->Internals->Data.view.dims - 1), 1.0));
     const double* position = camera->GetPosition();
     view = centre - glm::dvec3(position[0], position[1], position[2]);
   }
@@ -419,10 +454,262 @@ bool vtkHybridVolumeMapper::RenderPassOne(
       axis = a;
     }
   }
+  this->LastViewIndexDirection[0] = viewIndex.x;
+  this->LastViewIndexDirection[1] = viewIndex.y;
+  this->LastViewIndexDirection[2] = viewIndex.z;
+  return axis;
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::UploadScalarTextures(vtkOpenGLRenderWindow* renWin)
+{
+  vtkInternals& in = *this->Internals;
+  const hv::VolumeView& v = in.Data.view;
+  const double low = in.Data.scalarRange[0];
+  const double high = in.Data.scalarRange[1];
+  if (!in.ScalarsUploaded)
+  {
+    // 8-bit data as it is; 16-bit data normalized over its range; float as it is. The texture's
+    // value t maps back to the scalar offset + scale t.
+    double offset = 0.0;
+    double scale = 1.0;
+    const std::size_t count = static_cast<std::size_t>(v.dims.x) * v.dims.y * v.dims.z;
+    std::vector<std::uint16_t> normalized;
+    const void* data = v.data;
+    int type = VTK_FLOAT;
+    if (v.type == hv::ScalarType::UInt8)
+    {
+      type = VTK_UNSIGNED_CHAR;
+      scale = 255.0;
+    }
+    else if (v.type == hv::ScalarType::Int16 || v.type == hv::ScalarType::UInt16)
+    {
+      normalized.resize(count);
+      const double toUnit = high > low ? 65535.0 / (high - low) : 0.0;
+      hv::dispatchField(v,
+        [&](const auto& field)
+        {
+          (void)field;
+          for (std::size_t i = 0; i < count; ++i)
+          {
+            const double value = v.type == hv::ScalarType::Int16
+              ? static_cast<const std::int16_t*>(v.data)[i]
+              : static_cast<const std::uint16_t*>(v.data)[i];
+            normalized[i] = static_cast<std::uint16_t>(std::lround((value - low) * toUnit));
+          }
+          return 0;
+        });
+      data = normalized.data();
+      type = VTK_UNSIGNED_SHORT;
+      offset = low;
+      scale = high - low;
+    }
+    in.ScalarTexture->SetContext(renWin);
+    in.ScalarTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.ScalarTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.ScalarTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.ScalarTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.ScalarTexture->SetWrapR(vtkTextureObject::ClampToEdge);
+    if (!in.ScalarTexture->Create3DFromRaw(
+          v.dims.x, v.dims.y, v.dims.z, 1, type, const_cast<void*>(data)))
+    {
+      vtkErrorMacro(<< "Cannot render the scalar slices: could not create the " << v.dims.x << " x "
+                    << v.dims.y << " x " << v.dims.z << " scalar texture.");
+      return false;
+    }
+    // Table coordinate of the texel holding scalar s: (1/2 + (n - 1) (s - low) / (high - low)) / n.
+    const double n = SliceTableSize;
+    const double perScalar = high > low ? (n - 1.0) / (high - low) / n : 0.0;
+    in.ScalarToTable[0] = static_cast<float>(0.5 / n + (offset - low) * perScalar);
+    in.ScalarToTable[1] = static_cast<float>(scale * perScalar);
+    in.ScalarsUploaded = true;
+  }
+  if (!in.TransferUploaded)
+  {
+    in.TransferTexture->SetContext(renWin);
+    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.TransferTexture->Create2DFromRaw(SliceTableSize, 2, 4, VTK_FLOAT, in.SliceTable.data());
+    in.TransferUploaded = true;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren,
+  vtkVolume* vol, bool preview, double& sliceSpacing)
+{
+  vtkInternals& in = *this->Internals;
+  const int axis = this->ChooseStackAxis(ren, vol);
+  this->LastStackAxis = axis;
+  const glm::dvec3 view(this->LastViewIndexDirection[0], this->LastViewIndexDirection[1],
+    this->LastViewIndexDirection[2]);
+  // Slices every voxel plane (the plain stack), or closer so that their distance along the view
+  // direction stays below the bound (section 2.1): spacing along the axis = bound * cos.
+  const double cosine = std::abs(view[axis]) / std::max(glm::length(view), 1e-300);
+  sliceSpacing =
+    this->ViewIndependentSampling ? std::min(1.0, this->PassOneSampleBound * cosine) : 1.0;
+  const int last = in.Data.view.dims[axis] - 1;
+  const int count = static_cast<int>(std::floor(last / sliceSpacing + 1e-9)) + 1;
+  // Back to front for the preview's "over" blending: start at the far end of the stack.
+  const bool towardsHigher = view[axis] > 0.0;
+  const double first = (preview && towardsHigher) ? (count - 1) * sliceSpacing : 0.0;
+  const double step = (preview && towardsHigher) ? -sliceSpacing : sliceSpacing;
+
+  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
+    vtkHybridVolumeSlicesVS, preview ? vtkHybridVolumePreviewFS : vtkHybridVolumeSliceHitsFS, "");
+  if (!program)
+  {
+    vtkErrorMacro(<< "Cannot render the scalar slices: their shaders did not compile.");
+    return;
+  }
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  auto upload = [&](const char* name, const glm::mat4& m)
+  {
+    float values[16];
+    for (int i = 0; i < 16; ++i)
+    {
+      values[i] = m[i / 4][i % 4];
+    }
+    program->SetUniformMatrix4x4(name, values);
+  };
+  upload("indexToClip", glm::mat4(hvvtk::worldToNdc(ren) * indexToWorld));
+  upload("indexToWorld", glm::mat4(indexToWorld));
+  const glm::vec3 dims(in.Data.view.dims);
+  program->SetUniform3f("dims", &dims.x);
+  program->SetUniformi("stackAxis", axis);
+  program->SetUniformf("firstSlice", static_cast<float>(first));
+  program->SetUniformf("sliceStep", static_cast<float>(step));
+  in.ScalarTexture->Activate();
+  in.TransferTexture->Activate();
+  program->SetUniformi("scalars", in.ScalarTexture->GetTextureUnit());
+  program->SetUniformi("transfer", in.TransferTexture->GetTextureUnit());
+  program->SetUniform2f("scalarToTable", in.ScalarToTable);
+  if (preview)
+  {
+    vtkCamera* camera = ren->GetActiveCamera();
+    const glm::mat3 worldToIndex(glm::inverse(glm::dmat3(indexToWorld)));
+    float linear[9];
+    for (int i = 0; i < 9; ++i)
+    {
+      linear[i] = worldToIndex[i / 3][i % 3];
+    }
+    program->SetUniformMatrix3x3("worldToIndex", linear);
+    program->SetUniformf("sliceSpacing", static_cast<float>(sliceSpacing));
+    program->SetUniformf(
+      "unitDistance", static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
+    program->SetUniformi("parallelProjection", camera->GetParallelProjection() ? 1 : 0);
+    const double* dop = camera->GetDirectionOfProjection();
+    const double* eye = camera->GetPosition();
+    const float direction[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
+      static_cast<float>(dop[2]) };
+    const float position[3] = { static_cast<float>(eye[0]), static_cast<float>(eye[1]),
+      static_cast<float>(eye[2]) };
+    program->SetUniform3f("viewDirection", direction);
+    program->SetUniform3f("cameraPosition", position);
+  }
+  else
+  {
+    program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
+  }
+  in.SliceArray->Bind();
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 6, count);
+  in.SliceArray->Release();
+  in.ScalarTexture->Deactivate();
+  in.TransferTexture->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::RenderPreview(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol)
+{
+  const Clock::time_point start = Clock::now();
+  if (!this->UploadScalarTextures(renWin))
+  {
+    return false;
+  }
+  vtkOpenGLState* state = renWin->GetState();
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  // Opaque geometry drawn before hides the slices behind it; the slices write no depth.
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthFunc(GL_LESS);
+  state->vtkglDepthMask(GL_FALSE);
+  state->vtkglDisable(GL_CULL_FACE);
+  double spacing = 1.0;
+  this->DrawScalarSlices(renWin, ren, vol, true, spacing);
+  glFinish();
+  this->LastPassOneTime = secondsSince(start);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::DrawBrickSlices(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis)
+{
+  vtkInternals& in = *this->Internals;
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
+    vtkHybridVolumePassOneVS, vtkHybridVolumePassOneFS, "");
+  if (!program)
+  {
+    vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
+    return;
+  }
+  const glm::mat4 indexToClip(hvvtk::worldToNdc(ren) * indexToWorld);
+  const glm::vec3 dims(in.Data.view.dims);
+  const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
+    1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
+    1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
+  float matrix[16];
+  for (int i = 0; i < 16; ++i)
+  {
+    matrix[i] = indexToClip[i / 4][i % 4];
+  }
+  in.BrickTexture->Activate();
+  in.RangeOpacityTexture->Activate();
+  program->SetUniformMatrix4x4("indexToClip", matrix);
+  program->SetUniform3f("dims", &dims.x);
+  program->SetUniformi("stackAxis", axis);
+  program->SetUniformi("brickSize", in.Bricks.brickSize);
+  program->SetUniform3f("textureScale", textureScale);
+  program->SetUniformi("brickRanges", in.BrickTexture->GetTextureUnit());
+  program->SetUniformi("rangeOpacity", in.RangeOpacityTexture->GetTextureUnit());
+  program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
+  in.SliceArray->Bind();
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 6, in.Bricks.bricks[axis]);
+  in.SliceArray->Release();
+  in.BrickTexture->Deactivate();
+  in.RangeOpacityTexture->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::RenderPassOne(
+  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height)
+{
+  vtkInternals& in = *this->Internals;
+  const Clock::time_point start = Clock::now();
+  vtkOpenGLState* state = renWin->GetState();
+
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  const int axis = this->ChooseStackAxis(ren, vol);
   this->LastStackAxis = axis;
 
-  // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF).
-  if (!in.BricksUploaded)
+  // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF);
+  // or the scalars and the transfer-function table of the scalar slices.
+  if (this->PassOneMode == SCALAR_SLICES && !this->UploadScalarTextures(renWin))
+  {
+    return false;
+  }
+  if (this->PassOneMode == BRICK_RANGES && !in.BricksUploaded)
   {
     in.BrickTexture->SetContext(renWin);
     in.BrickTexture->SetMinificationFilter(vtkTextureObject::Nearest);
@@ -440,7 +727,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     }
     in.BricksUploaded = true;
   }
-  if (!in.RangeOpacityUploaded)
+  if (this->PassOneMode == BRICK_RANGES && !in.RangeOpacityUploaded)
   {
     in.RangeOpacityTexture->SetContext(renWin);
     in.RangeOpacityTexture->SetMinificationFilter(vtkTextureObject::Nearest);
@@ -496,40 +783,17 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     state->vtkglBlendFunc(GL_ONE, GL_ONE);
     state->vtkglBlendEquation(GL_MIN);
 
-    vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
-      vtkHybridVolumePassOneVS, vtkHybridVolumePassOneFS, "");
-    if (!program)
+    if (this->PassOneMode == SCALAR_SLICES)
     {
-      state->vtkglBlendEquation(GL_FUNC_ADD);
-      state->PopFramebufferBindings();
-      vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
-      return false;
+      double spacing = 1.0;
+      this->DrawScalarSlices(renWin, ren, vol, false, spacing);
+      in.PassOneMargin = spacing; // a full slice spacing before the first hit, as the paper does
     }
-    const glm::mat4 indexToClip(hvvtk::worldToNdc(ren) * indexToWorld);
-    const glm::vec3 dims(in.Data.view.dims);
-    const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
-      1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
-      1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
-    float matrix[16];
-    for (int i = 0; i < 16; ++i)
+    else
     {
-      matrix[i] = indexToClip[i / 4][i % 4];
+      this->DrawBrickSlices(renWin, ren, vol, axis);
+      in.PassOneMargin = in.Bricks.halfSlabThickness();
     }
-    in.BrickTexture->Activate();
-    in.RangeOpacityTexture->Activate();
-    program->SetUniformMatrix4x4("indexToClip", matrix);
-    program->SetUniform3f("dims", &dims.x);
-    program->SetUniformi("stackAxis", axis);
-    program->SetUniformi("brickSize", in.Bricks.brickSize);
-    program->SetUniform3f("textureScale", textureScale);
-    program->SetUniformi("brickRanges", in.BrickTexture->GetTextureUnit());
-    program->SetUniformi("rangeOpacity", in.RangeOpacityTexture->GetTextureUnit());
-    program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
-    in.SliceArray->Bind();
-    glDrawArraysInstanced(GL_TRIANGLES, 0, 6, in.Bricks.bricks[axis]);
-    in.SliceArray->Release();
-    in.BrickTexture->Deactivate();
-    in.RangeOpacityTexture->Deactivate();
     state->vtkglBlendEquation(GL_FUNC_ADD);
     glFinish(); // so that TexRnd and ZbOps are measured apart
   }
@@ -548,6 +812,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     in.FirstHit[p] = in.HitDepths[2 * p];
     in.LastHit[p] = 1.0f - in.HitDepths[2 * p + 1];
   }
+  in.HitsValid = true;
   this->LastReadBackTime += secondsSince(readStart);
   return true;
 }
@@ -614,7 +879,21 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
 
   this->UpdateVolume(image, scalars);
-  this->UpdateTables(property, vol);
+  const bool edited = this->UpdateTables(property, vol);
+  this->LastFrameWasPreview = 0;
+  in.HitsValid = false;
+  if (this->IsPreviewFrame(ren, edited))
+  {
+    // Interaction (section 4, Figure 6): pass 1's own image, no rays. The next still frame casts
+    // them (the image of the last ray-cast frame is not reused after a preview).
+    in.LastImageValid = false;
+    if (this->RenderPreview(renWin, ren, vol))
+    {
+      this->LastFrameWasPreview = 1;
+    }
+    this->LastTotalTime = secondsSince(frameStart);
+    return;
+  }
 
   int width = 0;
   int height = 0;
@@ -686,7 +965,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.usePassOneBounds = true;
       frame.bounds.firstHitDepth = in.FirstHit.data();
       frame.bounds.lastHitDepth = in.LastHit.data();
-      frame.bounds.halfSlabThickness = in.Bricks.halfSlabThickness();
+      frame.bounds.halfSlabThickness = in.PassOneMargin;
       frame.bounds.stackAxis = this->LastStackAxis;
     }
 
@@ -708,6 +987,50 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::IsPreviewFrame(vtkRenderer* ren, bool transferFunctionEdited)
+{
+  switch (this->InteractiveMode)
+  {
+    case INTERACTIVE_ALWAYS_PREVIEW:
+      return true;
+    case INTERACTIVE_NEVER_PREVIEW:
+      return false;
+    default:
+      return ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
+        (this->PreviewAfterTransferFunctionEdit && transferFunctionEdited);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::GetLastHitDepths(vtkFloatArray* first, vtkFloatArray* last)
+{
+  const vtkInternals& in = *this->Internals;
+  for (vtkFloatArray* array : { first, last })
+  {
+    if (array)
+    {
+      array->SetNumberOfComponents(1);
+      array->SetNumberOfTuples(0);
+    }
+  }
+  if (!in.HitsValid)
+  {
+    return;
+  }
+  const vtkIdType count = static_cast<vtkIdType>(in.FirstHit.size());
+  if (first)
+  {
+    first->SetNumberOfTuples(count);
+    std::copy(in.FirstHit.begin(), in.FirstHit.end(), first->GetPointer(0));
+  }
+  if (last)
+  {
+    last->SetNumberOfTuples(count);
+    std::copy(in.LastHit.begin(), in.LastHit.end(), last->GetPointer(0));
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -716,6 +1039,22 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
   os << indent << "CullingFunction: " << this->CullingFunction
      << (this->CullingFunction ? "" : " (the property's scalar opacity)") << "\n";
+  os << indent
+     << "PassOneMode: " << (this->PassOneMode == SCALAR_SLICES ? "SCALAR_SLICES" : "BRICK_RANGES")
+     << "\n";
+  os << indent << "ViewIndependentSampling: " << (this->ViewIndependentSampling ? "On" : "Off")
+     << "\n";
+  os << indent << "PassOneSampleBound: " << this->PassOneSampleBound << " voxels\n";
+  os << indent << "InteractiveMode: "
+     << (this->InteractiveMode == INTERACTIVE_ALWAYS_PREVIEW
+            ? "INTERACTIVE_ALWAYS_PREVIEW"
+            : (this->InteractiveMode == INTERACTIVE_NEVER_PREVIEW ? "INTERACTIVE_NEVER_PREVIEW"
+                                                                  : "INTERACTIVE_AUTO"))
+     << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "PreviewAfterTransferFunctionEdit: "
+     << (this->PreviewAfterTransferFunctionEdit ? "On" : "Off") << "\n";
+  os << indent << "LastFrameWasPreview: " << (this->LastFrameWasPreview ? "yes" : "no") << "\n";
   os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
   os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
   os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";

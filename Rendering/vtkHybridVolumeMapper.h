@@ -44,6 +44,7 @@
 #include <memory> // For std::unique_ptr
 
 class vtkDataArray;
+class vtkFloatArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
@@ -77,6 +78,86 @@ public:
   vtkSetClampMacro(SliceDistance, int, 1, 64);
   vtkGetMacro(SliceDistance, int);
   ///@}
+
+  /// How pass 1 classifies its slices.
+  enum PassOneModes
+  {
+    /// Each slice carries the value range of the bricks around it: conservative, lossless (the
+    /// default).
+    BRICK_RANGES = 0,
+    /// The paper's slices: the trilinearly interpolated scalar at the slice, through the culling
+    /// function. Thin material between slices can be missed; rays start one slice spacing before
+    /// the first hit.
+    SCALAR_SLICES = 1
+  };
+
+  ///@{
+  /// Pass 1's classification (PassOneModes), default BRICK_RANGES.
+  vtkSetClampMacro(PassOneMode, int, BRICK_RANGES, SCALAR_SLICES);
+  vtkGetMacro(PassOneMode, int);
+  void SetPassOneModeToBrickRanges() { this->SetPassOneMode(BRICK_RANGES); }
+  void SetPassOneModeToScalarSlices() { this->SetPassOneMode(SCALAR_SLICES); }
+  ///@}
+
+  ///@{
+  /**
+   * View-independent sampling of the scalar slices of pass 1 (paper section 2.1, Figure 2), in
+   * PassOneMode SCALAR_SLICES (the preview always draws the plain stack): slices are inserted
+   * between the voxel planes so that the distance between slices along the view direction is at
+   * most PassOneSampleBound voxels (under parallel projection for every ray; under perspective for
+   * the central ray, and at most that bound divided by the cosine of the angle to it for the
+   * others). Off: one slice per voxel plane (the plain stack), spaced 1 / cos(angle to the stack
+   * axis) along the rays. Default on, 0.5.
+   */
+  vtkSetMacro(ViewIndependentSampling, vtkTypeBool);
+  vtkGetMacro(ViewIndependentSampling, vtkTypeBool);
+  vtkBooleanMacro(ViewIndependentSampling, vtkTypeBool);
+  vtkSetClampMacro(PassOneSampleBound, double, 0.05, 8.0);
+  vtkGetMacro(PassOneSampleBound, double);
+  ///@}
+
+  /// When the window shows pass 1's own image instead of casting rays.
+  enum InteractiveModes
+  {
+    /// Preview while the render window's DesiredUpdateRate is at least InteractiveUpdateRate
+    /// (VTK's interactors raise it while the user interacts), ray cast otherwise.
+    INTERACTIVE_AUTO = 0,
+    INTERACTIVE_ALWAYS_PREVIEW = 1,
+    INTERACTIVE_NEVER_PREVIEW = 2
+  };
+
+  ///@{
+  /**
+   * The interaction behaviour of section 4 (Figure 6): during interaction the window shows pass
+   * 1's composited slice image (texture-based volume rendering with the property's transfer
+   * functions, unshaded) and pass 2 is skipped; the next still frame casts rays. Default
+   * INTERACTIVE_AUTO with InteractiveUpdateRate 1 (frames per second).
+   */
+  vtkSetClampMacro(InteractiveMode, int, INTERACTIVE_AUTO, INTERACTIVE_NEVER_PREVIEW);
+  vtkGetMacro(InteractiveMode, int);
+  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveUpdateRate, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether a frame whose transfer functions changed since the last frame shows the preview too
+   * (the paper: "whenever the texture color table is modified"), default off.
+   */
+  vtkSetMacro(PreviewAfterTransferFunctionEdit, vtkTypeBool);
+  vtkGetMacro(PreviewAfterTransferFunctionEdit, vtkTypeBool);
+  vtkBooleanMacro(PreviewAfterTransferFunctionEdit, vtkTypeBool);
+  ///@}
+
+  /// Whether the last frame was a preview (no rays cast).
+  vtkGetMacro(LastFrameWasPreview, vtkTypeBool);
+
+  /**
+   * The window depths ([0, 1]) of pass 1's first and last hits per pixel of the last ray-cast
+   * frame, bottom-up: first > 1 and last < 0 where pass 1 found nothing. Both arrays are emptied
+   * where pass 1 did not run (UsePassOneBounds off, or a preview frame).
+   */
+  void GetLastHitDepths(vtkFloatArray* first, vtkFloatArray* last);
 
   ///@{
   /**
@@ -198,6 +279,13 @@ protected:
   double SampleDistance = 0.0;
   int SliceDistance = 1;
   vtkPiecewiseFunction* CullingFunction = nullptr;
+  int PassOneMode = BRICK_RANGES;
+  vtkTypeBool ViewIndependentSampling = 1;
+  double PassOneSampleBound = 0.5;
+  int InteractiveMode = INTERACTIVE_AUTO;
+  double InteractiveUpdateRate = 1.0;
+  vtkTypeBool PreviewAfterTransferFunctionEdit = 0;
+  vtkTypeBool LastFrameWasPreview = 0;
   double AlphaTestThreshold = 0.0;
   double EarlyRayTerminationOpacity = 0.95;
   double RefinementThreshold = 1.0 / 16.0;
@@ -221,7 +309,14 @@ private:
   void operator=(const vtkHybridVolumeMapper&) = delete;
 
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
-  void UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
+  bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
+  int ChooseStackAxis(vtkRenderer* ren, vtkVolume* vol);
+  bool UploadScalarTextures(vtkOpenGLRenderWindow* renWin);
+  void DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol,
+    bool preview, double& sliceSpacing);
+  bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
+  void DrawBrickSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis);
+  bool IsPreviewFrame(vtkRenderer* ren, bool transferFunctionEdited);
   void CheckLights(vtkRenderer* ren);
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
   bool RenderPassOne(
@@ -229,6 +324,7 @@ private:
   void DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height);
 
   int LastStackAxis = 2;
+  double LastViewIndexDirection[3] = { 0.0, 0.0, 1.0 };
   bool WarnedAboutLights = false;
 
   struct vtkInternals;

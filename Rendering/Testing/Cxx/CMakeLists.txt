@@ -4,6 +4,8 @@
 set(rendering_tests
   TestHybridVolumeBadInput
   TestHybridVolumeCulling
+  TestHybridVolumeInteraction
+  TestHybridVolumePassOneSampling
   TestHybridVolumeLossless
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
@@ -18,11 +20,13 @@ create_test_sourcelist(rendering_driver_sources hvRenderingTests.cxx ${rendering
 add_executable(hvRenderingTests ${rendering_driver_sources})
 target_link_libraries(hvRenderingTests PRIVATE
   HybridVolume::Rendering
+  HybridVolume::RenderingCore
+  VTK::InteractionStyle
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
   VTK::TestingRendering)
 target_include_directories(hvRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -57,6 +61,11 @@ hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
 hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
+hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
+hybridvolume_rendering_test(TestHybridVolumeInteraction_preview TestHybridVolumeInteraction
+  --frame preview)
+hybridvolume_rendering_test(TestHybridVolumeInteraction_still TestHybridVolumeInteraction
+  --frame still)
 hybridvolume_rendering_test(TestHybridVolumeOldContext TestHybridVolumeOldContext)
 set_tests_properties(Rendering.TestHybridVolumeOldContext PROPERTIES
   ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.1"

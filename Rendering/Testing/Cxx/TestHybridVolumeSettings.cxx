@@ -32,7 +32,12 @@ int TestHybridVolumeSettings(int argc, char* argv[])
   expect(mapper->GetSampleDistance() == 0.0 && mapper->GetSliceDistance() == 1 &&
       mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 0.95 &&
       mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1 &&
-      mapper->GetRefinementThreshold() == 1.0 / 16.0,
+      mapper->GetRefinementThreshold() == 1.0 / 16.0 &&
+      mapper->GetPassOneMode() == vtkHybridVolumeMapper::BRICK_RANGES &&
+      mapper->GetViewIndependentSampling() == 1 && mapper->GetPassOneSampleBound() == 0.5 &&
+      mapper->GetInteractiveMode() == vtkHybridVolumeMapper::INTERACTIVE_AUTO &&
+      mapper->GetInteractiveUpdateRate() == 1.0 &&
+      mapper->GetPreviewAfterTransferFunctionEdit() == 0 && mapper->GetCullingFunction() == nullptr,
     "defaults: automatic step, slice distance 1, threshold 0, termination 0.95, all threads");
   window->Render();
   const std::vector<unsigned char> reference = hvtest::readPixels(window);
@@ -137,6 +142,31 @@ int TestHybridVolumeSettings(int argc, char* argv[])
       hvtest::maxDifference(hvtest::readPixels(window), reference) <= 1,
     "slice distance 4: more samples, same image");
   mapper->SetSliceDistance(1);
+
+  // The paper's own pass 1 (scalar slices) bounds the rays too: fewer samples than entry to exit,
+  // nearly the same image on this data (it may miss thin material between slices).
+  mapper->SetPassOneModeToScalarSlices();
+  window->Render();
+  const vtkIdType sliceSamples = mapper->GetLastSamples();
+  const std::vector<unsigned char> slices = hvtest::readPixels(window);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < slices.size(); i += 3)
+  {
+    int largest = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      largest = std::max(largest, std::abs(int(slices[i + c]) - int(reference[i + c])));
+    }
+    differing += largest > 2 ? 1 : 0;
+  }
+  const double fraction = double(differing) / double(slices.size() / 3);
+  mapper->UsePassOneBoundsOff();
+  window->Render();
+  expect(sliceSamples < mapper->GetLastSamples() && fraction < 0.005,
+    "SCALAR_SLICES: fewer samples than entry to exit; " + std::to_string(100.0 * fraction) +
+      "% of pixels more than 2/255 from the lossless image (< 0.5%)");
+  mapper->UsePassOneBoundsOn();
+  mapper->SetPassOneModeToBrickRanges();
 
   // Clamped ranges.
   mapper->SetAlphaTestThreshold(7.0);

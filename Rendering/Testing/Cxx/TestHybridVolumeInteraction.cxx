@@ -1,0 +1,90 @@
+// Interaction (paper section 4, Figure 6), driven through a vtkRenderWindowInteractor: while the
+// user drags (an interactive render) the window shows pass 1's composited slices and casts no
+// rays; the still frame after the release casts rays. --frame preview|still picks which frame is
+// compared with the baseline. Also: a transfer-function edit shows the preview when asked to.
+#include "hvTestScenes.h"
+
+#include "vtkCommand.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindowInteractor.h"
+
+int TestHybridVolumeInteraction(int argc, char* argv[])
+{
+  const bool comparePreview = hvtest::option(argc, argv, "--frame", "preview") == "preview";
+  vtkSmartPointer<vtkImageData> image = hvtest::readDataSet(argc, argv, "engine");
+  if (!image)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkNew<vtkHybridVolumeMapper> mapper;
+  vtkSmartPointer<vtkVolume> volume = hvtest::makeVolume(image, mapper, "engine", "smooth");
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  vtkSmartPointer<vtkRenderWindow> window = hvtest::makeWindow(200, 200);
+  window->AddRenderer(renderer);
+  hvtest::obliqueView(renderer, false);
+  vtkNew<vtkRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor->SetInteractorStyle(style);
+  interactor->SetRenderWindow(window);
+  interactor->Initialize();
+
+  int failures = 0;
+  auto expect = [&](bool ok, const std::string& what)
+  {
+    std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
+    failures += ok ? 0 : 1;
+  };
+
+  // A still frame first.
+  window->Render();
+  expect(
+    !mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0, "still frame: rays cast");
+
+  // Press, drag: the style renders interactively (DesiredUpdateRate 15).
+  interactor->SetEventInformation(100, 100);
+  interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  interactor->SetEventInformation(106, 103);
+  interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
+  expect(window->GetDesiredUpdateRate() >= mapper->GetInteractiveUpdateRate(),
+    "dragging: the window asks for interactive frames");
+  expect(mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() == 0 &&
+      mapper->GetLastSamples() == 0,
+    "interactive frame: the preview, no rays");
+  int result = vtkTesting::PASSED;
+  if (comparePreview)
+  {
+    result = vtkRegressionTestImage(window);
+  }
+
+  // Release: the style renders the still frame.
+  interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  expect(!mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0,
+    "still frame after the release: rays cast");
+  if (!comparePreview)
+  {
+    result = vtkRegressionTestImage(window);
+  }
+
+  // The forced modes and the preview after a transfer-function edit.
+  mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_ALWAYS_PREVIEW);
+  window->Render();
+  expect(mapper->GetLastFrameWasPreview(), "INTERACTIVE_ALWAYS_PREVIEW: preview");
+  mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_NEVER_PREVIEW);
+  window->SetDesiredUpdateRate(30.0);
+  window->Render();
+  expect(!mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0,
+    "INTERACTIVE_NEVER_PREVIEW while interactive: rays cast");
+  mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_AUTO);
+  window->SetDesiredUpdateRate(0.0001);
+  mapper->PreviewAfterTransferFunctionEditOn();
+  volume->GetProperty()->GetScalarOpacity()->AddPoint(200.0, 0.5);
+  window->Render();
+  expect(mapper->GetLastFrameWasPreview(), "transfer function edited: preview");
+  window->Render();
+  expect(!mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0,
+    "next frame without an edit: rays cast");
+  return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
+}
