@@ -6,6 +6,7 @@ set(rendering_tests
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
   TestHybridVolumePassOneSampling
+  TestHybridVolumeTransforms
   TestHybridVolumeLossless
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
@@ -62,6 +63,10 @@ hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
+foreach (case IN ITEMS composite iso preview slices inside)
+  hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms
+    --case ${case})
+endforeach ()
 hybridvolume_rendering_test(TestHybridVolumeInteraction_preview TestHybridVolumeInteraction
   --frame preview)
 hybridvolume_rendering_test(TestHybridVolumeInteraction_still TestHybridVolumeInteraction
