@@ -62,6 +62,38 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+/// Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA) with depth writes off, and the depth
+/// test on (against opaque geometry) or off; the previous state comes back at the end of scope.
+struct PremultipliedBlending
+{
+  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable DepthTest;
+
+  PremultipliedBlending(vtkOpenGLState* state, bool depthTest)
+    : BlendFunc(state)
+    , DepthMask(state)
+    , DepthFunc(state)
+    , Blend(state, GL_BLEND)
+    , DepthTest(state, GL_DEPTH_TEST)
+  {
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    state->vtkglDepthMask(GL_FALSE);
+    if (depthTest)
+    {
+      state->vtkglEnable(GL_DEPTH_TEST);
+      state->vtkglDepthFunc(GL_LESS);
+    }
+    else
+    {
+      state->vtkglDisable(GL_DEPTH_TEST);
+    }
+  }
+};
+
 /// Everything a frame's image depends on, to recognise a frame that would repeat the last one.
 struct FrameKey
 {
@@ -631,18 +663,9 @@ bool vtkHybridVolumeMapper::RenderPreview(
     return false;
   }
   vtkOpenGLState* state = renWin->GetState();
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  vtkOpenGLState::ScopedglDepthMask depthMask(state);
-  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   // Opaque geometry drawn before hides the slices behind it; the slices write no depth.
-  state->vtkglEnable(GL_DEPTH_TEST);
-  state->vtkglDepthFunc(GL_LESS);
-  state->vtkglDepthMask(GL_FALSE);
+  const PremultipliedBlending blending(state, true);
+  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
   state->vtkglDisable(GL_CULL_FACE);
   double spacing = 1.0;
   this->DrawScalarSlices(renWin, ren, vol, true, spacing);
@@ -839,14 +862,8 @@ void vtkHybridVolumeMapper::DisplayImage(vtkOpenGLRenderWindow* renWin, int widt
     vtkErrorMacro(<< "Cannot display the ray-cast image: its shader did not compile.");
     return;
   }
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-  vtkOpenGLState::ScopedglDepthMask depthMask(state);
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-  state->vtkglEnable(GL_BLEND);
-  state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  state->vtkglDisable(GL_DEPTH_TEST);
-  state->vtkglDepthMask(GL_FALSE);
+  // The rays already ended at the opaque geometry: no depth test.
+  const PremultipliedBlending blending(state, false);
   in.ImageTexture->Activate();
   in.DisplayQuad->Program->SetUniformi("image", in.ImageTexture->GetTextureUnit());
   in.DisplayQuad->Render();
@@ -882,7 +899,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const bool edited = this->UpdateTables(property, vol);
   this->LastFrameWasPreview = 0;
   in.HitsValid = false;
-  if (this->IsPreviewFrame(ren, edited))
+  if (this->IsPreviewFrame(ren, vol, edited))
   {
     // Interaction (section 4, Figure 6): pass 1's own image, no rays. The next still frame casts
     // them (the image of the last ray-cast frame is not reused after a preview).
@@ -987,7 +1004,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
-bool vtkHybridVolumeMapper::IsPreviewFrame(vtkRenderer* ren, bool transferFunctionEdited)
+bool vtkHybridVolumeMapper::IsPreviewFrame(
+  vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited)
 {
   switch (this->InteractiveMode)
   {
@@ -996,7 +1014,12 @@ bool vtkHybridVolumeMapper::IsPreviewFrame(vtkRenderer* ren, bool transferFuncti
     case INTERACTIVE_NEVER_PREVIEW:
       return false;
     default:
+      // Interactive: the window asks for interactive frames, or the volume was given less time
+      // than an interactive frame (VTK splits 1 / DesiredUpdateRate among the props; level-of-
+      // detail applications set it themselves).
       return ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
+        (this->InteractiveUpdateRate > 0.0 &&
+          vol->GetAllocatedRenderTime() < 1.0 / this->InteractiveUpdateRate) ||
         (this->PreviewAfterTransferFunctionEdit && transferFunctionEdited);
   }
 }

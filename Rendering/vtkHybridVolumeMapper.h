@@ -120,7 +120,8 @@ public:
   enum InteractiveModes
   {
     /// Preview while the render window's DesiredUpdateRate is at least InteractiveUpdateRate
-    /// (VTK's interactors raise it while the user interacts), ray cast otherwise.
+    /// (VTK's interactors raise it while the user interacts) or the vtkVolume's
+    /// AllocatedRenderTime is below 1 / InteractiveUpdateRate; ray cast otherwise.
     INTERACTIVE_AUTO = 0,
     INTERACTIVE_ALWAYS_PREVIEW = 1,
     INTERACTIVE_NEVER_PREVIEW = 2
@@ -316,7 +317,7 @@ private:
     bool preview, double& sliceSpacing);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void DrawBrickSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis);
-  bool IsPreviewFrame(vtkRenderer* ren, bool transferFunctionEdited);
+  bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
   void CheckLights(vtkRenderer* ren);
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
   bool RenderPassOne(

@@ -78,15 +78,11 @@ int TestHybridVolumeCulling(int argc, char* argv[])
     volume->GetProperty()->SetScalarOpacity(window1);
     renderer->AddVolume(volume);
     hvtest::obliqueView(renderer, false);
-    mapper->UsePassOneBoundsOff();
-    window->Render();
-    const std::vector<unsigned char> full = hvtest::readPixels(window);
-    const vtkIdType fullSamples = mapper->GetLastSamples();
-    mapper->UsePassOneBoundsOn();
-    window->Render();
-    const std::vector<unsigned char> bounded = hvtest::readPixels(window);
+    const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+    const std::vector<unsigned char>& bounded = frames.bounded;
+    const vtkIdType fullSamples = frames.fullSamples;
     const int black[3] = { 0, 0, 0 };
-    const int difference = hvtest::maxDifference(full, bounded);
+    const int difference = hvtest::maxDifference(frames.full, bounded);
     std::cout << c.data << " (" << image->GetPointData()->GetScalars()->GetDataTypeAsString()
               << ", bin " << bin << "): window " << 2 * halfWindow << " wide at " << c.centre
               << ": max difference " << difference << "/255, samples " << mapper->GetLastSamples()

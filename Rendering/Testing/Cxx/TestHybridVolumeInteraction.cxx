@@ -79,6 +79,13 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
     "INTERACTIVE_NEVER_PREVIEW while interactive: rays cast");
   mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_AUTO);
   window->SetDesiredUpdateRate(0.0001);
+  // A volume given little render time (a level-of-detail application's way) previews too.
+  window->Render();
+  volume->SetAllocatedRenderTime(0.01, renderer);
+  mapper->Render(renderer, volume);
+  expect(mapper->GetLastFrameWasPreview(), "allocated render time 0.01 s: preview");
+  window->Render(); // the renderer gives the volume its share of a still frame again
+  expect(!mapper->GetLastFrameWasPreview(), "still allocated time again: rays cast");
   mapper->PreviewAfterTransferFunctionEditOn();
   volume->GetProperty()->GetScalarOpacity()->AddPoint(200.0, 0.5);
   window->Render();

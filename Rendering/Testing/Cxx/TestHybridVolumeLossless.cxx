@@ -36,17 +36,10 @@ int TestHybridVolumeLossless(int argc, char* argv[])
           renderer->AddVolume(volume);
           hvtest::obliqueView(renderer, parallel);
 
-          mapper->UsePassOneBoundsOff();
-          window->Render();
-          const std::vector<unsigned char> full = hvtest::readPixels(window);
-          const vtkIdType fullSamples = mapper->GetLastSamples();
-
-          mapper->UsePassOneBoundsOn();
-          window->Render();
-          const std::vector<unsigned char> bounded = hvtest::readPixels(window);
-          const vtkIdType boundedSamples = mapper->GetLastSamples();
-
-          const int difference = hvtest::maxDifference(full, bounded);
+          const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+          const vtkIdType boundedSamples = frames.boundedSamples;
+          const vtkIdType fullSamples = frames.fullSamples;
+          const int difference = hvtest::maxDifference(frames.full, frames.bounded);
           std::cout << data << " " << tf << (parallel ? " parallel" : " perspective")
                     << " slice distance " << sliceDistance << ": max difference " << difference
                     << "/255, samples " << boundedSamples << " bounded vs " << fullSamples

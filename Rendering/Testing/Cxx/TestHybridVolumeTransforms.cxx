@@ -91,8 +91,8 @@ int TestHybridVolumeTransforms(int argc, char* argv[])
 
   int failures = 0;
   window->Render();
-  const std::vector<unsigned char> bounded = hvtest::readPixels(window);
   hvtest::printStatistics(which.c_str(), mapper);
+  const std::vector<unsigned char> bounded = hvtest::readPixels(window);
   const int black[3] = { 13, 13, 26 };
   if (hvtest::coveredPixels(bounded, black) < 500)
   {
@@ -101,17 +101,14 @@ int TestHybridVolumeTransforms(int argc, char* argv[])
   }
   if (which != "preview")
   {
-    mapper->UsePassOneBoundsOff();
-    window->Render();
-    const int difference = hvtest::maxDifference(hvtest::readPixels(window), bounded);
+    const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+    const int difference = hvtest::maxDifference(frames.full, frames.bounded);
     std::cout << "bounded vs entry-to-exit: " << difference << "/255\n";
     // The scalar slices are the paper's lossy pass 1; the others must be lossless.
     if (which != "slices" && difference > 1)
     {
       ++failures;
     }
-    mapper->UsePassOneBoundsOn();
-    window->Render();
   }
   if (which == "composite" || which == "inside")
   {

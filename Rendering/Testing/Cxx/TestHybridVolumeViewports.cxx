@@ -1,6 +1,7 @@
 // Several renderers in one window, and a window resize: each viewport shows exactly the image the
 // same scene gives alone in a window of the viewport's size (within 1/255), before and after the
-// resize; the two-viewport window matches its baseline.
+// resize, in an offscreen window and in an on-screen one; the two-viewport window matches its
+// baseline.
 #include "hvTestScenes.h"
 
 #include "vtkRegressionTestImage.h"
@@ -73,6 +74,28 @@ int TestHybridVolumeViewports(int argc, char* argv[])
         ++failures;
       }
     }
+  }
+  // The same scene in an on-screen window (under Xvfb here) gives the same pixels.
+  window->Render();
+  const std::vector<unsigned char> offscreen = hvtest::readPixels(window);
+  vtkNew<vtkRenderWindow> onscreen;
+  onscreen->SetMultiSamples(0);
+  onscreen->SetOffScreenRendering(0);
+  onscreen->SetSize(window->GetSize());
+  for (int v = 0; v < 2; ++v)
+  {
+    window->RemoveRenderer(renderers[v]);
+    onscreen->AddRenderer(renderers[v]);
+  }
+  onscreen->Render();
+  const int onscreenDifference = hvtest::maxDifference(hvtest::readPixels(onscreen), offscreen);
+  std::cout << "on-screen against offscreen window: max difference " << onscreenDifference
+            << "/255\n";
+  failures += onscreenDifference <= 1 ? 0 : 1;
+  for (int v = 0; v < 2; ++v)
+  {
+    onscreen->RemoveRenderer(renderers[v]);
+    window->AddRenderer(renderers[v]);
   }
   window->Render();
   const int result = vtkRegressionTestImage(window);

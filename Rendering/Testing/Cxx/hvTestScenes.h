@@ -151,6 +151,30 @@ inline std::size_t coveredPixels(const std::vector<unsigned char>& image, const 
   return count;
 }
 
+/// One frame with pass-1 bounds and one of the same ray caster from entry to exit.
+struct BoundedAndFull
+{
+  std::vector<unsigned char> bounded;
+  std::vector<unsigned char> full;
+  vtkIdType boundedSamples = 0;
+  vtkIdType fullSamples = 0;
+};
+
+/// Renders `window` with `mapper`'s pass-1 bounds off, then on (left on).
+inline BoundedAndFull renderBoundedAndFull(vtkRenderWindow* window, vtkHybridVolumeMapper* mapper)
+{
+  BoundedAndFull result;
+  mapper->UsePassOneBoundsOff();
+  window->Render();
+  result.full = readPixels(window);
+  result.fullSamples = mapper->GetLastSamples();
+  mapper->UsePassOneBoundsOn();
+  window->Render();
+  result.bounded = readPixels(window);
+  result.boundedSamples = mapper->GetLastSamples();
+  return result;
+}
+
 /// Prints the last frame's statistics in the paper's Table 1 columns.
 inline void printStatistics(const char* label, vtkHybridVolumeMapper* mapper)
 {

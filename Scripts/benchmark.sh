@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs everything, builds, and runs the benchmark: the quick run by default (under 3 minutes,
+# results in Testing/Benchmarks/results-quick/), or the full run with --full (about an hour,
+# results in Testing/Benchmarks/results/). Further options go to benchmark.py (see its --help).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/Scripts/install-dependencies.sh"
+"$root/Scripts/build.sh"
+build="${HYBRIDVOLUME_BUILD_DIR:-$root/build}"
+mode=(--quick)
+if [ "${1:-}" = "--full" ]; then
+  mode=()
+  shift
+fi
+exec xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
+  "$root/Testing/Benchmarks/benchmark.py" --build-dir "$build" "${mode[@]}" "$@"
