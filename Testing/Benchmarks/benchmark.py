@@ -60,6 +60,10 @@ REFERENCE_SOURCE_FILES = [
 ALL_DATA_SETS = ["aneurism", "engine", "cthead8", "cranium", "stent", "bunny"]
 ALL_VIEWS = ["axis", "oblique", "closeup"]
 ALL_TRANSFER_FUNCTIONS = ["steep", "smooth"]
+# "iso": iso-surface blending at the data set's threshold + 1% of its range (the paper's Figure 7,
+# left column). No reference image exists for it (the optical model defines composite images), and
+# vtkFixedPointVolumeRayCastMapper has no iso-surface mode: times only, our mapper and the GPU's.
+TRANSFER_FUNCTION_CHOICES = ALL_TRANSFER_FUNCTIONS + ["iso"]
 
 # What each mode runs; command-line options override any entry.
 MODES = {
@@ -302,7 +306,12 @@ def make_property(data_info, transfer_function):
     prop = vtk.vtkVolumeProperty()
     low, high = data_info["scalar_range"]
     presets = hybridvolume.vtkHybridVolumePresets
-    if not presets.ApplyTransferFunction(prop, data_info["name"], low, high, transfer_function):
+    iso = transfer_function == "iso"
+    if iso:
+        threshold = presets.GetThreshold(data_info["name"], low, high)
+        prop.GetIsoSurfaceValues().SetValue(0, threshold + 0.01 * (high - low))
+    if not presets.ApplyTransferFunction(prop, data_info["name"], low, high,
+                                         "steep" if iso else transfer_function):
         raise BenchmarkError("no %s transfer function for %s" % (transfer_function,
                                                                  data_info["name"]))
     presets.ApplyShading(prop)
@@ -684,13 +693,15 @@ def edit_transfer_function(prop):
 
 
 def run_renderer(stage, image, prop, camera, renderer_name, voxel_distance, data_info, settings,
-                 reference_image, comparator_class, image_stem):
+                 reference_image, comparator_class, image_stem, iso_surface=False):
     """Renders one renderer at one sample distance: first frame, still frames, the error of the
     last still frame, a frame after a transfer-function edit; memory over all of it."""
     label, family, factory = RENDERERS[renderer_name]
     world_distance = voxel_distance * data_info["smallest_spacing"]
     memory = MemoryProbe()
     mapper = factory(image, world_distance)
+    if iso_surface:
+        mapper.SetBlendModeToIsoSurface()
     log = MessageLog(mapper)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)
@@ -1255,7 +1266,10 @@ def benchmark_case(stage, image, data_info, transfer_function, view, settings, r
             "view": view, "camera": camera, "property": describe_property(prop),
             "reference": None}
     reference_image = None
-    if references is not None:
+    iso_surface = transfer_function == "iso"
+    if iso_surface:
+        scene_volume.GetMapper().SetBlendModeToIsoSurface()
+    if references is not None and not iso_surface:
         key = references.key(data_info, transfer_function, prop, camera, stage)
         reference_image, how, seconds, stem = references.get(case_id, key, stage, scene_volume)
         case["reference"] = {"status": how, "seconds": seconds, "cache_file": stem + ".npy"}
@@ -1266,10 +1280,12 @@ def benchmark_case(stage, image, data_info, transfer_function, view, settings, r
     report["cases"].append(case)
 
     for renderer_name in settings.renderers:
+        if iso_surface and renderer_name == "fixed-point":
+            continue  # no iso-surface mode
         for voxel_distance in settings.sample_distances:
             run = run_renderer(stage, image, prop, camera, renderer_name, voxel_distance,
                                data_info, settings, reference_image, comparator_class,
-                               image_stem)
+                               image_stem, iso_surface)
             run.update({"case": case_id, "dataset": data_info["name"],
                         "transfer_function": transfer_function, "view": view})
             report["runs"].append(run)
@@ -1434,7 +1450,7 @@ def parse_arguments(argv):
     parser.add_argument("--datasets", nargs="+", choices=ALL_DATA_SETS, metavar="NAME",
                         help="data sets (%s)" % ", ".join(ALL_DATA_SETS))
     parser.add_argument("--views", nargs="+", choices=ALL_VIEWS, help="views")
-    parser.add_argument("--transfer-functions", nargs="+", choices=ALL_TRANSFER_FUNCTIONS,
+    parser.add_argument("--transfer-functions", nargs="+", choices=TRANSFER_FUNCTION_CHOICES,
                         help="transfer function presets")
     parser.add_argument("--renderers", nargs="+", choices=sorted(RENDERERS), metavar="NAME",
                         help="renderers (%s; default: %s)" % (", ".join(sorted(RENDERERS)),
