@@ -909,6 +909,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       this->LastFrameWasPreview = 1;
     }
     this->LastTotalTime = secondsSince(frameStart);
+    this->LastPreviewSeconds = this->LastTotalTime;
     return;
   }
 
@@ -1001,6 +1002,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->DisplayImage(renWin, width, height);
   this->LastDisplayTime = secondsSince(start);
   this->LastTotalTime = secondsSince(frameStart);
+  if (!this->LastFrameReused)
+  {
+    this->LastRayCastSeconds = this->LastTotalTime;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1017,10 +1022,18 @@ bool vtkHybridVolumeMapper::IsPreviewFrame(
       // Interactive: the window asks for interactive frames, or the volume was given less time
       // than an interactive frame (VTK splits 1 / DesiredUpdateRate among the props; level-of-
       // detail applications set it themselves).
-      return ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
-        (this->InteractiveUpdateRate > 0.0 &&
-          vol->GetAllocatedRenderTime() < 1.0 / this->InteractiveUpdateRate) ||
-        (this->PreviewAfterTransferFunctionEdit && transferFunctionEdited);
+      {
+        const bool interactive =
+          ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
+          (this->InteractiveUpdateRate > 0.0 &&
+            vol->GetAllocatedRenderTime() < 1.0 / this->InteractiveUpdateRate);
+        // The preview is there to be faster; where it was measured slower, interaction casts
+        // rays. A preview asked for after transfer-function edits is shown regardless.
+        const bool previewSlower = this->LastPreviewSeconds > 0.0 &&
+          this->LastRayCastSeconds > 0.0 && this->LastPreviewSeconds > this->LastRayCastSeconds;
+        return (interactive && !previewSlower) ||
+          (this->PreviewAfterTransferFunctionEdit && transferFunctionEdited);
+      }
   }
 }
 

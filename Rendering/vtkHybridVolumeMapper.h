@@ -121,7 +121,10 @@ public:
   {
     /// Preview while the render window's DesiredUpdateRate is at least InteractiveUpdateRate
     /// (VTK's interactors raise it while the user interacts) or the vtkVolume's
-    /// AllocatedRenderTime is below 1 / InteractiveUpdateRate; ray cast otherwise.
+    /// AllocatedRenderTime is below 1 / InteractiveUpdateRate; ray cast otherwise, and also while
+    /// interacting where the last preview took longer than the last ray-cast frame (pass 1 on a
+    /// CPU-only OpenGL, such as Mesa's llvmpipe, can be slower than the rays). With
+    /// PreviewAfterTransferFunctionEdit on, an edited frame previews in any case.
     INTERACTIVE_AUTO = 0,
     INTERACTIVE_ALWAYS_PREVIEW = 1,
     INTERACTIVE_NEVER_PREVIEW = 2
@@ -325,6 +328,8 @@ private:
   void DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height);
 
   int LastStackAxis = 2;
+  double LastPreviewSeconds = 0.0; // total time of the last preview frame
+  double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
   double LastViewIndexDirection[3] = { 0.0, 0.0, 1.0 };
   bool WarnedAboutLights = false;
 

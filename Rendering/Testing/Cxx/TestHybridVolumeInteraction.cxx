@@ -59,19 +59,38 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
     result = vtkRegressionTestImage(window);
   }
 
+  const double previewSeconds = mapper->GetLastTotalTime();
+
   // Release: the style renders the still frame.
   interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
   expect(!mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0,
     "still frame after the release: rays cast");
+  const double stillSeconds = mapper->GetLastTotalTime();
+
   if (!comparePreview)
   {
     result = vtkRegressionTestImage(window);
   }
 
+  // The next drag previews again only if the preview was the faster of the two (on a CPU-only
+  // OpenGL the rays can be faster than pass 1's slices).
+  interactor->SetEventInformation(100, 100);
+  interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent);
+  interactor->SetEventInformation(104, 102);
+  interactor->InvokeEvent(vtkCommand::MouseMoveEvent);
+  const bool previewed = mapper->GetLastFrameWasPreview() != 0;
+  std::cout << "preview " << previewSeconds << " s, still " << stillSeconds << " s: the next "
+            << "interactive frame " << (previewed ? "previews" : "casts rays") << "\n";
+  expect(previewed == (previewSeconds <= stillSeconds),
+    "second drag: preview exactly when the preview was faster");
+  interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
+  double lastPreview = previewSeconds;
+
   // The forced modes and the preview after a transfer-function edit.
   mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_ALWAYS_PREVIEW);
   window->Render();
   expect(mapper->GetLastFrameWasPreview(), "INTERACTIVE_ALWAYS_PREVIEW: preview");
+  lastPreview = mapper->GetLastTotalTime();
   mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_NEVER_PREVIEW);
   window->SetDesiredUpdateRate(30.0);
   window->Render();
@@ -79,11 +98,14 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
     "INTERACTIVE_NEVER_PREVIEW while interactive: rays cast");
   mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_AUTO);
   window->SetDesiredUpdateRate(0.0001);
-  // A volume given little render time (a level-of-detail application's way) previews too.
+  // A volume given little render time (a level-of-detail application's way) is interactive too:
+  // it previews where the preview was the faster.
   window->Render();
+  const double lastStill = mapper->GetLastTotalTime();
   volume->SetAllocatedRenderTime(0.01, renderer);
   mapper->Render(renderer, volume);
-  expect(mapper->GetLastFrameWasPreview(), "allocated render time 0.01 s: preview");
+  expect((mapper->GetLastFrameWasPreview() != 0) == (lastPreview <= lastStill),
+    "allocated render time 0.01 s: interactive (preview exactly when it was the faster)");
   window->Render(); // the renderer gives the volume its share of a still frame again
   expect(!mapper->GetLastFrameWasPreview(), "still allocated time again: rays cast");
   mapper->PreviewAfterTransferFunctionEditOn();
