@@ -459,10 +459,18 @@ void vtkHybridVolumeMapper::ReadSceneDepth(
 }
 
 //------------------------------------------------------------------------------
-int vtkHybridVolumeMapper::ChooseStackAxis(vtkRenderer* ren, vtkVolume* vol)
+namespace
 {
-  // The stack most parallel to the viewing direction, measured in index space.
-  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, this->Internals->Data);
+/// The viewing direction in index space and the stack most parallel to it.
+struct StackChoice
+{
+  int axis = 2;
+  double view[3] = { 0.0, 0.0, 1.0 };
+};
+
+StackChoice chooseStack(vtkRenderer* ren, vtkVolume* vol, const hvvtk::VolumeData& data)
+{
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, data);
   vtkCamera* camera = ren->GetActiveCamera();
   glm::dvec3 view;
   if (camera->GetParallelProjection())
@@ -472,24 +480,34 @@ int vtkHybridVolumeMapper::ChooseStackAxis(vtkRenderer* ren, vtkVolume* vol)
   }
   else
   {
-    const glm::dvec3 centre(
-      indexToWorld * glm::dvec4(0.5 * glm::dvec3(this->Internals->Data.view.dims - 1), 1.0));
+    const glm::dvec3 centre(indexToWorld * glm::dvec4(0.5 * glm::dvec3(data.view.dims - 1), 1.0));
     const double* position = camera->GetPosition();
     view = centre - glm::dvec3(position[0], position[1], position[2]);
   }
   const glm::dvec3 viewIndex = glm::inverse(glm::dmat3(indexToWorld)) * view;
-  int axis = 0;
-  for (int a = 1; a < 3; ++a)
+  StackChoice choice;
+  choice.axis = 0;
+  for (int a = 0; a < 3; ++a)
   {
-    if (std::abs(viewIndex[a]) > std::abs(viewIndex[axis]))
+    choice.view[a] = viewIndex[a];
+    if (std::abs(viewIndex[a]) > std::abs(viewIndex[choice.axis]))
     {
-      axis = a;
+      choice.axis = a;
     }
   }
-  this->LastViewIndexDirection[0] = viewIndex.x;
-  this->LastViewIndexDirection[1] = viewIndex.y;
-  this->LastViewIndexDirection[2] = viewIndex.z;
-  return axis;
+  return choice;
+}
+
+/// Uploads a GLM matrix (column-major, as GLSL reads it) to a mat4 uniform.
+void setMatrixUniform(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
+{
+  float values[16];
+  for (int i = 0; i < 16; ++i)
+  {
+    values[i] = static_cast<float>(m[i / 4][i % 4]);
+  }
+  program->SetUniformMatrix4x4(name, values);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -571,13 +589,10 @@ bool vtkHybridVolumeMapper::UploadScalarTextures(vtkOpenGLRenderWindow* renWin)
 
 //------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren,
-  vtkVolume* vol, bool preview, double& sliceSpacing)
+  vtkVolume* vol, bool preview, int axis, const double viewIndex[3], double& sliceSpacing)
 {
   vtkInternals& in = *this->Internals;
-  const int axis = this->ChooseStackAxis(ren, vol);
-  this->LastStackAxis = axis;
-  const glm::dvec3 view(this->LastViewIndexDirection[0], this->LastViewIndexDirection[1],
-    this->LastViewIndexDirection[2]);
+  const glm::dvec3 view(viewIndex[0], viewIndex[1], viewIndex[2]);
   // Slices every voxel plane (the plain stack), or closer so that their distance along the view
   // direction stays below the bound (section 2.1): spacing along the axis = bound * cos.
   const double cosine = std::abs(view[axis]) / std::max(glm::length(view), 1e-300);
@@ -598,17 +613,8 @@ void vtkHybridVolumeMapper::DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkR
     return;
   }
   const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
-  auto upload = [&](const char* name, const glm::mat4& m)
-  {
-    float values[16];
-    for (int i = 0; i < 16; ++i)
-    {
-      values[i] = m[i / 4][i % 4];
-    }
-    program->SetUniformMatrix4x4(name, values);
-  };
-  upload("indexToClip", glm::mat4(hvvtk::worldToNdc(ren) * indexToWorld));
-  upload("indexToWorld", glm::mat4(indexToWorld));
+  setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
+  setMatrixUniform(program, "indexToWorld", indexToWorld);
   const glm::vec3 dims(in.Data.view.dims);
   program->SetUniform3f("dims", &dims.x);
   program->SetUniformi("stackAxis", axis);
@@ -667,8 +673,9 @@ bool vtkHybridVolumeMapper::RenderPreview(
   const PremultipliedBlending blending(state, true);
   vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
   state->vtkglDisable(GL_CULL_FACE);
+  const StackChoice stack = chooseStack(ren, vol, this->Internals->Data);
   double spacing = 1.0;
-  this->DrawScalarSlices(renWin, ren, vol, true, spacing);
+  this->DrawScalarSlices(renWin, ren, vol, true, stack.axis, stack.view, spacing);
   glFinish();
   this->LastPassOneTime = secondsSince(start);
   return true;
@@ -687,19 +694,13 @@ void vtkHybridVolumeMapper::DrawBrickSlices(
     vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
     return;
   }
-  const glm::mat4 indexToClip(hvvtk::worldToNdc(ren) * indexToWorld);
   const glm::vec3 dims(in.Data.view.dims);
   const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
     1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
     1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
-  float matrix[16];
-  for (int i = 0; i < 16; ++i)
-  {
-    matrix[i] = indexToClip[i / 4][i % 4];
-  }
   in.BrickTexture->Activate();
   in.RangeOpacityTexture->Activate();
-  program->SetUniformMatrix4x4("indexToClip", matrix);
+  setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
   program->SetUniform3f("dims", &dims.x);
   program->SetUniformi("stackAxis", axis);
   program->SetUniformi("brickSize", in.Bricks.brickSize);
@@ -722,9 +723,8 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   const Clock::time_point start = Clock::now();
   vtkOpenGLState* state = renWin->GetState();
 
-  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
-  const int axis = this->ChooseStackAxis(ren, vol);
-  this->LastStackAxis = axis;
+  const StackChoice stack = chooseStack(ren, vol, in.Data);
+  this->LastStackAxis = stack.axis;
 
   // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF);
   // or the scalars and the transfer-function table of the scalar slices.
@@ -809,12 +809,12 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     if (this->PassOneMode == SCALAR_SLICES)
     {
       double spacing = 1.0;
-      this->DrawScalarSlices(renWin, ren, vol, false, spacing);
+      this->DrawScalarSlices(renWin, ren, vol, false, stack.axis, stack.view, spacing);
       in.PassOneMargin = spacing; // a full slice spacing before the first hit, as the paper does
     }
     else
     {
-      this->DrawBrickSlices(renWin, ren, vol, axis);
+      this->DrawBrickSlices(renWin, ren, vol, stack.axis);
       in.PassOneMargin = in.Bricks.halfSlabThickness();
     }
     state->vtkglBlendEquation(GL_FUNC_ADD);

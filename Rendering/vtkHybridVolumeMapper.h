@@ -314,10 +314,9 @@ private:
 
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
-  int ChooseStackAxis(vtkRenderer* ren, vtkVolume* vol);
   bool UploadScalarTextures(vtkOpenGLRenderWindow* renWin);
   void DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol,
-    bool preview, double& sliceSpacing);
+    bool preview, int axis, const double viewIndex[3], double& sliceSpacing);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void DrawBrickSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis);
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
@@ -330,7 +329,6 @@ private:
   int LastStackAxis = 2;
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
   double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
-  double LastViewIndexDirection[3] = { 0.0, 0.0, 1.0 };
   bool WarnedAboutLights = false;
 
   struct vtkInternals;
