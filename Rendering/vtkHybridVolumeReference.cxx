@@ -143,11 +143,11 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.width = width;
   frame.height = height;
   frame.unitDistance = property->GetScalarOpacityUnitDistance(0);
-  frame.shade = property->GetShade(0) != 0;
-  frame.ambient = property->GetAmbient(0);
-  frame.diffuse = property->GetDiffuse(0);
-  frame.specular = property->GetSpecular(0);
-  frame.specularPower = property->GetSpecularPower(0);
+  frame.shading.enabled = property->GetShade(0) != 0;
+  frame.shading.ambient = property->GetAmbient(0);
+  frame.shading.diffuse = property->GetDiffuse(0);
+  frame.shading.specular = property->GetSpecular(0);
+  frame.shading.specularPower = property->GetSpecularPower(0);
   frame.scalarRange[0] = data.scalarRange[0];
   frame.scalarRange[1] = data.scalarRange[1];
   const double* background = renderer->GetBackground();

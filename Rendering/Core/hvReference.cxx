@@ -34,8 +34,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
     const Ray ray = view.pixelRay(px, py);
     const glm::dvec3 origin(worldToIndex * glm::dvec4(ray.origin, 1.0));
     const glm::dvec3 direction = glm::dmat3(worldToIndex) * ray.direction;
-    glm::dvec3 color(0.0);
-    double transmittance = 1.0;
+    BasicAccumulator<double> acc;
     double tEnter = 0.0;
     double tExit = 0.0;
     if (clipSegmentToBox(
@@ -66,27 +65,18 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         }
         const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
         glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
-        if (frame.shade)
+        if (frame.shading.enabled)
         {
           const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
           const double magnitude = glm::length(g);
-          if (magnitude > minimumGradient)
-          {
-            const double nDotL = std::abs(glm::dot(g, ray.direction)) / magnitude;
-            c = c * (frame.ambient + frame.diffuse * nDotL) +
-              glm::dvec3(frame.specular * std::pow(nDotL, frame.specularPower));
-          }
-          else
-          {
-            c = c * (frame.ambient + frame.diffuse);
-          }
-          c = glm::clamp(c, 0.0, 1.0);
+          c = magnitude > minimumGradient
+            ? shadeHeadlight(c, std::abs(glm::dot(g, ray.direction)) / magnitude, frame.shading)
+            : shadeFlat(c, frame.shading);
         }
-        color += transmittance * alpha * c;
-        transmittance *= 1.0 - alpha;
+        acc.add(c, alpha);
       }
     }
-    color += transmittance * frame.background;
+    const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * frame.background;
     for (int channel = 0; channel < 3; ++channel)
     {
       rgb[3 * pixel + channel] = static_cast<float>(color[channel]);

@@ -4,6 +4,7 @@
 #define hvReference_h
 
 #include "hvRenderingCoreModule.h"
+#include "hvTransferTable.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
@@ -32,11 +33,10 @@ struct ReferenceFrame
   glm::dmat4 worldToNdc{ 1.0 };
   int width = 0;
   int height = 0;
-  PiecewiseLinear red, green, blue; ///< colour transfer function (RGB)
-  PiecewiseLinear opacity;          ///< scalar opacity per unitDistance
-  double unitDistance = 1.0;        ///< ScalarOpacityUnitDistance, world units
-  bool shade = false;
-  double ambient = 0.1, diffuse = 0.7, specular = 0.2, specularPower = 10.0;
+  PiecewiseLinear red, green, blue;     ///< colour transfer function (RGB)
+  PiecewiseLinear opacity;              ///< scalar opacity per unitDistance
+  double unitDistance = 1.0;            ///< ScalarOpacityUnitDistance, world units
+  BasicShading<double> shading;         ///< the property's Shade, Ambient, Diffuse, Specular, power
   double scalarRange[2] = { 0.0, 1.0 }; ///< for the flat-shading threshold on |grad f|
   glm::dvec3 background{ 0.0 };
   double stepFraction = 1.0 / 16.0; ///< step = smallest world spacing * stepFraction

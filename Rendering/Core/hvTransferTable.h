@@ -56,46 +56,56 @@ private:
   int LastCell = 0;
 };
 
-/// Phong parameters of a vtkVolumeProperty.
-struct ShadingParameters
+/// Phong parameters of a vtkVolumeProperty, in the precision of the renderer that uses them
+/// (float for the ray caster, double for the reference integrator).
+template <typename Real>
+struct BasicShading
 {
   bool enabled = false;
-  float ambient = 0.1f;
-  float diffuse = 0.7f;
-  float specular = 0.2f;
-  float specularPower = 10.0f;
+  Real ambient = Real(0.1);
+  Real diffuse = Real(0.7);
+  Real specular = Real(0.2);
+  Real specularPower = Real(10);
 };
+using ShadingParameters = BasicShading<float>;
 
 /**
  * Shaded colour under a white headlight: light, eye and halfway vectors all point back along the
  * ray, so |n.l| = |n.h| = nDotL (two-sided). c (ka + kd |n.l|) + ks |n.h|^p, clamped to [0,1].
  */
-inline glm::vec3 shadeHeadlight(const glm::vec3& color, float nDotL, const ShadingParameters& s)
+template <typename Real>
+glm::vec<3, Real> shadeHeadlight(
+  const glm::vec<3, Real>& color, Real nDotL, const BasicShading<Real>& s)
 {
-  const float specular = s.specular > 0.0f ? s.specular * std::pow(nDotL, s.specularPower) : 0.0f;
-  return glm::clamp(color * (s.ambient + s.diffuse * nDotL) + glm::vec3(specular), 0.0f, 1.0f);
+  const Real specular =
+    s.specular > Real(0) ? s.specular * std::pow(nDotL, s.specularPower) : Real(0);
+  return glm::clamp(
+    color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular), Real(0), Real(1));
 }
 
 /// Colour of a sample where the gradient vanishes: ambient plus full diffuse, no specular.
-inline glm::vec3 shadeFlat(const glm::vec3& color, const ShadingParameters& s)
+template <typename Real>
+glm::vec<3, Real> shadeFlat(const glm::vec<3, Real>& color, const BasicShading<Real>& s)
 {
-  return glm::clamp(color * (s.ambient + s.diffuse), 0.0f, 1.0f);
+  return glm::clamp(color * (s.ambient + s.diffuse), Real(0), Real(1));
 }
 
 /// Front-to-back compositing of opacity-weighted colours (section 3.2):
 /// C += (1 - A) alpha c, A += (1 - A) alpha.
-struct Accumulator
+template <typename Real>
+struct BasicAccumulator
 {
-  glm::vec3 color{ 0.0f };
-  float alpha = 0.0f;
+  glm::vec<3, Real> color{ Real(0) };
+  Real alpha = Real(0);
 
-  void add(const glm::vec3& sampleColor, float sampleAlpha)
+  void add(const glm::vec<3, Real>& sampleColor, Real sampleAlpha)
   {
-    const float weight = (1.0f - this->alpha) * sampleAlpha;
+    const Real weight = (Real(1) - this->alpha) * sampleAlpha;
     this->color += weight * sampleColor;
     this->alpha += weight;
   }
 };
+using Accumulator = BasicAccumulator<float>;
 }
 
 #endif

@@ -31,16 +31,16 @@ int checkView(const glm::dmat4& worldToNdc, bool shade)
   frame.blue = { { 0.0, 2.0 }, { c.b, c.b } };
   frame.unitDistance = u;
   frame.background = background;
-  frame.shade = shade;
-  frame.ambient = 0.3;
-  frame.diffuse = 0.5;
+  frame.shading.enabled = shade;
+  frame.shading.ambient = 0.3;
+  frame.shading.diffuse = 0.5;
   frame.scalarRange[0] = 0.0;
   frame.scalarRange[1] = 1.0;
   frame.threads = 2;
   std::vector<float> rgb(3 * frame.width * frame.height);
   hv::renderReference(frame, rgb.data());
 
-  const double shading = shade ? frame.ambient + frame.diffuse : 1.0;
+  const double shading = shade ? frame.shading.ambient + frame.shading.diffuse : 1.0;
   const hv::ViewGeometry view(worldToNdc, frame.width, frame.height);
   int inside = 0;
   for (int py = 0; py < frame.height; ++py)
