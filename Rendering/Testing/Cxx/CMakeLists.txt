@@ -22,6 +22,7 @@ add_executable(hvRenderingTests ${rendering_driver_sources})
 target_link_libraries(hvRenderingTests PRIVATE
   HybridVolume::Rendering
   HybridVolume::RenderingCore
+  HybridVolume::Filters
   VTK::InteractionStyle
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore

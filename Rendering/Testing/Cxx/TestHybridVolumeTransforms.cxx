@@ -6,32 +6,15 @@
 // follows the optical model's world-space conventions) to at least 38 dB.
 #include "hvTestScenes.h"
 
+#include "vtkHybridVolumeImageCompare.h"
 #include "vtkHybridVolumeReference.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkTransform.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <cmath>
-
-namespace
-{
-double psnrAgainst(const std::vector<unsigned char>& pixels, vtkImageData* reference)
-{
-  vtkDataArray* ref = reference->GetPointData()->GetScalars();
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < ref->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const double d = pixels[3 * i + c] / 255.0 - ref->GetComponent(i, c);
-      sum += d * d;
-    }
-  }
-  const double rmse = std::sqrt(sum / (3.0 * ref->GetNumberOfTuples()));
-  return 20.0 * std::log10(1.0 / std::max(rmse, 1e-12));
-}
-}
 
 int TestHybridVolumeTransforms(int argc, char* argv[])
 {
@@ -117,7 +100,16 @@ int TestHybridVolumeTransforms(int argc, char* argv[])
     {
       return EXIT_FAILURE;
     }
-    const double psnr = psnrAgainst(bounded, reference->GetOutput());
+    // The window holds the bounded frame: measure it with the project's error filter.
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    grab->SetInputBufferTypeToRGB();
+    vtkNew<vtkHybridVolumeImageCompare> compare;
+    compare->SetInputConnection(0, grab->GetOutputPort());
+    compare->SetInputData(1, reference->GetOutput());
+    compare->Update();
+    const double psnr = compare->GetPSNR();
     std::cout << "against the reference: " << psnr << " dB\n";
     failures += psnr >= 38.0 ? 0 : 1;
   }
