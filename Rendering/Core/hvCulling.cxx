@@ -3,6 +3,8 @@
 #include "hvParallel.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace hv
 {
@@ -43,20 +45,26 @@ void planeRanges(const Field<T>& field, int k, int brickSize, const glm::ivec3& 
     {
       const int i0 = bi * brickSize;
       const int i1 = std::min(i0 + brickSize, dims.x - 1);
-      float lo = field.value(i0, j0, k);
-      float hi = lo;
+      // Non-finite voxels are left out: the field is not finite in the cells around them, and
+      // there it adds nothing (optical model).
+      float lo = std::numeric_limits<float>::infinity();
+      float hi = -lo;
       for (int j = j0; j <= j1; ++j)
       {
         for (int i = i0; i <= i1; ++i)
         {
           const float v = field.value(i, j, k);
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
+          if (std::isfinite(v))
+          {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
         }
       }
       std::uint8_t* r = out + 2 * (bi + bricks.x * bj);
-      r[0] = static_cast<std::uint8_t>(bins.bin(lo));
-      r[1] = static_cast<std::uint8_t>(bins.bin(hi));
+      const bool empty = lo > hi;
+      r[0] = static_cast<std::uint8_t>(empty ? ValueBins::Count - 1 : bins.bin(lo));
+      r[1] = static_cast<std::uint8_t>(empty ? 0 : bins.bin(hi));
     }
   }
 }

@@ -21,10 +21,12 @@ public:
 
   ValueBins(double low = 0.0, double high = 1.0);
 
+  /// The bin of a value, clamped to [0, Count - 1] (comparisons before the cast, so that no
+  /// value, infinite ones included, overflows the integer; NaN gives bin 0).
   int bin(double value) const
   {
-    const int b = static_cast<int>((value - this->Low) * this->Scale);
-    return b < 0 ? 0 : (b >= Count ? Count - 1 : b);
+    const double x = (value - this->Low) * this->Scale;
+    return !(x >= 0.0) ? 0 : (x >= Count ? Count - 1 : static_cast<int>(x));
   }
   double binLow(int b) const { return this->Low + b * this->Width; }
   double binHigh(int b) const { return this->Low + (b + 1) * this->Width; }
@@ -46,7 +48,8 @@ struct HVRENDERINGCORE_EXPORT BrickRanges
 {
   int brickSize = 1;
   glm::ivec3 bricks{ 0 };
-  /// Two bytes per brick, x fastest: lowest bin, highest bin.
+  /// Two bytes per brick, x fastest: lowest bin, highest bin; (255, 0), an empty range, for a
+  /// brick with no finite voxel.
   std::vector<std::uint8_t> ranges;
 
   /// Centre of slab `slab` along `axis`, and the largest half thickness of any slab, in index

@@ -101,12 +101,19 @@ IsoHit firstIsoCrossing(const Field<T>& field, const glm::dvec3& origin,
     double corners[8];
     double low = std::numeric_limits<double>::infinity();
     double high = -low;
+    bool finite = true;
     for (int corner = 0; corner < 8; ++corner)
     {
       corners[corner] =
         field.value(cell.x + (corner & 1), cell.y + ((corner >> 1) & 1), cell.z + (corner >> 2));
       low = std::min(low, corners[corner]);
       high = std::max(high, corners[corner]);
+      finite = finite && std::isfinite(corners[corner]);
+    }
+    // A cell with a non-finite corner is not finite anywhere inside: it holds no surface.
+    if (!finite)
+    {
+      low = std::numeric_limits<double>::infinity();
     }
     // The cubic is expanded about where the ray enters the cell's slab along its major axis: a
     // reference that depends only on the ray and the cell, never on where traversal started.

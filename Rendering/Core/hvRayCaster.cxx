@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hv
@@ -22,6 +23,47 @@ struct Segment
   double stop = 0.0;  ///< last distance that must be covered by samples
 };
 
+/**
+ * The samples [firstSample, endSample) that cover `seg` with steps of `step` (sample m at
+ * entry + (m + 1/2) step), computed in double so that no step, however small, overflows an
+ * integer; at most maxSamples of them (the rest of the ray is dropped and counted).
+ */
+bool sampleRange(const Segment& seg, double step, long maxSamples, long& firstSample,
+  long& endSample, RayCastStatistics& stats)
+{
+  if (!(step > 0.0) || !(seg.stop > seg.start))
+  {
+    return false;
+  }
+  const double startIndex = static_cast<double>(firstSampleIndex(seg.start - seg.entry, step));
+  const double endIndex = std::ceil((seg.stop - seg.entry) / step - 0.5);
+  if (!(endIndex > startIndex))
+  {
+    return false;
+  }
+  const double limit = static_cast<double>(std::max(maxSamples, 1L));
+  if (endIndex - startIndex > limit)
+  {
+    ++stats.truncatedRays;
+  }
+  firstSample = static_cast<long>(startIndex);
+  endSample = static_cast<long>(std::min(endIndex, startIndex + limit));
+  return true;
+}
+
+/// Index-space gradients to world space, scaled so that the scalar range over the smallest voxel
+/// spacing has length 1: shading works on float data whose values are as small as 1e-30 or as
+/// large as 1e30 (the squared length of a raw gradient would underflow or overflow a float).
+glm::mat3 normalizedGradientToWorld(const glm::dmat4& indexToWorld, const TransferTable& table)
+{
+  const glm::dmat3 linear(indexToWorld);
+  const double spacing =
+    std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  const double range = table.high() - table.low();
+  const double scale = range > 0.0 && spacing > 0.0 ? spacing / range : 1.0;
+  return glm::mat3(glm::transpose(glm::inverse(linear)) * scale);
+}
+
 class FrameCaster
 {
 public:
@@ -29,7 +71,7 @@ public:
     : Frame(frame)
     , View(frame.worldToNdc, frame.width, frame.height)
     , WorldToIndex(glm::inverse(frame.indexToWorld))
-    , GradientToWorld(glm::transpose(glm::inverse(glm::dmat3(frame.indexToWorld))))
+    , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
     , BoxMax(glm::dvec3(frame.volume.dims - 1))
   {
   }
@@ -159,7 +201,8 @@ public:
     }
     const glm::vec3 g = this->GradientToWorld * field.gradient(p);
     const float magnitude = glm::length(g);
-    return magnitude > this->Frame.minimumGradient
+    // A gradient that is not finite (next to a non-finite voxel) counts as zero (optical model).
+    return std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient
       ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
       : shadeFlat(color, shading);
   }
@@ -205,73 +248,111 @@ public:
     const double step = this->Frame.sampleDistance;
     // Sample m lies at entry + (m + 1/2) step. Positions are computed from m, never accumulated,
     // so that a ray that skips takes bit-identical samples to one that does not.
-    const long firstSample = firstSampleIndex(seg.start - seg.entry, step);
-    const long endSample = static_cast<long>(std::ceil((seg.stop - seg.entry) / step - 0.5));
-    if (firstSample >= endSample)
+    long firstSample = 0;
+    long endSample = 0;
+    if (!sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats))
     {
       return;
     }
     ++stats.raysCast;
     const TransferTable& table = *this->Frame.table;
     const glm::vec3 worldDirection(ray.direction);
-    const glm::vec3 entryPoint(origin + seg.entry * direction);
-    const glm::vec3 delta(step * direction);
+    const glm::dvec3 entryPoint(origin + seg.entry * direction);
+    const glm::dvec3 delta(step * direction);
     const float termination = this->Frame.earlyTerminationOpacity;
     const float refinement = this->Frame.refinementThreshold;
-    auto position = [&](float m) { return entryPoint + (m + 0.5f) * delta; };
+    auto position = [&](double m) { return glm::vec3(entryPoint + (m + 0.5) * delta); };
 
-    // The ray is a chain of segments [sample m, sample m + 1]. A segment whose two ends differ
-    // in opacity by more than the refinement threshold (a steep transfer function crossing the
-    // ray: a surface) is integrated with sub-steps; any other is represented by its first sample.
+    // A classified point of the ray: its table coordinate (-1 where the scalar is not finite)
+    // and the extinction integral up to it.
+    struct Point
+    {
+      float x = -1.0f;
+      double e = 0.0;
+    };
+    long long samples = 0;
+    auto classify = [&](double m)
+    {
+      ++samples;
+      Point q;
+      q.x = table.coordinate(field.sample(position(m)));
+      q.e = q.x < 0.0f ? 0.0 : table.extinctionIntegral(q.x);
+      return q;
+    };
+
+    // The ray is a chain of steps [sample m, sample m + 1], each integrated for a scalar that
+    // varies linearly along it (pre-integration: a transfer-function feature between two
+    // samples is not lost) and shaded at its middle. A step across which the opacity changes
+    // sharply (a steep transfer function crossing the ray: a surface) is split into sub-steps of
+    // the true field. Where the scalar is not finite the ray holds nothing: a step with one such
+    // end keeps the half next to its finite end. The first sample of a ray that starts at its
+    // entry, and its last sample, also stand for the half step beyond them.
     Accumulator acc;
-    long long samples = 1;
-    glm::vec3 p = position(static_cast<float>(firstSample));
-    glm::vec4 current = table.lookup(field.sample(p));
     long long firstVisible = -1;
     long long lastVisible = -1;
-    for (long m = firstSample; m < endSample; ++m)
+    auto add = [&](const Point& a, const Point& b, double length, double middle, long m)
     {
-      const bool hasNext = m + 1 < endSample;
-      glm::vec3 nextP(0.0f);
-      glm::vec4 next(0.0f);
-      if (hasNext)
+      glm::vec4 classified;
+      if (a.x >= 0.0f && b.x >= 0.0f)
       {
-        nextP = position(static_cast<float>(m + 1));
-        next = table.lookup(field.sample(nextP));
-        ++samples;
+        if (a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f))
+        {
+          return; // no extinction anywhere between the two values
+        }
+        classified = table.integrate(a.x, b.x, a.e, b.e, length);
       }
-      const float change = hasNext ? std::abs(next.a - current.a) : 0.0f;
+      else if (a.x >= 0.0f || b.x >= 0.0f)
+      {
+        const Point& finite = a.x >= 0.0f ? a : b;
+        classified = table.integrate(finite.x, finite.x, finite.e, finite.e, 0.5 * length);
+      }
+      else
+      {
+        return;
+      }
+      if (!(classified.a > 0.0f))
+      {
+        return;
+      }
+      acc.add(this->sampleColor(field, position(middle), classified, worldDirection), classified.a);
+      lastVisible = m;
+      firstVisible = firstVisible < 0 ? m : firstVisible;
+    };
+
+    Point current = classify(static_cast<double>(firstSample));
+    if (firstSample == 0)
+    {
+      add(current, current, 0.5 * step, 0.0, 0);
+    }
+    for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+    {
+      const double sm = static_cast<double>(m);
+      if (m + 1 >= endSample)
+      {
+        add(current, current, 0.5 * step, sm, m);
+        break;
+      }
+      const Point next = classify(sm + 1.0);
+      const bool finite = current.x >= 0.0f && next.x >= 0.0f;
+      const bool visible = !(current.e == next.e && current.x != next.x);
+      const float change =
+        finite && visible ? std::abs(table.entry(next.x).a - table.entry(current.x).a) : 0.0f;
       if (refinement > 0.0f && change > refinement)
       {
         const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
-        const float inverse = 1.0f / static_cast<float>(substeps);
+        const double inverse = 1.0 / substeps;
+        Point a = current;
         for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
-          const glm::vec3 q = position(static_cast<float>(m) + (j + 0.5f) * inverse);
-          const glm::vec4 classified = table.lookup(field.sample(q));
-          ++samples;
-          if (classified.a <= 0.0f)
-          {
-            continue;
-          }
-          // Opacity of a sub-step: 1 - (1 - alpha)^(1 / substeps).
-          const float alpha = 1.0f - std::pow(1.0f - classified.a, inverse);
-          acc.add(this->sampleColor(field, q, classified, worldDirection), alpha);
-          lastVisible = m;
-          firstVisible = firstVisible < 0 ? m : firstVisible;
+          const Point b = j + 1 == substeps ? next : classify(sm + (j + 1) * inverse);
+          add(a, b, step * inverse, sm + (j + 0.5) * inverse, m);
+          a = b;
         }
       }
-      else if (current.a > 0.0f)
+      else
       {
-        acc.add(this->sampleColor(field, p, current, worldDirection), current.a);
-        lastVisible = m;
-        firstVisible = firstVisible < 0 ? m : firstVisible;
+        add(current, next, step, sm + 0.5, m);
       }
-      if (acc.alpha >= termination)
-      {
-        break;
-      }
-      p = nextP;
       current = next;
     }
     stats.samples += samples;
@@ -319,6 +400,7 @@ RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
     total.samples += s.samples;
     total.oracleSamples += s.oracleSamples;
     total.cellsVisited += s.cellsVisited;
+    total.truncatedRays += s.truncatedRays;
   }
   return total;
 }

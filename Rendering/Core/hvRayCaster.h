@@ -39,7 +39,13 @@ struct RayCastFrame
   /// A segment between two samples whose opacities differ by more than this is integrated with
   /// up to 16 sub-steps (change / threshold of them); 0 turns refinement off.
   float refinementThreshold = 1.0f / 16.0f;
-  float minimumGradient = 0.0f;      ///< world-space |grad f| below which a sample is shaded flat
+  /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest
+  /// voxel spacing (world space): the optical model's threshold, independent of the data's scale.
+  float minimumGradient = 1e-6f;
+  /// At most this many samples per ray (steps of sampleDistance); a longer ray is cut there and
+  /// counted in RayCastStatistics::truncatedRays. The caller chooses a step that keeps rays
+  /// within it; this bound only guarantees that no frame does unbounded work.
+  long maxSamplesPerRay = 1L << 16;
   int threads = 0;                   ///< <= 0: all hardware threads
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
   bool usePassOneBounds = false;
@@ -67,14 +73,17 @@ struct RayCastStatistics
   /// Samples an ideal skipper would still take: per ray, from the first to the last sample with
   /// non-zero opacity before termination.
   long long oracleSamples = 0;
+  long long truncatedRays = 0; ///< rays cut at maxSamplesPerRay
 };
 
 /**
  * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
  * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
- * opacity reaches earlyTerminationOpacity. Segments between samples across which the opacity
- * changes sharply are refined (refinementThreshold).
+ * opacity reaches earlyTerminationOpacity. Each step between two samples is pre-integrated for a
+ * scalar varying linearly along it (TransferTable::integrate) and shaded at its middle; steps
+ * across which the opacity changes sharply are split into sub-steps (refinementThreshold).
+ * Non-finite scalars add nothing.
  */
 HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);
 }

@@ -6,7 +6,9 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hv
 {
@@ -69,7 +71,10 @@ HVRENDERINGCORE_EXPORT bool clipSegmentToBox(const glm::dvec3& origin, const glm
  */
 inline long firstSampleIndex(double distanceToStart, double step)
 {
-  return distanceToStart <= 0.0 ? 0 : static_cast<long>(std::floor(distanceToStart / step));
+  // In double, and bounded, so that no distance or step (however small) overflows the index.
+  constexpr double largest = static_cast<double>(std::numeric_limits<long>::max() / 4);
+  const double m = distanceToStart > 0.0 && step > 0.0 ? std::floor(distanceToStart / step) : 0.0;
+  return static_cast<long>(std::min(m, largest));
 }
 }
 

@@ -23,11 +23,10 @@ namespace
 {
 template <typename T>
 void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
-  const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step, int py,
-  float* rgb)
+  const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
+  double minimumGradient, int py, float* rgb)
 {
   const glm::dvec3 boxMax(frame.volume.dims - 1);
-  const double minimumGradient = 1e-6 * (frame.scalarRange[1] - frame.scalarRange[0]);
   for (int px = 0; px < frame.width; ++px)
   {
     const std::size_t pixel = static_cast<std::size_t>(py) * frame.width + px;
@@ -58,6 +57,10 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         const double t = segmentStart + 0.5 * segmentLength;
         const glm::dvec3 p = origin + t * direction;
         const double v = field.sample(p);
+        if (!std::isfinite(v))
+        {
+          continue; // a non-finite scalar adds nothing (optical model)
+        }
         const double a = frame.opacity(v);
         if (a <= 0.0)
         {
@@ -69,7 +72,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         {
           const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
           const double magnitude = glm::length(g);
-          c = magnitude > minimumGradient
+          c = std::isfinite(magnitude) && magnitude > minimumGradient
             ? shadeHeadlight(c, std::abs(glm::dot(g, ray.direction)) / magnitude, frame.shading)
             : shadeFlat(c, frame.shading);
         }
@@ -98,12 +101,18 @@ double renderReference(const ReferenceFrame& frame, float* rgb)
   const ViewGeometry view(frame.worldToNdc, frame.width, frame.height);
   const glm::dmat4 worldToIndex = glm::inverse(frame.indexToWorld);
   const glm::dmat3 gradientToWorld = glm::transpose(glm::inverse(linear));
+  // Flat shading below 1e-6 of the scalar range per (smallest) voxel spacing: the same threshold
+  // at any scale of the data or of its spacing.
+  const double minimumGradient = 1e-6 * (frame.scalarRange[1] - frame.scalarRange[0]) / spacing;
   dispatchField(frame.volume,
     [&](const auto& field)
     {
       parallelFor(frame.height, frame.threads,
         [&](int py, int)
-        { referenceRow(field, frame, view, worldToIndex, gradientToWorld, step, py, rgb); });
+        {
+          referenceRow(
+            field, frame, view, worldToIndex, gradientToWorld, step, minimumGradient, py, rgb);
+        });
     });
   return step;
 }

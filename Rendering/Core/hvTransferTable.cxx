@@ -2,10 +2,18 @@
 
 namespace hv
 {
+namespace
+{
+/// The optical model clamps a slab's opacity below 1, so that its extinction stays finite.
+double clampOpacity(double opacity)
+{
+  return std::min(std::max(opacity, 0.0), 1.0 - 1e-6);
+}
+}
+
 double correctOpacity(double opacity, double step, double unitDistance)
 {
-  const double a = std::min(std::max(opacity, 0.0), 1.0 - 1e-6);
-  return 1.0 - std::pow(1.0 - a, step / unitDistance);
+  return 1.0 - std::pow(1.0 - clampOpacity(opacity), step / unitDistance);
 }
 
 void TransferTable::build(const float* rgb, const float* opacity, int size, double low, double high,
@@ -13,16 +21,73 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
 {
   size = std::max(size, 2);
   this->Entries.resize(size);
+  this->Extinction.resize(size);
+  this->ExtinctionSum.resize(size);
+  this->EmissionSum.resize(size);
   for (int i = 0; i < size; ++i)
   {
-    this->Entries[i] = glm::vec4(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2],
-      static_cast<float>(correctOpacity(opacity[i], step, unitDistance)));
+    // NaN opacities (a broken function) are transparent; values above 1 clamp (optical model).
+    const double a = std::isnan(opacity[i]) ? 0.0 : clampOpacity(opacity[i]);
+    const glm::vec3 color = glm::clamp(glm::vec3(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]), 0.0f,
+      1.0f);
+    this->Entries[i] = glm::vec4(color, static_cast<float>(correctOpacity(a, step, unitDistance)));
+    this->Extinction[i] = -std::log(1.0 - a) / unitDistance;
+  }
+  // Running integrals over the table coordinate, exact for the extinction (and its product with
+  // the colour) varying linearly between entries.
+  this->ExtinctionSum[0] = 0.0;
+  this->EmissionSum[0] = glm::dvec3(0.0);
+  for (int i = 1; i < size; ++i)
+  {
+    const double s0 = this->Extinction[i - 1];
+    const double s1 = this->Extinction[i];
+    this->ExtinctionSum[i] = this->ExtinctionSum[i - 1] + 0.5 * (s0 + s1);
+    this->EmissionSum[i] = this->EmissionSum[i - 1] +
+      0.5 * (s0 * glm::dvec3(glm::vec3(this->Entries[i - 1])) +
+              s1 * glm::dvec3(glm::vec3(this->Entries[i])));
   }
   this->Low = low;
   this->High = high;
+  this->Step = step;
   this->Offset = static_cast<float>(low);
   this->Scale = high > low ? static_cast<float>((size - 1) / (high - low)) : 0.0f;
   this->LastIndex = static_cast<float>(size - 1);
   this->LastCell = size - 2;
+}
+
+glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, double length) const
+{
+  const double dx = static_cast<double>(x1) - x0;
+  if (std::abs(dx) < 1e-3)
+  {
+    // Nearly constant over the step: the value in its middle.
+    const float xm = 0.5f * (x0 + x1);
+    const int i = std::min(static_cast<int>(xm), this->LastCell);
+    const double w = static_cast<double>(xm) - i;
+    const double sigma = this->Extinction[i] + w * (this->Extinction[i + 1] - this->Extinction[i]);
+    if (!(sigma > 0.0))
+    {
+      return glm::vec4(0.0f);
+    }
+    const float alpha = static_cast<float>(-std::expm1(-sigma * length));
+    return glm::vec4(glm::vec3(this->entry(xm)), alpha);
+  }
+  const double extinction = e1 - e0; // same sign as dx
+  const double opticalDepth = extinction / dx * length;
+  if (!(opticalDepth > 0.0))
+  {
+    return glm::vec4(0.0f);
+  }
+  auto emission = [this](float x)
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const double w = static_cast<double>(x) - i;
+    const glm::dvec3 q0 = this->Extinction[i] * glm::dvec3(glm::vec3(this->Entries[i]));
+    const glm::dvec3 q1 = this->Extinction[i + 1] * glm::dvec3(glm::vec3(this->Entries[i + 1]));
+    return this->EmissionSum[i] + w * (q0 + 0.5 * w * (q1 - q0));
+  };
+  const glm::dvec3 color = glm::clamp((emission(x1) - emission(x0)) / extinction, 0.0, 1.0);
+  const float alpha = static_cast<float>(-std::expm1(-opticalDepth));
+  return glm::vec4(glm::vec3(color), alpha);
 }
 }

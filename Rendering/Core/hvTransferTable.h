@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hv
@@ -19,37 +20,81 @@ HVRENDERINGCORE_EXPORT double correctOpacity(double opacity, double step, double
 /**
  * Post-classification table: colour and step-corrected opacity sampled uniformly over the scalar
  * range [low, high], linearly interpolated between entries. Values outside the range clamp, as
- * VTK's transfer functions do by default.
+ * VTK's transfer functions do by default; a value that is not finite (NaN, +-Inf) is transparent
+ * (optical model, "Non-finite voxels").
+ *
+ * It also holds the running integrals of the extinction over the scalar value, from which a step
+ * whose scalar varies linearly between two samples is integrated exactly (pre-integrated
+ * classification, Engel et al. 2001, without self-attenuation inside the step): thin features of
+ * the transfer function between two samples are not lost.
  */
 class HVRENDERINGCORE_EXPORT TransferTable
 {
 public:
-  /// rgb: 3 * size values, opacity: size values (per unitDistance), both sampled at
-  /// low + i (high - low) / (size - 1). `step` is the sample distance in the same units as
-  /// unitDistance.
+  /// rgb: 3 * size values, opacity: size values (per unitDistance, clamped to [0, 1 - 1e-6]),
+  /// both sampled at low + i (high - low) / (size - 1). `step` is the sample distance in the same
+  /// units as unitDistance.
   void build(const float* rgb, const float* opacity, int size, double low, double high, double step,
     double unitDistance);
 
   bool empty() const { return this->Entries.empty(); }
   double low() const { return this->Low; }
   double high() const { return this->High; }
+  double step() const { return this->Step; }
 
-  /// rgb colour and step opacity at scalar value v.
-  glm::vec4 lookup(float v) const
+  /// Table coordinate of scalar v in [0, size - 1] (clamped), or -1 where v is not finite.
+  float coordinate(float v) const
   {
-    const float x = std::min(std::max((v - this->Offset) * this->Scale, 0.0f), this->LastIndex);
+    if (!(std::abs(v) <= std::numeric_limits<float>::max()))
+    {
+      return -1.0f;
+    }
+    return std::min(std::max((v - this->Offset) * this->Scale, 0.0f), this->LastIndex);
+  }
+
+  /// rgb colour and step opacity at table coordinate x (>= 0).
+  glm::vec4 entry(float x) const
+  {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const float w = x - static_cast<float>(i);
     return this->Entries[i] + w * (this->Entries[i + 1] - this->Entries[i]);
   }
 
+  /// rgb colour and step opacity at scalar value v; zero where v is not finite.
+  glm::vec4 lookup(float v) const
+  {
+    const float x = this->coordinate(v);
+    return x < 0.0f ? glm::vec4(0.0f) : this->entry(x);
+  }
+
   /// Step opacity only (the cheap test that precedes gradients and shading).
   float opacity(float v) const { return this->lookup(v).a; }
 
+  /// Integral of the extinction (per world unit) over the table coordinate, from 0 to x >= 0.
+  double extinctionIntegral(float x) const
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const double w = static_cast<double>(x) - i;
+    const double s0 = this->Extinction[i];
+    return this->ExtinctionSum[i] + w * (s0 + 0.5 * w * (this->Extinction[i + 1] - s0));
+  }
+
+  /**
+   * A step of world length `length` whose scalar runs linearly from table coordinate x0 to x1
+   * (both >= 0), given their extinction integrals e0 and e1: its colour (the extinction-weighted
+   * mean over the step, not premultiplied) and opacity 1 - exp(-integral of the extinction).
+   * Exact for a piecewise-linear extinction (up to the table's resolution).
+   */
+  glm::vec4 integrate(float x0, float x1, double e0, double e1, double length) const;
+
 private:
   std::vector<glm::vec4> Entries;
+  std::vector<double> Extinction;      ///< per world unit, at each entry
+  std::vector<double> ExtinctionSum;   ///< integral of Extinction from entry 0 to entry i
+  std::vector<glm::dvec3> EmissionSum; ///< integral of Extinction * colour likewise
   double Low = 0.0;
   double High = 1.0;
+  double Step = 1.0;
   float Offset = 0.0f;
   float Scale = 1.0f;
   float LastIndex = 1.0f;
