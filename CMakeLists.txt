@@ -70,6 +70,12 @@ set(HYBRIDVOLUME_PYTHON_BUILD_DIR
 set(HYBRIDVOLUME_PYTHON_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH
   "Python interpreter that imports VTK (tests and examples)")
 
+# The shared test scenes, defined before vtk_module_build because the modules' own tests, which
+# link them, are added inside it.
+if (BUILD_TESTING)
+  add_subdirectory(Testing/Common)
+endif ()
+
 set(BUILD_SHARED_LIBS ON)
 vtk_module_build(
   MODULES ${hybridvolume_modules}

@@ -1,9 +1,11 @@
 #include "vtkHybridVolumePresets.h"
 
+#include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkRenderer.h"
 #include "vtkVolumeProperty.h"
 
 #include <string>
@@ -34,6 +36,11 @@ const KnownThreshold KnownThresholds[] = {
   { "bucky", 60.0 },
   { "lidc", 100.0 },
 };
+
+// The oblique view's turns, in degrees: away from every axis, so that no face of the volume is
+// seen head-on.
+constexpr double ObliqueAzimuth = 35.0;
+constexpr double ObliqueElevation = 25.0;
 }
 
 double vtkHybridVolumePresets::GetThreshold(
@@ -98,6 +105,25 @@ void vtkHybridVolumePresets::ApplyShading(vtkVolumeProperty* property)
   property->SetSpecularPower(20.0);
 }
 
+void vtkHybridVolumePresets::ApplyObliqueView(vtkRenderer* renderer, bool parallel)
+{
+  if (!renderer)
+  {
+    return;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetParallelProjection(parallel);
+  // A known start, so that the view does not depend on where the camera was.
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, 0.0, 1.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  renderer->ResetCamera();
+  camera->Azimuth(ObliqueAzimuth);
+  camera->Elevation(ObliqueElevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCameraClippingRange();
+}
+
 void vtkHybridVolumePresets::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -107,4 +133,6 @@ void vtkHybridVolumePresets::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << known.name << " (" << known.threshold << ")";
   }
   os << "\n";
+  os << indent << "Oblique view: azimuth " << ObliqueAzimuth << ", elevation " << ObliqueElevation
+     << " degrees\n";
 }

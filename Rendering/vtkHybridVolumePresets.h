@@ -1,14 +1,15 @@
 /**
  * @class   vtkHybridVolumePresets
- * @brief   Steep (iso-like) and smooth transfer functions for the project's data sets.
+ * @brief   Transfer functions, shading and the oblique view of the project's scenes.
  *
  * The examples, the tests and the benchmark render the same scenes; this class holds their
- * transfer functions in one place. A steep function rises from 0 to full opacity over 2% of the
- * scalar range at the data set's threshold (an MC-like surface, the paper's first image column);
- * a smooth one rises slowly from the threshold to 0.6 at the top of the range (semi-transparent
- * material, the second column). Thresholds are known for the data sets in ../shared/data
- * (aneurism, engine, cthead8, mrhead, cranium, stent, teapot, walnut, bunny, ...); other names
- * get 30% of the scalar range.
+ * transfer functions, their shading and their oblique view in one place, so that a C++ test and
+ * the Python benchmark set a scene up the same way. A steep function rises from 0 to full opacity
+ * over 2% of the scalar range at the data set's threshold (an MC-like surface, the paper's first
+ * image column); a smooth one rises slowly from the threshold to 0.6 at the top of the range
+ * (semi-transparent material, the second column). Thresholds are known for the data sets in
+ * ../shared/data (aneurism, engine, cthead8, mrhead, cranium, stent, teapot, walnut, bunny, ...);
+ * other names get 30% of the scalar range.
  *
  * @sa vtkHybridVolumeMapper
  */
@@ -18,6 +19,7 @@
 #include "hvRenderingModule.h" // For export macro
 #include "vtkObject.h"
 
+class vtkRenderer;
 class vtkVolumeProperty;
 
 class HVRENDERING_EXPORT vtkHybridVolumePresets : public vtkObject
@@ -45,6 +47,14 @@ public:
    * specular 0.3, specular power 20, linear interpolation.
    */
   static void ApplyShading(vtkVolumeProperty* property);
+
+  /**
+   * Puts `renderer`'s active camera in the oblique view of the tests and the benchmark, the same
+   * whatever the camera did before: looking down -z with y up, reset to the visible props,
+   * turned 35 degrees about up (azimuth) and 25 about right (elevation), clipping range reset.
+   * `parallel` selects parallel projection, else perspective. Does nothing for a null renderer.
+   */
+  static void ApplyObliqueView(vtkRenderer* renderer, bool parallel);
 
 protected:
   vtkHybridVolumePresets() = default;

@@ -1,8 +1,8 @@
 create_test_sourcelist(accuracy_driver_sources hvAccuracyTests.cxx
   TestReferenceConvergence.cxx TestHybridVolumeAccuracy.cxx)
 add_executable(hvAccuracyTests ${accuracy_driver_sources})
-target_include_directories(hvAccuracyTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hvAccuracyTests PRIVATE HybridVolume::Rendering HybridVolume::Filters
+target_link_libraries(hvAccuracyTests PRIVATE hvTestScenes
+  HybridVolume::Rendering HybridVolume::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingVolume VTK::TestingCore)
 vtk_module_autoinit(TARGETS hvAccuracyTests MODULES VTK::RenderingOpenGL2)

@@ -2,9 +2,11 @@
 // vtkHybridVolumeImageCompare on 128x128 windows: the mapper at default settings reaches at least
 // 40 dB PSNR on the aneurism and the engine, steep and smooth, perspective and parallel; and
 // skipping is lossless by the error filter (bounded against entry-to-exit: at most 1/255).
-#include "hvAccuracyScene.h"
+#include "hvTestScenes.h"
 
-using namespace hvaccuracy;
+#include <cstdio>
+
+using namespace hvtest;
 
 int TestHybridVolumeAccuracy(int argc, char* argv[])
 {

@@ -1,9 +1,11 @@
 // Halving the reference's step changes its image by less than 0.1/255 RMSE on a real case: the
 // aneurism with the smooth transfer function, shaded, 128x128, perspective (one of the cases the
 // optical model measured; strongly shaded ones converge only linearly, see optical-model.md).
-#include "hvAccuracyScene.h"
+#include "hvTestScenes.h"
 
-using namespace hvaccuracy;
+#include <cstdio>
+
+using namespace hvtest;
 
 int TestReferenceConvergence(int argc, char* argv[])
 {

@@ -346,21 +346,22 @@ def set_named_view(renderer, view):
     """Puts the active camera in one of the benchmark's views of the volumes in `renderer`.
 
     axis: parallel projection, looking down -z with y up (the slice stack faces the viewer).
-    oblique: perspective, turned 35 degrees about up and 25 about right (the tests' view).
+    oblique: perspective, the tests' view (vtkHybridVolumePresets.ApplyObliqueView: turned 35
+    degrees about up and 25 about right).
     closeup: perspective from another oblique direction, the camera 1.2 bounding-sphere radii
     from the centre: near the data, which fills the window and reaches beyond it.
     """
     camera = renderer.GetActiveCamera()
+    camera.SetViewAngle(30.0)
+    if view == "oblique":
+        hybridvolume.vtkHybridVolumePresets.ApplyObliqueView(renderer, False)
+        return
     camera.SetFocalPoint(0.0, 0.0, 0.0)
     camera.SetPosition(0.0, 0.0, 1.0)
     camera.SetViewUp(0.0, 1.0, 0.0)
-    camera.SetViewAngle(30.0)
     camera.SetParallelProjection(view == "axis")
     renderer.ResetCamera()
-    if view == "oblique":
-        camera.Azimuth(35.0)
-        camera.Elevation(25.0)
-    elif view == "closeup":
+    if view == "closeup":
         camera.Azimuth(-50.0)
         camera.Elevation(20.0)
         bounds = renderer.ComputeVisiblePropBounds()

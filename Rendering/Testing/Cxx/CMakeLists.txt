@@ -20,6 +20,7 @@ endforeach ()
 create_test_sourcelist(rendering_driver_sources hvRenderingTests.cxx ${rendering_test_sources})
 add_executable(hvRenderingTests ${rendering_driver_sources})
 target_link_libraries(hvRenderingTests PRIVATE
+  hvTestScenes
   HybridVolume::Rendering
   HybridVolume::RenderingCore
   HybridVolume::Filters
@@ -27,7 +28,6 @@ target_link_libraries(hvRenderingTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
   VTK::TestingRendering)
-target_include_directories(hvRenderingTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")

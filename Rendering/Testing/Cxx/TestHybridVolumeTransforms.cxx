@@ -12,7 +12,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkTransform.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cmath>
 
@@ -101,14 +100,8 @@ int TestHybridVolumeTransforms(int argc, char* argv[])
       return EXIT_FAILURE;
     }
     // The window holds the bounded frame: measure it with the project's error filter.
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    grab->SetInputBufferTypeToRGB();
     vtkNew<vtkHybridVolumeImageCompare> compare;
-    compare->SetInputConnection(0, grab->GetOutputPort());
-    compare->SetInputData(1, reference->GetOutput());
-    compare->Update();
+    hvtest::compare(hvtest::grabImage(window), reference->GetOutput(), compare);
     const double psnr = compare->GetPSNR();
     std::cout << "against the reference: " << psnr << " dB\n";
     failures += psnr >= 38.0 ? 0 : 1;

@@ -2,6 +2,7 @@
 
 Usage: TestHybridVolumePython.py -D <data folder> -V <baseline.png> -T <temporary folder>
 """
+import math
 import sys
 
 import vtk  # noqa: F401  (VTK's Python, next to the project's package)
@@ -75,6 +76,24 @@ def main():
     result = testing.RegressionTest(0.15)
     if result == vtkTesting.FAILED:
         print("image differs from the baseline")
+        failures += 1
+
+    # The wrapped oblique view (the benchmark's and the C++ tests'), in a renderer of its own, so
+    # that the image above does not depend on it: from +z, turned 35 degrees about up, 25 about
+    # right.
+    oblique = vtkRenderer()
+    oblique.AddVolume(volume)
+    oblique.GetActiveCamera().SetPosition(3.0, -2.0, 1.0)  # wherever the camera was before
+    vtkHybridVolumePresets.ApplyObliqueView(oblique, True)
+    camera = oblique.GetActiveCamera()
+    offset = [p - f for p, f in zip(camera.GetPosition(), camera.GetFocalPoint())]
+    length = math.sqrt(sum(c * c for c in offset))
+    azimuth, elevation = math.radians(35.0), math.radians(25.0)
+    expected = [math.sin(azimuth) * math.cos(elevation), math.sin(elevation),
+                math.cos(azimuth) * math.cos(elevation)]
+    if not camera.GetParallelProjection() or max(
+            abs(c / length - e) for c, e in zip(offset, expected)) > 1e-9:
+        print("ApplyObliqueView: unexpected camera", camera.GetPosition(), camera.GetFocalPoint())
         failures += 1
     return 0 if failures == 0 else 1
 

@@ -1,12 +1,17 @@
-// Shared set-up of the rendering tests: real data from the data folder (-D), the project's
-// transfer functions, standard views, and reading the window back.
+// The test scenes of every C++ test suite (target hvTestScenes): real data from the data folder
+// (-D), the project's presets, the oblique view, an offscreen window, reading it back and the
+// reference image. One definition of each, so that the suites render a scene the same way (the
+// benchmark takes the same view and presets from vtkHybridVolumePresets).
 #ifndef hvTestScenes_h
 #define hvTestScenes_h
 
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
+#include "vtkDataArray.h"
+#include "vtkHybridVolumeImageCompare.h"
 #include "vtkHybridVolumeMapper.h"
 #include "vtkHybridVolumePresets.h"
+#include "vtkHybridVolumeReference.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -17,6 +22,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
@@ -42,7 +48,7 @@ inline std::string option(int argc, char* argv[], const char* name, const char* 
   return fallback;
 }
 
-/// Reads <data folder>/<name>.vti (the folder from -D, else HYBRIDVOLUME_DATA); null if absent.
+/// Reads <name>.vti from -D's folder, else $HYBRIDVOLUME_DATA; null if absent or without scalars.
 inline vtkSmartPointer<vtkImageData> readDataSet(int argc, char* argv[], const std::string& name)
 {
   const std::string file = name + ".vti";
@@ -62,18 +68,30 @@ inline vtkSmartPointer<vtkImageData> readDataSet(int argc, char* argv[], const s
   reader->SetFileName(path.c_str());
   reader->Update();
   vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  if (!image->GetPointData()->GetScalars())
+  {
+    std::cerr << "No point scalars in " << path << "\n";
+    return nullptr;
+  }
   return image;
+}
+
+/// Sets the project's transfer function `kind` for data set `name` and its shading on `property`.
+inline void applyPresets(
+  vtkVolumeProperty* property, vtkImageData* image, const std::string& name, const char* kind)
+{
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  vtkHybridVolumePresets::ApplyTransferFunction(property, name.c_str(), range[0], range[1], kind);
+  vtkHybridVolumePresets::ApplyShading(property);
 }
 
 /// A volume with the project's transfer function `kind` and shading for data set `name`.
 inline vtkSmartPointer<vtkVolume> makeVolume(
   vtkImageData* image, vtkHybridVolumeMapper* mapper, const std::string& name, const char* kind)
 {
-  double range[2];
-  image->GetPointData()->GetScalars()->GetRange(range);
   vtkNew<vtkVolumeProperty> property;
-  vtkHybridVolumePresets::ApplyTransferFunction(property, name.c_str(), range[0], range[1], kind);
-  vtkHybridVolumePresets::ApplyShading(property);
+  applyPresets(property, image, name, kind);
   mapper->SetInputData(image);
   auto volume = vtkSmartPointer<vtkVolume>::New();
   volume->SetMapper(mapper);
@@ -93,20 +111,10 @@ inline void makeIsoSurface(
   mapper->SetBlendModeToIsoSurface();
 }
 
-/// The oblique view of the tests, the same whatever the camera did before: looking down -z with
-/// y up, reset to the bounds, then turned 35 degrees about up and 25 about right.
+/// The oblique view of the tests and the benchmark (vtkHybridVolumePresets::ApplyObliqueView).
 inline void obliqueView(vtkRenderer* renderer, bool parallel)
 {
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetParallelProjection(parallel);
-  camera->SetFocalPoint(0.0, 0.0, 0.0);
-  camera->SetPosition(0.0, 0.0, 1.0);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  renderer->ResetCamera();
-  camera->Azimuth(35.0);
-  camera->Elevation(25.0);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCameraClippingRange();
+  vtkHybridVolumePresets::ApplyObliqueView(renderer, parallel);
 }
 
 /// An offscreen window of the given size without multisampling.
@@ -127,6 +135,18 @@ inline std::vector<unsigned char> readPixels(vtkRenderWindow* window)
   window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, pixels);
   const unsigned char* p = pixels->GetPointer(0);
   return std::vector<unsigned char>(p, p + 3 * static_cast<std::size_t>(size[0]) * size[1]);
+}
+
+/// The window's RGB pixels as an image for the error filter (re-rendered, back buffer).
+inline vtkSmartPointer<vtkImageData> grabImage(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->SetInputBufferTypeToRGB();
+  grab->Update();
+  vtkSmartPointer<vtkImageData> pixels = grab->GetOutput();
+  return pixels;
 }
 
 /// Largest absolute channel difference of two equally sized images.
@@ -184,6 +204,69 @@ inline void printStatistics(const char* label, vtkHybridVolumeMapper* mapper)
             << mapper->GetLastTotalTime() << " s, rays " << mapper->GetLastRaysCast()
             << ", samples " << mapper->GetLastSamples() << "\n";
 }
+
+/// Runs `filter` on image `a` against reference `b`; read its RMSE, PSNR, ... after.
+inline void compare(vtkImageData* a, vtkImageData* b, vtkHybridVolumeImageCompare* filter)
+{
+  filter->SetInputData(0, a);
+  filter->SetInputData(1, b);
+  filter->Update();
+}
+
+/// One data set in its own window, with the presets, the oblique view and its reference image.
+struct Scene
+{
+  vtkSmartPointer<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkHybridVolumeMapper> mapper;
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVolumeProperty> property;
+  vtkSmartPointer<vtkImageData> image;
+
+  /// Reads data set `name` into a `size` x `size` window; false if it cannot be read.
+  bool load(int argc, char* argv[], const std::string& name, int size)
+  {
+    this->image = readDataSet(argc, argv, name);
+    if (!this->image)
+    {
+      return false;
+    }
+    this->mapper->SetInputData(this->image);
+    this->volume->SetMapper(this->mapper);
+    this->volume->SetProperty(this->property);
+    this->renderer->AddVolume(this->volume);
+    this->window = makeWindow(size, size);
+    this->window->AddRenderer(this->renderer);
+    return true;
+  }
+
+  /// Applies transfer function `kind` of data set `name` and the oblique view.
+  void set(const std::string& name, const char* kind, bool parallel)
+  {
+    applyPresets(this->property, this->image, name, kind);
+    obliqueView(this->renderer, parallel);
+  }
+
+  /// Renders the window and returns its pixels.
+  vtkSmartPointer<vtkImageData> render()
+  {
+    this->window->Render();
+    return grabImage(this->window);
+  }
+
+  /// The optical model's image of the scene, step `stepFraction` x smallest spacing; null on error.
+  vtkSmartPointer<vtkImageData> reference(double stepFraction)
+  {
+    vtkNew<vtkHybridVolumeReference> reference;
+    reference->SetStepFraction(stepFraction);
+    if (!reference->Compute(this->renderer, this->volume))
+    {
+      return nullptr;
+    }
+    vtkSmartPointer<vtkImageData> result = reference->GetOutput();
+    return result;
+  }
+};
 }
 
 #endif
