@@ -40,9 +40,13 @@
 #include "vtkHybridVolumeSliceHitsFS.h"
 #include "vtkHybridVolumeSlicesVS.h"
 
+#include "vtkWeakPointer.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <new>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -122,7 +126,10 @@ struct FrameKey
 struct vtkHybridVolumeMapper::vtkInternals
 {
   // Voxel storage: a view of the input's scalars, rebuilt when the input changes.
+  // The image is compared too: two images may share one scalars array (re-spaced copies).
+  vtkWeakPointer<vtkImageData> Input;
   vtkSmartPointer<vtkDataArray> Scalars;
+  vtkTimeStamp VolumeBuilt;
   vtkMTimeType VolumeBuildTime = 0;
   hvvtk::VolumeData Data;
 
@@ -226,6 +233,48 @@ void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 namespace
 {
+/**
+ * Whether pass 1's float geometry resolves the view to a fraction of a pixel: the clip
+ * coordinates of the volume's corners, where all lie in front of the camera, are at most
+ * 2^-8 pixel of float rounding (a float carries 24 bits). A camera near or inside the volume
+ * (corners behind it) is clipped by OpenGL in homogeneous coordinates and is fine.
+ */
+bool passOneResolves(const glm::dmat4& indexToNdc, const glm::ivec3& dims, int pixels)
+{
+  double largest = 0.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 p(corner & 1 ? dims.x - 1 : 0, corner & 2 ? dims.y - 1 : 0,
+      corner & 4 ? dims.z - 1 : 0, 1.0);
+    const glm::dvec4 clip = indexToNdc * p;
+    if (!(clip.w > 0.0))
+    {
+      return true;
+    }
+    largest = std::max({ largest, std::abs(clip.x / clip.w), std::abs(clip.y / clip.w) });
+  }
+  return largest * pixels < std::ldexp(1.0, 24 - 8);
+}
+
+/// Why a viewport of width x height pixels cannot be rendered, or an empty string.
+std::string findViewportProblem(int width, int height)
+{
+  GLint maxTexture = 0;
+  GLint maxViewport[2] = { 0, 0 };
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
+  const int limit = std::min<int>(maxTexture, std::min(maxViewport[0], maxViewport[1]));
+  if (limit > 0 && (width > limit || height > limit))
+  {
+    std::ostringstream s;
+    s << "the viewport is " << width << " x " << height << " pixels; this OpenGL renders at most "
+      << limit << " x " << limit << " (GL_MAX_TEXTURE_SIZE, GL_MAX_VIEWPORT_DIMS): render a "
+      << "smaller window, or tile it with vtkRenderLargeImage";
+    return s.str();
+  }
+  return std::string();
+}
+
 /// Why `window` cannot run pass 1, or an empty string.
 std::string findContextProblem(vtkRenderWindow* window)
 {
@@ -282,14 +331,23 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
 {
   vtkInternals& in = *this->Internals;
   const vtkMTimeType inputTime = std::max(image->GetMTime(), scalars->GetMTime());
-  if (in.Scalars != scalars || inputTime > in.VolumeBuildTime)
+  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime)
   {
+    in.Input = image;
     in.Scalars = scalars;
     in.Data = hvvtk::describeVolume(image, scalars);
     in.ScalarsUploaded = false;
-    in.VolumeBuildTime = inputTime;
+    in.VolumeBuilt.Modified();
+    in.VolumeBuildTime = in.VolumeBuilt.GetMTime();
     in.BricksBuildTime = 0;
     in.TableBuildTime = 0;
+    if (in.Data.nonFiniteCount > 0)
+    {
+      vtkWarningMacro(<< "The input's scalars '" << (scalars->GetName() ? scalars->GetName() : "")
+                      << "' hold " << in.Data.nonFiniteCount << " non-finite values (NaN or "
+                      << "infinite) of " << scalars->GetNumberOfTuples()
+                      << ": they are rendered as empty space.");
+    }
   }
   if (in.BricksBuildTime == 0 || in.Bricks.brickSize != this->SliceDistance)
   {
@@ -305,9 +363,22 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
 {
   vtkInternals& in = *this->Internals;
   // Default step: half the smallest voxel edge in world space (volume matrix included).
-  const double step = this->SampleDistance > 0.0
-    ? this->SampleDistance
-    : hvvtk::halfSmallestSpacing(hvvtk::indexToWorld(vol, in.Data));
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  const double requested =
+    this->SampleDistance > 0.0 ? this->SampleDistance : hvvtk::halfSmallestSpacing(indexToWorld);
+  // No ray through the volume is longer than its diagonal: a step of diagonal / maximum keeps
+  // every ray within MaximumSamplesPerRay.
+  const double diagonal =
+    glm::length(glm::dmat3(indexToWorld) * glm::dvec3(in.Data.view.dims - 1));
+  const double step = std::max(requested, diagonal / this->MaximumSamplesPerRay);
+  if (step > requested && requested != this->WarnedSampleDistance)
+  {
+    vtkWarningMacro(<< "SampleDistance " << requested << " would take more than "
+                    << this->MaximumSamplesPerRay << " samples along the volume's diagonal ("
+                    << diagonal << "): using " << step
+                    << " instead. Raise MaximumSamplesPerRay or the SampleDistance.");
+    this->WarnedSampleDistance = requested;
+  }
   this->LastSampleDistance = step;
 
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
@@ -379,7 +450,7 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
           largest = std::max(largest, nodeY[i]);
         }
       }
-      binMax[b] = static_cast<float>(largest);
+      binMax[b] = static_cast<float>(std::min(std::max(largest, 0.0), 1.0));
     }
   }
   in.RangeOpacity = hv::rangeMaxOpacity(binMax);
@@ -399,8 +470,10 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
     {
       in.SliceTable[4 * i + c] = static_cast<float>(sliceRgb[3 * i + c]);
     }
-    in.SliceTable[4 * i + 3] = static_cast<float>(sliceOpacity[i]);
-    in.SliceTable[4 * (SliceTableSize + i)] = static_cast<float>(sliceCulling[i]);
+    // Opacities clamp to [0, 1], as the optical model and the ray caster's table do.
+    in.SliceTable[4 * i + 3] = static_cast<float>(std::min(std::max(sliceOpacity[i], 0.0), 1.0));
+    in.SliceTable[4 * (SliceTableSize + i)] =
+      static_cast<float>(std::min(std::max(sliceCulling[i], 0.0), 1.0));
   }
   in.TransferUploaded = false;
   const bool edited = in.TableBuildTime != 0;
@@ -508,6 +581,16 @@ void setMatrixUniform(vtkShaderProgram* program, const char* name, const glm::dm
   }
   program->SetUniformMatrix4x4(name, values);
 }
+
+/// The eye-depth plane of the renderer's camera in voxel index space (vec4 uniform).
+void setEyeDepthUniform(vtkShaderProgram* program, vtkRenderer* ren, const glm::dmat4& indexToWorld)
+{
+  const glm::vec4 plane(hvvtk::eyeDepthPlane(ren) * indexToWorld);
+  program->SetUniform4f("eyeDepthPlane", &plane.x);
+}
+
+/// Nothing hit: the clear value of pass 1's target (GL_MIN blending keeps anything smaller).
+constexpr float NoHit = 3.0e38f;
 }
 
 //------------------------------------------------------------------------------
@@ -553,6 +636,20 @@ bool vtkHybridVolumeMapper::UploadScalarTextures(vtkOpenGLRenderWindow* renWin)
       type = VTK_UNSIGNED_SHORT;
       offset = low;
       scale = high - low;
+    }
+    std::vector<float> finite;
+    if (v.type == hv::ScalarType::Float32 && in.Data.nonFiniteCount > 0)
+    {
+      // A texture must not hold NaN or infinities (filtering spreads them): non-finite voxels
+      // go far below the range, where the slice shaders discard them.
+      const float* values = static_cast<const float*>(v.data);
+      const float below = static_cast<float>(low - 2.0 * (high - low) - 1.0);
+      finite.resize(count);
+      for (std::size_t i = 0; i < count; ++i)
+      {
+        finite[i] = std::isfinite(values[i]) ? values[i] : below;
+      }
+      data = finite.data();
     }
     in.ScalarTexture->SetContext(renWin);
     in.ScalarTexture->SetMinificationFilter(vtkTextureObject::Linear);
@@ -615,6 +712,7 @@ void vtkHybridVolumeMapper::DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkR
   const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
   setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
   setMatrixUniform(program, "indexToWorld", indexToWorld);
+  setEyeDepthUniform(program, ren, indexToWorld);
   const glm::vec3 dims(in.Data.view.dims);
   program->SetUniform3f("dims", &dims.x);
   program->SetUniformi("stackAxis", axis);
@@ -701,6 +799,7 @@ void vtkHybridVolumeMapper::DrawBrickSlices(
   in.BrickTexture->Activate();
   in.RangeOpacityTexture->Activate();
   setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
+  setEyeDepthUniform(program, ren, indexToWorld);
   program->SetUniform3f("dims", &dims.x);
   program->SetUniformi("stackAxis", axis);
   program->SetUniformi("brickSize", in.Bricks.brickSize);
@@ -771,7 +870,19 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     in.HitTexture->SetContext(renWin);
     in.HitTexture->SetMinificationFilter(vtkTextureObject::Nearest);
     in.HitTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT);
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    if (!in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT) || glGetError() != GL_NO_ERROR)
+    {
+      in.HitTexture->ReleaseGraphicsResources(renWin);
+      state->PopFramebufferBindings();
+      vtkErrorMacro(<< "Cannot render: OpenGL could not allocate pass 1's " << width << " x "
+                    << height << " RG32F target ("
+                    << (8.0 * width * height / (1024.0 * 1024.0))
+                    << " MiB): render a smaller window, or tile it with vtkRenderLargeImage.");
+      return false;
+    }
   }
   in.Framebuffer->AddColorAttachment(0, in.HitTexture);
   in.Framebuffer->ActivateDrawBuffers(1);
@@ -800,7 +911,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     state->vtkglDisable(GL_CULL_FACE);
     state->vtkglDepthMask(GL_FALSE);
     state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglClearColor(2.0f, 2.0f, 0.0f, 0.0f);
+    state->vtkglClearColor(NoHit, NoHit, 0.0f, 0.0f);
     state->vtkglClear(GL_COLOR_BUFFER_BIT);
     state->vtkglEnable(GL_BLEND);
     state->vtkglBlendFunc(GL_ONE, GL_ONE);
@@ -832,8 +943,11 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   in.LastHit.resize(pixels);
   for (std::size_t p = 0; p < pixels; ++p)
   {
-    in.FirstHit[p] = in.HitDepths[2 * p];
-    in.LastHit[p] = 1.0f - in.HitDepths[2 * p + 1];
+    const float first = in.HitDepths[2 * p];
+    const float last = -in.HitDepths[2 * p + 1];
+    const bool hit = first < NoHit;
+    in.FirstHit[p] = hit ? first : std::numeric_limits<float>::infinity();
+    in.LastHit[p] = hit ? last : -std::numeric_limits<float>::infinity();
   }
   in.HitsValid = true;
   this->LastReadBackTime += secondsSince(readStart);
@@ -848,7 +962,17 @@ void vtkHybridVolumeMapper::DisplayImage(vtkOpenGLRenderWindow* renWin, int widt
   in.ImageTexture->SetContext(renWin);
   in.ImageTexture->SetMinificationFilter(vtkTextureObject::Nearest);
   in.ImageTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  in.ImageTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, in.Image.data());
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+  if (!in.ImageTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, in.Image.data()) ||
+    glGetError() != GL_NO_ERROR)
+  {
+    in.ImageTexture->ReleaseGraphicsResources(renWin);
+    vtkErrorMacro(<< "Cannot display the ray-cast image: OpenGL could not allocate its " << width
+                  << " x " << height << " RGBA32F texture: render a smaller window.");
+    return;
+  }
   if (!in.DisplayQuad)
   {
     in.DisplayQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkHybridVolumeDisplayFS, ""));
@@ -886,6 +1010,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     problem = hvvtk::findInputProblem(this, vol, true, image, scalars);
   }
+  if (problem.empty())
+  {
+    problem = hvvtk::findViewProblem(ren, vol);
+  }
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot render: " << problem << ".");
@@ -922,6 +1050,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  problem = findViewportProblem(width, height);
+  if (!problem.empty())
+  {
+    vtkErrorMacro(<< "Cannot render: " << problem << ".");
+    return;
+  }
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
 
   hv::RayCastFrame frame;
@@ -939,8 +1073,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.sampleDistance = this->LastSampleDistance;
   frame.earlyTerminationOpacity = static_cast<float>(this->EarlyRayTerminationOpacity);
   frame.refinementThreshold = static_cast<float>(this->RefinementThreshold);
-  frame.minimumGradient =
-    static_cast<float>(1e-6 * (in.Data.scalarRange[1] - in.Data.scalarRange[0]));
+  frame.maxSamplesPerRay = this->MaximumSamplesPerRay;
   frame.threads = this->NumberOfThreads;
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
@@ -952,7 +1085,21 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Depth of the opaque geometry already in the window: rays end there.
   Clock::time_point start = Clock::now();
-  in.SceneDepth.resize(pixels);
+  try
+  {
+    in.SceneDepth.resize(pixels);
+    in.Image.resize(4 * pixels);
+  }
+  catch (const std::bad_alloc&)
+  {
+    in.SceneDepth.clear();
+    in.Image.clear();
+    in.LastImageValid = false;
+    vtkErrorMacro(<< "Cannot render: not enough memory for the " << width << " x " << height
+                  << " frame (" << (20.0 * pixels / (1024.0 * 1024.0))
+                  << " MiB of float buffers): render a smaller window.");
+    return;
+  }
   this->ReadSceneDepth(renWin, originX, originY, width, height);
   frame.sceneDepth = in.SceneDepth.data();
   this->LastReadBackTime += secondsSince(start);
@@ -974,21 +1121,25 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   else
   {
     in.LastImageValid = false;
-    if (this->UsePassOneBounds)
+    // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
+    // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
+    // image the bounds would give.
+    if (this->UsePassOneBounds && passOneResolves(frame.worldToNdc * frame.indexToWorld,
+                                    in.Data.view.dims, std::max(width, height)))
     {
       if (!this->RenderPassOne(renWin, ren, vol, width, height))
       {
         return;
       }
       frame.usePassOneBounds = true;
-      frame.bounds.firstHitDepth = in.FirstHit.data();
-      frame.bounds.lastHitDepth = in.LastHit.data();
+      frame.bounds.firstHitEyeDepth = in.FirstHit.data();
+      frame.bounds.lastHitEyeDepth = in.LastHit.data();
+      frame.bounds.eyeDepthPlane = hvvtk::eyeDepthPlane(ren);
       frame.bounds.halfSlabThickness = in.PassOneMargin;
       frame.bounds.stackAxis = this->LastStackAxis;
     }
 
     start = Clock::now();
-    in.Image.resize(4 * pixels);
     const hv::RayCastStatistics stats = hv::castRays(frame, in.Image.data());
     this->LastRayCastTime = secondsSince(start);
     this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
@@ -1067,6 +1218,24 @@ void vtkHybridVolumeMapper::GetLastHitDepths(vtkFloatArray* first, vtkFloatArray
 }
 
 //------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::GetLastImage(vtkFloatArray* rgba)
+{
+  if (!rgba)
+  {
+    return;
+  }
+  const vtkInternals& in = *this->Internals;
+  rgba->SetNumberOfComponents(4);
+  if (!in.LastImageValid)
+  {
+    rgba->SetNumberOfTuples(0);
+    return;
+  }
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(in.Image.size() / 4));
+  std::copy(in.Image.begin(), in.Image.end(), rgba->GetPointer(0));
+}
+
+//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -1096,6 +1265,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads
      << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
+  os << indent << "MaximumSamplesPerRay: " << this->MaximumSamplesPerRay << "\n";
   os << indent << "UsePassOneBounds: " << (this->UsePassOneBounds ? "On" : "Off") << "\n";
   os << indent << "ReuseUnchangedFrames: " << (this->ReuseUnchangedFrames ? "On" : "Off") << "\n";
   os << indent << "LastFrameReused: " << (this->LastFrameReused ? "yes" : "no") << "\n";

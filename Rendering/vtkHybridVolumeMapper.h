@@ -23,7 +23,8 @@
  *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
  *
  * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
- * short or float. Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * short or float. NaN and infinite float voxels add nothing (they are counted, and a warning says
+ * how many, once per input). Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
@@ -157,11 +158,32 @@ public:
   vtkGetMacro(LastFrameWasPreview, vtkTypeBool);
 
   /**
-   * The window depths ([0, 1]) of pass 1's first and last hits per pixel of the last ray-cast
-   * frame, bottom-up: first > 1 and last < 0 where pass 1 found nothing. Both arrays are emptied
-   * where pass 1 did not run (UsePassOneBounds off, or a preview frame).
+   * The eye depths of pass 1's first and last hits per pixel of the last ray-cast frame,
+   * bottom-up: world distance from the camera's plane along its direction of projection (minus
+   * row 2 of the view matrix applied to the point), which keeps its precision whatever the
+   * clipping range; first is +infinity and last -infinity where pass 1 found nothing. Both
+   * arrays are emptied where pass 1 did not run (UsePassOneBounds off, a preview frame, or a view
+   * too magnified for pass 1's float geometry, where rays run from entry to exit).
    */
   void GetLastHitDepths(vtkFloatArray* first, vtkFloatArray* last);
+
+  /**
+   * The premultiplied RGBA image (4 floats per pixel, bottom-up) that the last ray-cast frame
+   * composited and handed to the window, before 8-bit quantisation: a test can check it for NaN
+   * or compare it with the reference. Emptied where no ray-cast frame was drawn.
+   */
+  void GetLastImage(vtkFloatArray* rgba);
+
+  ///@{
+  /**
+   * At most this many samples per ray (default 65536, at least 16): where SampleDistance would
+   * take more along the volume's diagonal, the frame uses the diagonal / MaximumSamplesPerRay
+   * instead (LastSampleDistance) and warns, so that no setting makes a frame's work unbounded.
+   * The refinement of sharp steps adds at most 16 sub-samples to a step.
+   */
+  vtkSetClampMacro(MaximumSamplesPerRay, int, 16, 1 << 24);
+  vtkGetMacro(MaximumSamplesPerRay, int);
+  ///@}
 
   ///@{
   /**
@@ -294,6 +316,7 @@ protected:
   double EarlyRayTerminationOpacity = 0.95;
   double RefinementThreshold = 1.0 / 16.0;
   int NumberOfThreads = 0;
+  int MaximumSamplesPerRay = 1 << 16;
   vtkTypeBool UsePassOneBounds = 1;
   vtkTypeBool ReuseUnchangedFrames = 1;
   vtkTypeBool LastFrameReused = 0;
@@ -330,6 +353,7 @@ private:
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
   double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
   bool WarnedAboutLights = false;
+  double WarnedSampleDistance = 0.0; // the requested distance last warned about (capped)
 
   struct vtkInternals;
   std::unique_ptr<vtkInternals> Internals;

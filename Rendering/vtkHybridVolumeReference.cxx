@@ -112,7 +112,11 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   }
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string problem = hvvtk::findInputProblem(mapper, volume, false, image, scalars);
+  std::string problem = hvvtk::findInputProblem(mapper, volume, false, image, scalars);
+  if (problem.empty())
+  {
+    problem = hvvtk::findViewProblem(renderer, volume);
+  }
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot compute the reference: " << problem << ".");

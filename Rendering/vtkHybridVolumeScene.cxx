@@ -15,6 +15,8 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -80,6 +82,43 @@ const char* blendModeName(int mode)
 }
 }
 
+namespace
+{
+/// Finite entries and a determinant that is neither zero nor lost to rounding, relative to the
+/// matrix's scale.
+bool isUsableMatrix(const glm::dmat3& m)
+{
+  double largest = 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      if (!std::isfinite(m[c][r]))
+      {
+        return false;
+      }
+      largest = std::max(largest, std::abs(m[c][r]));
+    }
+  }
+  return largest > 0.0 && std::abs(glm::determinant(m / largest)) > 1e-12;
+}
+
+bool isFinite(const glm::dmat4& m)
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      if (!std::isfinite(m[c][r]))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+}
+
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars)
 {
@@ -142,6 +181,35 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "the number of scalars does not match the image dimensions";
   }
+  const double* spacing = image->GetSpacing();
+  const double* origin = image->GetOrigin();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!std::isfinite(spacing[axis]) || spacing[axis] == 0.0)
+    {
+      std::ostringstream s;
+      s << "the input's spacing is (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+        << "): every spacing must be finite and non-zero (vtkImageData::SetSpacing)";
+      return s.str();
+    }
+    if (!std::isfinite(origin[axis]))
+    {
+      return "the input's origin is not finite (vtkImageData::SetOrigin)";
+    }
+  }
+  glm::dmat3 direction;
+  for (int row = 0; row < 3; ++row)
+  {
+    for (int col = 0; col < 3; ++col)
+    {
+      direction[col][row] = image->GetDirectionMatrix()->GetElement(row, col);
+    }
+  }
+  if (!isUsableMatrix(direction))
+  {
+    return "the input's direction matrix is not finite or not invertible "
+           "(vtkImageData::SetDirectionMatrix)";
+  }
   const int blendMode = mapper->GetBlendMode();
   const bool isoSurface = allowIsoSurface && blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
   if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
@@ -175,9 +243,10 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
   }
-  if (property->GetScalarOpacityUnitDistance(0) <= 0.0)
+  if (!(property->GetScalarOpacityUnitDistance(0) > 0.0) ||
+    !std::isfinite(property->GetScalarOpacityUnitDistance(0)))
   {
-    return "the property's ScalarOpacityUnitDistance must be positive";
+    return "the property's ScalarOpacityUnitDistance must be positive and finite";
   }
   return std::string();
 }
@@ -190,7 +259,33 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
   data.view.data = scalars->GetVoidPointer(0);
   scalarTypeOf(scalars->GetDataType(), data.view.type);
   data.view.dims = glm::ivec3(dims[0], dims[1], dims[2]);
-  scalars->GetRange(data.scalarRange, 0);
+  if (data.view.type == hv::ScalarType::Float32)
+  {
+    // The range of the finite values (non-finite voxels add nothing), and how many others.
+    const float* values = static_cast<const float*>(data.view.data);
+    const vtkIdType count = scalars->GetNumberOfTuples();
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      const float v = values[i];
+      if (std::isfinite(v))
+      {
+        low = std::min(low, static_cast<double>(v));
+        high = std::max(high, static_cast<double>(v));
+      }
+      else
+      {
+        ++data.nonFiniteCount;
+      }
+    }
+    data.scalarRange[0] = low <= high ? low : 0.0;
+    data.scalarRange[1] = low <= high ? high : 1.0;
+  }
+  else
+  {
+    scalars->GetRange(data.scalarRange, 0);
+  }
   const double* origin = image->GetOrigin();
   const double* spacing = image->GetSpacing();
   const int* extent = image->GetExtent();
@@ -218,6 +313,30 @@ glm::dmat4 worldToNdc(vtkRenderer* renderer)
 {
   return toGlm(renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     renderer->GetTiledAspectRatio(), -1, 1));
+}
+
+glm::dvec4 eyeDepthPlane(vtkRenderer* renderer)
+{
+  vtkMatrix4x4* view = renderer->GetActiveCamera()->GetViewTransformMatrix();
+  return -glm::dvec4(
+    view->GetElement(2, 0), view->GetElement(2, 1), view->GetElement(2, 2), view->GetElement(2, 3));
+}
+
+std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume)
+{
+  const glm::dmat4 projection = worldToNdc(renderer);
+  if (!isFinite(projection) || !(std::abs(glm::determinant(projection)) > 0.0))
+  {
+    return "the camera's projection is not finite or not invertible: check the camera's "
+           "position, focal point, view up, view angle, parallel scale and clipping range";
+  }
+  const glm::dmat4 placement = toGlm(volume->GetMatrix());
+  if (!isFinite(placement) || !isUsableMatrix(glm::dmat3(placement)))
+  {
+    return "the vtkVolume's matrix (position, orientation, scale, user matrix) is not finite or "
+           "not invertible";
+  }
+  return std::string();
 }
 
 void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb)

@@ -30,6 +30,7 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
 /**
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
+ * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
  * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
  * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
  * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
@@ -44,6 +45,8 @@ struct VolumeData
   double scalarRange[2] = { 0.0, 1.0 };
   /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)).
   glm::dmat4 indexToData{ 1.0 };
+  /// Voxels whose value is NaN or infinite (float data); scalarRange is that of the others.
+  long long nonFiniteCount = 0;
 };
 VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
 
@@ -52,6 +55,15 @@ glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data);
 
 /// World to NDC for the renderer's active camera and tiled aspect (optical model, "Geometry").
 glm::dmat4 worldToNdc(vtkRenderer* renderer);
+
+/// The eye depth of world point p, dot(plane, (p, 1)): minus row 2 of the camera's view matrix.
+glm::dvec4 eyeDepthPlane(vtkRenderer* renderer);
+
+/**
+ * Why the renderer's view or the volume's placement cannot give a meaningful image (a camera or
+ * volume matrix that is not finite or not invertible), or an empty string.
+ */
+std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume);
 
 /**
  * The property's colour as RGB samples: 3 * count values over [low, high], from its

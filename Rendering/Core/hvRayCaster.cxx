@@ -100,12 +100,12 @@ public:
     seg.stop = tEnd;
     if (this->Frame.usePassOneBounds)
     {
-      this->applyBounds(px, py, pixel, ray, indexDirection, tEnter, tExit, seg);
+      this->applyBounds(pixel, ray, indexDirection, tEnter, tExit, seg);
     }
     return seg.stop > seg.start;
   }
 
-  void applyBounds(int px, int py, std::size_t pixel, const Ray& ray,
+  void applyBounds(std::size_t pixel, const Ray& ray,
     const glm::dvec3& indexDirection, double tEnter, double tExit, Segment& seg) const
   {
     const PassOneBounds& b = this->Frame.bounds;
@@ -121,9 +121,9 @@ public:
     // was clipped by the near (far) plane: there pass 1 says nothing and that end stays open.
     const bool nearOpen = tEnter <= 0.0;
     const bool farOpen = tExit >= ray.length;
-    const float first = b.firstHitDepth[pixel];
-    const float last = b.lastHitDepth[pixel];
-    const bool hit = first <= 1.0f && last >= 0.0f;
+    const float first = b.firstHitEyeDepth[pixel];
+    const float last = b.lastHitEyeDepth[pixel];
+    const bool hit = first <= last;
     if (!hit)
     {
       if (!nearOpen && !farOpen)
@@ -132,18 +132,30 @@ public:
       }
       return;
     }
-    // Half a slab along the ray, in world distance, plus a little for depth precision.
-    const double margin = b.halfSlabThickness / along * 1.0001 + 1e-6 * ray.length;
+    // Eye depth is affine along the ray: depth(t) = depthAtOrigin + t * depthPerDistance.
+    const glm::dvec3 plane(b.eyeDepthPlane);
+    const double depthAtOrigin = glm::dot(plane, ray.origin) + b.eyeDepthPlane.w;
+    const double depthPerDistance = glm::dot(plane, ray.direction);
+    if (!(depthPerDistance > 0.0))
+    {
+      return; // a ray that does not move away from the camera: cast it whole
+    }
+    auto distance = [&](double depth) { return (depth - depthAtOrigin) / depthPerDistance; };
+    // Half a slab along the ray, plus the float precision of the stored depths (2^-20 of them).
+    const double precision =
+      std::ldexp(std::max(std::abs(double(first)), std::abs(double(last))), -20) /
+      depthPerDistance;
+    const double margin = b.halfSlabThickness / along * 1.0001 + precision;
     // One step more at each end: the segment that straddles a bound is integrated as the
-    // unbounded ray integrates it (its refinement looks at both of its ends).
+    // unbounded ray integrates it.
     const double slack = margin + this->Frame.sampleDistance;
     if (!nearOpen)
     {
-      seg.start = std::max(seg.start, this->View.depthToDistance(ray, px, py, first) - slack);
+      seg.start = std::max(seg.start, distance(first) - slack);
     }
     if (!farOpen)
     {
-      seg.stop = std::min(seg.stop, this->View.depthToDistance(ray, px, py, last) + slack);
+      seg.stop = std::min(seg.stop, distance(last) + slack);
     }
   }
 

@@ -11,17 +11,22 @@
 namespace hv
 {
 /**
- * Per-pixel bounds from pass 1 (section 3.1): the window depths of the first and last slice of
- * visible material, and the slice stack they came from. The slices sit at slab centres; a slab is
- * at most 2 * halfSlabThickness thick (index units), so the traversal starts half a slab before the
- * first hit and ends half a slab after the last, which keeps the skipping lossless.
+ * Per-pixel bounds from pass 1 (section 3.1): the eye depths of the first and last slice of
+ * visible material, and the slice stack they came from. Eye depth is linear in world space
+ * (eyeDepthPlane), so that it keeps its precision whatever the near and far planes (a window
+ * depth in [0, 1] does not: with near 1e-6 and far 1e9 every depth of a scene rounds to 1). The
+ * slices sit at slab centres; a slab is at most 2 * halfSlabThickness thick (index units), so the
+ * traversal starts half a slab before the first hit and ends half a slab after the last, which
+ * keeps the skipping lossless.
  */
 struct PassOneBounds
 {
-  const float* firstHitDepth = nullptr; ///< window depth per pixel; > 1 where nothing was hit
-  const float* lastHitDepth = nullptr;  ///< window depth per pixel; < 0 where nothing was hit
-  int stackAxis = 2;                    ///< index-space axis the slices are perpendicular to
-  double halfSlabThickness = 0.5;       ///< index units
+  const float* firstHitEyeDepth = nullptr; ///< per pixel; +infinity where nothing was hit
+  const float* lastHitEyeDepth = nullptr;  ///< per pixel; -infinity where nothing was hit
+  /// Eye depth of world point p: dot(eyeDepthPlane, (p, 1)) (minus row 2 of the view matrix).
+  glm::dvec4 eyeDepthPlane{ 0.0, 0.0, -1.0, 0.0 };
+  int stackAxis = 2;              ///< index-space axis the slices are perpendicular to
+  double halfSlabThickness = 0.5; ///< index units
 };
 
 /// Everything one frame of pass 2 reads. Pixels are bottom-up, x fastest (OpenGL's order).

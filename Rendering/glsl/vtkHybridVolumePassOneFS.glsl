@@ -8,6 +8,8 @@ uniform float alphaTestThreshold; // fragments at or below this opacity are disc
 
 in vec3 brickCoord;
 
+in float eyeDepth;
+
 //VTK::Output::Dec
 
 void main()
@@ -18,6 +20,6 @@ void main()
   {
     discard;
   }
-  // Blended with GL_MIN: red keeps the nearest depth, green the farthest (as 1 - depth).
-  gl_FragData[0] = vec4(gl_FragCoord.z, 1.0 - gl_FragCoord.z, 0.0, 0.0);
+  // Blended with GL_MIN: red keeps the nearest eye depth, green the farthest (negated).
+  gl_FragData[0] = vec4(eyeDepth, -eyeDepth, 0.0, 0.0);
 }

@@ -3,12 +3,14 @@
 // as a quad through the slab's centre plane (paper section 2, Figure 1: object-aligned slices).
 
 uniform mat4 indexToClip;  // voxel index space -> clip space
+uniform vec4 eyeDepthPlane; // eye depth of index point p: dot(eyeDepthPlane, (p, 1))
 uniform vec3 dims;         // voxel counts
 uniform int stackAxis;     // 0, 1 or 2: the axis most parallel to the viewing direction
 uniform int brickSize;     // cells per brick edge (the slice distance, in voxels)
 uniform vec3 textureScale; // index -> texture coordinates of the brick-range texture
 
 out vec3 brickCoord;
+out float eyeDepth; // linear in space: keeps its precision at any near and far planes
 
 void main()
 {
@@ -34,5 +36,6 @@ void main()
   p[axisV] = -margin + v * (dims[axisV] - 1.0 + 2.0 * margin);
 
   brickCoord = p * textureScale;
+  eyeDepth = dot(eyeDepthPlane, vec4(p, 1.0));
   gl_Position = indexToClip * vec4(p, 1.0);
 }

@@ -22,6 +22,11 @@ in vec3 worldPosition;
 void main()
 {
   float u = scalarToTable.x + scalarToTable.y * texture(scalars, textureCoord).r;
+  // Non-finite voxels are uploaded far below the range (u < 0): empty space.
+  if (!(u >= 0.0))
+  {
+    discard;
+  }
   vec4 classified = texture(transfer, vec2(u, 0.25));
   if (classified.a <= 0.0)
   {

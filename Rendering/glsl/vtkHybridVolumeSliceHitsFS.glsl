@@ -11,15 +11,23 @@ uniform float alphaTestThreshold;
 in vec3 textureCoord;
 in vec3 worldPosition;
 
+in float eyeDepth;
+
 //VTK::Output::Dec
 
 void main()
 {
   float u = scalarToTable.x + scalarToTable.y * texture(scalars, textureCoord).r;
+  // Non-finite voxels are uploaded far below the range (u < 0): empty space.
+  if (!(u >= 0.0))
+  {
+    discard;
+  }
   float opacity = texture(transfer, vec2(u, 0.75)).r;
   if (opacity <= alphaTestThreshold)
   {
     discard;
   }
-  gl_FragData[0] = vec4(gl_FragCoord.z, 1.0 - gl_FragCoord.z, 0.0, 0.0);
+  // Blended with GL_MIN: red keeps the nearest eye depth, green the farthest (negated).
+  gl_FragData[0] = vec4(eyeDepth, -eyeDepth, 0.0, 0.0);
 }

@@ -4,6 +4,7 @@
 // the stack axis, covering the volume (paper section 2, Figures 1 and 2).
 
 uniform mat4 indexToClip;  // voxel index space -> clip space
+uniform vec4 eyeDepthPlane; // eye depth of index point p: dot(eyeDepthPlane, (p, 1))
 uniform mat4 indexToWorld; // voxel index space -> world
 uniform vec3 dims;         // voxel counts
 uniform int stackAxis;     // 0, 1 or 2
@@ -12,6 +13,7 @@ uniform float sliceStep;   // index distance between consecutive instances (sign
 
 out vec3 textureCoord;
 out vec3 worldPosition;
+out float eyeDepth; // linear in space: keeps its precision at any near and far planes
 
 void main()
 {
@@ -27,5 +29,6 @@ void main()
   // Texel centres hold the voxels: index i sits at (i + 1/2) / n.
   textureCoord = (p + 0.5) / dims;
   worldPosition = (indexToWorld * vec4(p, 1.0)).xyz;
+  eyeDepth = dot(eyeDepthPlane, vec4(p, 1.0));
   gl_Position = indexToClip * vec4(p, 1.0);
 }

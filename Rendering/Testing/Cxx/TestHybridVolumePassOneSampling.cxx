@@ -7,6 +7,8 @@
 // are counted apart. The conservative BRICK_RANGES mode misses none either.
 #include "hvTestScenes.h"
 
+#include <cmath>
+
 #include "hvRayGeometry.h"
 
 #include "vtkFloatArray.h"
@@ -108,7 +110,7 @@ int TestHybridVolumePassOneSampling(int, char*[])
             const bool longer = t1 - t0 > bound;
             crossing += longer ? 1 : 0;
             const float depth = first->GetValue(py * size + px);
-            if (depth > 1.0f)
+            if (!std::isfinite(depth))
             {
               // Every mode is judged on the crossings longer than the bound; the view-independent
               // slices' misses of shorter ones are counted apart.
@@ -122,7 +124,14 @@ int TestHybridVolumePassOneSampling(int, char*[])
               }
               continue;
             }
-            const glm::dvec3 hit = displayToWorld(renderer, px + 0.5, py + 0.5, depth);
+            // The point of the pixel's ray at that eye depth (distance along the camera's
+            // direction of projection from its position).
+            const double* eye = camera->GetPosition();
+            const double* dop = camera->GetDirectionOfProjection();
+            const glm::dvec3 forward(dop[0], dop[1], dop[2]);
+            const double nearDepth = glm::dot(nearPoint - glm::dvec3(eye[0], eye[1], eye[2]), forward);
+            const glm::dvec3 hit =
+              nearPoint + (depth - nearDepth) / glm::dot(direction, forward) * direction;
             if (mode == 0 && std::abs(hit.x - 16.0) > 0.32)
             {
               ++offPlate;

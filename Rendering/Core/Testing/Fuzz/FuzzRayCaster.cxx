@@ -1,0 +1,1505 @@
+// A fuzz driver for the plain C++ core: random small volumes of every scalar type (float ones with
+// NaN and infinite voxels, and values from 1e-30 to 1e30), random index-to-world matrices and
+// cameras (perspective and parallel, inside the volume too), random transfer tables, settings and
+// pass-1 bounds, straight into hv::castRays, hv::renderReference and hv::computeBrickRanges: no
+// VTK, no OpenGL. Every pixel must be finite, with alpha in [0, 1] and colour in [0, 1] (and no
+// more than alpha: the colour is premultiplied); brick ranges must hold every finite voxel; a
+// second cast with another thread count must give the same bits; and no call may take more than
+// --frame-timeout seconds. Testing/Sanitizers builds it with ASan and UBSan, where any memory
+// error or undefined behaviour ends the run with a stack and the case that caused it.
+//
+// Case I of seed S depends on S and I alone, so that `--seed S --first I --iterations 1`
+// reproduces it without running the cases before it.
+#include "hvCulling.h"
+#include "hvRayCaster.h"
+#include "hvRayGeometry.h"
+#include "hvReference.h"
+#include "hvTransferTable.h"
+#include "hvVolume.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HV_FUZZ_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HV_FUZZ_SANITIZED 1
+#endif
+#endif
+#if defined(HV_FUZZ_SANITIZED)
+#include <sanitizer/common_interface_defs.h>
+#endif
+#include <csignal>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+constexpr double Pi = 3.14159265358979323846;
+
+// Nominal samples (pixels times steps along the longest path through the box) one castRays or
+// renderReference call may take: frames stay well under a second with sanitizers, so that the
+// frame timeout only ever catches unbounded work. Steps below the fuzzed range are exempt.
+constexpr double RayCastBudget = 4e5;
+constexpr double ReferenceBudget = 4e4;
+
+struct Options
+{
+  std::uint64_t seed = 1;
+  long long first = 0;
+  long long iterations = 1000;
+  double timeLimit = 0.0; ///< seconds; 0: none
+  double frameTimeout = 5.0;
+  bool nonFinite = true;  ///< NaN and infinite voxels in float volumes
+  bool tinySteps = true;  ///< now and then a step far below 1/64 voxel
+  bool tinyTables = true; ///< now and then a table of one entry
+  bool verbose = false;
+};
+
+//------------------------------------------------------------------------------
+// splitmix64: the same stream on every platform and standard library (the distributions of
+// <random> are implementation-defined), so that a seed reproduces a case anywhere.
+std::uint64_t mix(std::uint64_t z)
+{
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+class Random
+{
+public:
+  explicit Random(std::uint64_t seed)
+    : State(seed)
+  {
+  }
+
+  std::uint64_t next() { return mix(this->State += 0x9e3779b97f4a7c15ULL); }
+  /// [0, 1)
+  double uniform() { return static_cast<double>(this->next() >> 11) * 0x1.0p-53; }
+  double uniform(double a, double b) { return a + (b - a) * this->uniform(); }
+  double logUniform(double a, double b) { return a * std::pow(b / a, this->uniform()); }
+  /// [lo, hi]
+  int integer(int lo, int hi)
+  {
+    return lo + static_cast<int>(this->next() % static_cast<std::uint64_t>(hi - lo + 1));
+  }
+  bool chance(double p) { return this->uniform() < p; }
+  double sign() { return this->chance(0.5) ? 1.0 : -1.0; }
+  glm::dvec3 direction()
+  {
+    const double z = this->uniform(-1.0, 1.0);
+    const double phi = this->uniform(0.0, 2.0 * Pi);
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    return { r * std::cos(phi), r * std::sin(phi), z };
+  }
+
+private:
+  std::uint64_t State;
+};
+
+//------------------------------------------------------------------------------
+// What the crash handlers print: the case being run, formatted before every call so that a
+// sanitizer's death callback (or a signal handler) only has to write a buffer.
+char CaseHeader[2048] = "(no case yet)\n";
+std::atomic<bool> CaseHeaderWritten{ false };
+
+void writeCaseHeader()
+{
+  if (CaseHeaderWritten.exchange(true))
+  {
+    return;
+  }
+  const char prefix[] = "hvFuzzRayCaster: died in ";
+  std::fwrite(prefix, 1, sizeof(prefix) - 1, stderr);
+  std::fwrite(CaseHeader, 1, std::strlen(CaseHeader), stderr);
+  std::fflush(stderr);
+}
+
+extern "C" void onSignal(int signal)
+{
+  writeCaseHeader();
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void installCrashHandlers()
+{
+  // GCC links ASan and UBSan as two runtimes: ASan's death callback does not see UBSan's
+  // reports, which abort (see __ubsan_default_options) into the SIGABRT handler instead.
+  std::signal(SIGABRT, onSignal);
+#if defined(HV_FUZZ_SANITIZED)
+  __sanitizer_set_death_callback(writeCaseHeader);
+#else
+  std::signal(SIGSEGV, onSignal);
+  std::signal(SIGFPE, onSignal);
+  std::signal(SIGILL, onSignal);
+#endif
+}
+}
+
+// UBSan's defaults for this program (the environment's UBSAN_OPTIONS come on top): a stack for
+// every report, and an abort, whose handler names the case.
+extern "C" const char* __ubsan_default_options()
+{
+  return "print_stacktrace=1:abort_on_error=1";
+}
+
+namespace
+{
+//------------------------------------------------------------------------------
+// Ends the process when a call runs past the timeout: a hung ray caster cannot be interrupted,
+// and the run must report it rather than wait for ctest's timeout.
+class Watchdog
+{
+public:
+  explicit Watchdog(double timeout)
+    : Timeout(timeout)
+    , Thread([this] { this->run(); })
+  {
+  }
+
+  ~Watchdog()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Stop = true;
+    }
+    this->Wake.notify_all();
+    this->Thread.join();
+  }
+
+  void begin(const char* what)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->What = what;
+    this->Start = Clock::now();
+    this->Active = true;
+  }
+
+  /// Seconds since begin().
+  double end()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Active = false;
+    return std::chrono::duration<double>(Clock::now() - this->Start).count();
+  }
+
+private:
+  void run()
+  {
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    while (!this->Stop)
+    {
+      this->Wake.wait_for(lock, std::chrono::milliseconds(50));
+      if (this->Active &&
+        std::chrono::duration<double>(Clock::now() - this->Start).count() > this->Timeout)
+      {
+        std::fprintf(stderr, "FAIL: %s took more than %g s (a hang or unbounded work) in %s",
+          this->What, this->Timeout, CaseHeader);
+        std::fflush(stderr);
+        std::_Exit(3);
+      }
+    }
+  }
+
+  double Timeout;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  bool Stop = false;
+  bool Active = false;
+  const char* What = "";
+  Clock::time_point Start;
+  std::thread Thread;
+};
+
+//------------------------------------------------------------------------------
+const char* typeName(hv::ScalarType type)
+{
+  switch (type)
+  {
+    case hv::ScalarType::UInt8:
+      return "uint8";
+    case hv::ScalarType::Int16:
+      return "int16";
+    case hv::ScalarType::UInt16:
+      return "uint16";
+    case hv::ScalarType::Float32:
+    default:
+      return "float32";
+  }
+}
+
+struct Volume
+{
+  hv::ScalarType type = hv::ScalarType::UInt8;
+  glm::ivec3 dims{ 2 };
+  /// The stored values, as doubles, for the checks. Each typed buffer has exactly the volume's
+  /// size, so that ASan sees any read past its end.
+  std::vector<double> values;
+  std::vector<std::uint8_t> u8;
+  std::vector<std::int16_t> i16;
+  std::vector<std::uint16_t> u16;
+  std::vector<float> f32;
+  double finiteLow = 0.0;
+  double finiteHigh = 0.0;
+  bool anyFinite = false;
+  bool anyInfinite = false;
+
+  hv::VolumeView view() const
+  {
+    hv::VolumeView v;
+    v.type = this->type;
+    v.dims = this->dims;
+    switch (this->type)
+    {
+      case hv::ScalarType::UInt8:
+        v.data = this->u8.data();
+        break;
+      case hv::ScalarType::Int16:
+        v.data = this->i16.data();
+        break;
+      case hv::ScalarType::UInt16:
+        v.data = this->u16.data();
+        break;
+      case hv::ScalarType::Float32:
+        v.data = this->f32.data();
+        break;
+    }
+    return v;
+  }
+
+  double at(int i, int j, int k) const
+  {
+    return this->values[i + this->dims.x * (j + static_cast<std::size_t>(this->dims.y) * k)];
+  }
+};
+
+/// A random field in [0, 1] over the grid, of one of several shapes: noise, smooth, sharp, flat.
+std::vector<double> makePattern(Random& r, const glm::ivec3& dims, std::ostream& log)
+{
+  const std::size_t count = static_cast<std::size_t>(dims.x) * dims.y * dims.z;
+  std::vector<double> n(count);
+  const glm::dvec3 extent(dims - 1);
+  const glm::dvec3 centre = extent * glm::dvec3(r.uniform(), r.uniform(), r.uniform());
+  const glm::dvec3 normal = r.direction();
+  const int pattern = r.integer(0, 7);
+  const double radius = r.uniform(0.2, 1.0) * glm::length(extent);
+  const double thickness = r.logUniform(0.05, 4.0);
+  const double frequency = r.logUniform(0.1, 3.0);
+  const double constant = r.uniform();
+  const char* names[] = { "noise", "sphere", "ramp", "plate", "constant", "spikes", "waves",
+    "checker" };
+  log << names[pattern];
+  std::size_t index = 0;
+  for (int k = 0; k < dims.z; ++k)
+  {
+    for (int j = 0; j < dims.y; ++j)
+    {
+      for (int i = 0; i < dims.x; ++i, ++index)
+      {
+        const glm::dvec3 p(i, j, k);
+        double v = 0.0;
+        switch (pattern)
+        {
+          case 0:
+            v = r.uniform();
+            break;
+          case 1:
+            v = 1.0 - glm::length(p - centre) / radius;
+            break;
+          case 2:
+            v = 0.5 + glm::dot(p - centre, normal) / (2.0 * glm::length(extent));
+            break;
+          case 3:
+            v = std::abs(glm::dot(p - centre, normal)) < thickness ? 1.0 : 0.0;
+            break;
+          case 4:
+            v = constant;
+            break;
+          case 5:
+            v = r.chance(0.03) ? 1.0 : 0.0;
+            break;
+          case 6:
+            v = 0.5 + 0.5 * std::sin(frequency * glm::dot(p, normal) + constant * 2.0 * Pi);
+            break;
+          default:
+            v = ((i + j + k) & 1) ? 1.0 : 0.0;
+            break;
+        }
+        n[index] = std::min(std::max(v, 0.0), 1.0);
+      }
+    }
+  }
+  return n;
+}
+
+template <typename T>
+void storeInteger(Random& r, const std::vector<double>& n, std::vector<T>& out,
+  std::vector<double>& values, std::ostream& log)
+{
+  const double typeLow = std::numeric_limits<T>::lowest();
+  const double typeHigh = std::numeric_limits<T>::max();
+  double lo = typeLow;
+  double hi = typeHigh;
+  if (r.chance(0.6))
+  {
+    lo = std::floor(r.uniform(typeLow, typeHigh));
+    hi = std::floor(r.uniform(lo, typeHigh));
+  }
+  log << " values [" << lo << ", " << hi << "]";
+  out.resize(n.size());
+  values.resize(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i)
+  {
+    const double v = std::min(std::max(std::round(lo + n[i] * (hi - lo)), typeLow), typeHigh);
+    out[i] = static_cast<T>(v);
+    values[i] = static_cast<double>(out[i]);
+  }
+}
+
+void storeFloat(Random& r, Random& special, const Options& options, const std::vector<double>& n,
+  Volume& volume, std::ostream& log)
+{
+  const std::size_t count = n.size();
+  volume.f32.resize(count);
+  volume.values.resize(count);
+  const int mode = r.integer(0, 9);
+  const double scale = r.sign() * r.logUniform(1e-30, 1e30);
+  const double offset = r.chance(0.5) ? 0.0 : scale * r.uniform(-2.0, 2.0);
+  const double largeOffset = r.sign() * r.logUniform(1.0, 1e6);
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    double v = n[i];
+    if (mode < 3)
+    {
+      v = n[i]; // the unit range, as most data sets have after normalisation
+    }
+    else if (mode < 7)
+    {
+      v = offset + scale * n[i]; // tiny or huge values
+    }
+    else if (mode < 9)
+    {
+      v = largeOffset + 1e-3 * std::abs(largeOffset) * n[i]; // a small range far from zero
+    }
+    else
+    {
+      v = (n[i] > 0.5 ? 1.0 : -1.0) * std::pow(10.0, r.uniform(-30.0, 30.0)); // all magnitudes
+    }
+    volume.f32[i] = static_cast<float>(v);
+  }
+  const char* modes[] = { "unit", "unit", "unit", "scaled", "scaled", "scaled", "scaled", "offset",
+    "offset", "magnitudes" };
+  log << " " << modes[mode];
+  if (mode >= 3 && mode < 7)
+  {
+    log << " scale " << scale << " offset " << offset;
+  }
+  else if (mode >= 7 && mode < 9)
+  {
+    log << " offset " << largeOffset;
+  }
+  // From a stream of their own, so that --no-nonfinite gives the same case without them.
+  if (special.chance(0.35) && options.nonFinite)
+  {
+    // A few, many or all voxels NaN, +Inf or -Inf (a broken acquisition, a division by zero).
+    const int amount = special.integer(0, 9);
+    std::size_t number = 1;
+    if (amount >= 4 && amount < 8)
+    {
+      number = static_cast<std::size_t>(special.integer(2, 8));
+    }
+    else if (amount == 8)
+    {
+      number = static_cast<std::size_t>(special.uniform(0.05, 0.5) * count) + 1;
+    }
+    else if (amount == 9)
+    {
+      number = count;
+    }
+    const int kind = special.integer(0, 3); // NaN, +Inf, -Inf, a mix
+    const float values[3] = { std::numeric_limits<float>::quiet_NaN(),
+      std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity() };
+    for (std::size_t s = 0; s < number; ++s)
+    {
+      const std::size_t at = number == count
+        ? s
+        : static_cast<std::size_t>(special.next() % static_cast<std::uint64_t>(count));
+      volume.f32[at] = values[kind < 3 ? kind : special.integer(0, 2)];
+    }
+    const char* kinds[] = { "NaN", "+Inf", "-Inf", "NaN/+Inf/-Inf" };
+    log << ", " << std::min(number, count) << " " << kinds[kind] << " voxel(s)";
+  }
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    volume.values[i] = volume.f32[i];
+  }
+}
+
+Volume makeVolume(Random& r, Random& special, const Options& options, std::ostream& log)
+{
+  Volume volume;
+  volume.type = static_cast<hv::ScalarType>(r.integer(0, 3));
+  volume.dims = glm::ivec3(r.integer(2, 24), r.integer(2, 24), r.integer(2, 24));
+  log << typeName(volume.type) << " " << volume.dims.x << "x" << volume.dims.y << "x"
+      << volume.dims.z << " ";
+  const std::vector<double> n = makePattern(r, volume.dims, log);
+  switch (volume.type)
+  {
+    case hv::ScalarType::UInt8:
+      storeInteger(r, n, volume.u8, volume.values, log);
+      break;
+    case hv::ScalarType::Int16:
+      storeInteger(r, n, volume.i16, volume.values, log);
+      break;
+    case hv::ScalarType::UInt16:
+      storeInteger(r, n, volume.u16, volume.values, log);
+      break;
+    case hv::ScalarType::Float32:
+      storeFloat(r, special, options, n, volume, log);
+      break;
+  }
+  volume.finiteLow = std::numeric_limits<double>::infinity();
+  volume.finiteHigh = -volume.finiteLow;
+  for (double v : volume.values)
+  {
+    if (std::isfinite(v))
+    {
+      volume.anyFinite = true;
+      volume.finiteLow = std::min(volume.finiteLow, v);
+      volume.finiteHigh = std::max(volume.finiteHigh, v);
+    }
+    else if (std::isinf(v))
+    {
+      volume.anyInfinite = true;
+    }
+  }
+  if (!volume.anyFinite)
+  {
+    volume.finiteLow = 0.0;
+    volume.finiteHigh = 1.0;
+  }
+  return volume;
+}
+
+//------------------------------------------------------------------------------
+/// Voxel (i, j, k) to world: a rotation (or none, or a quarter turn), a non-uniform scale (up to
+/// 1000:1 between axes), now and then a mirror or a shear, and a translation up to 1e6.
+glm::dmat4 makeIndexToWorld(Random& r, std::ostream& log)
+{
+  glm::dmat4 rotation(1.0);
+  const int kind = r.integer(0, 9);
+  if (kind < 3)
+  {
+    log << "axis-aligned";
+  }
+  else if (kind < 5)
+  {
+    const glm::dvec3 axes[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+    rotation = glm::rotate(glm::dmat4(1.0), 0.5 * Pi * r.integer(1, 3), axes[r.integer(0, 2)]);
+    log << "quarter turn";
+  }
+  else
+  {
+    const glm::dquat q = glm::normalize(glm::dquat(
+      r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0), r.uniform(-1.0, 1.0)));
+    rotation = glm::mat4_cast(q);
+    log << "rotated";
+  }
+  const double overall = r.logUniform(1e-3, 1e3);
+  const double anisotropy = r.chance(0.2) ? 1e3 : (r.chance(0.5) ? 10.0 : 1.0);
+  glm::dvec3 spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    spacing[a] = overall * r.logUniform(1.0, anisotropy);
+  }
+  if (r.chance(0.1))
+  {
+    spacing[r.integer(0, 2)] *= -1.0; // a mirrored direction matrix
+  }
+  glm::dmat4 shear(1.0);
+  if (r.chance(0.1))
+  {
+    shear[r.integer(0, 1)][2] = r.uniform(-0.5, 0.5);
+    log << ", sheared";
+  }
+  glm::dvec3 translation(0.0);
+  if (r.chance(0.7))
+  {
+    translation = r.direction() * r.logUniform(1e-3, 1e6);
+  }
+  log << ", spacing (" << spacing.x << ", " << spacing.y << ", " << spacing.z << "), translation "
+      << glm::length(translation);
+  return glm::translate(glm::dmat4(1.0), translation) * rotation * shear *
+    glm::scale(glm::dmat4(1.0), spacing);
+}
+
+struct Box
+{
+  glm::dvec3 centre{ 0.0 };
+  double diagonal = 1.0;   ///< longest world diagonal: an upper bound of any path through it
+  double minSpacing = 1.0; ///< smallest world voxel edge
+};
+
+Box worldBox(const glm::dmat4& indexToWorld, const glm::ivec3& dims)
+{
+  Box box;
+  const glm::dvec3 extent(dims - 1);
+  box.centre = glm::dvec3(indexToWorld * glm::dvec4(0.5 * extent, 1.0));
+  box.diagonal = 0.0;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    const glm::dvec3 a((corner & 1) ? extent.x : 0.0, (corner & 2) ? extent.y : 0.0, 0.0);
+    const glm::dvec3 b = glm::dvec3(extent.x - a.x, extent.y - a.y, extent.z);
+    box.diagonal = std::max(box.diagonal,
+      glm::length(glm::dvec3(indexToWorld * glm::dvec4(b, 1.0)) -
+        glm::dvec3(indexToWorld * glm::dvec4(a, 1.0))));
+  }
+  const glm::dmat3 linear(indexToWorld);
+  box.minSpacing =
+    std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  return box;
+}
+
+/// A camera looking at (or from inside) the box: perspective (symmetric or off-axis frusta,
+/// near/far ratios up to 1e6) or parallel, with any up vector.
+glm::dmat4 makeWorldToNdc(Random& r, const glm::dmat4& indexToWorld, const glm::ivec3& dims,
+  const Box& box, double aspect, std::ostream& log)
+{
+  const double d = box.diagonal;
+  const bool inside = r.chance(0.25);
+  glm::dvec3 direction = r.direction();
+  glm::dvec3 eye;
+  double distance = 0.0;
+  if (inside)
+  {
+    const glm::dvec3 index =
+      glm::dvec3(dims - 1) * glm::dvec3(r.uniform(), r.uniform(), r.uniform());
+    eye = glm::dvec3(indexToWorld * glm::dvec4(index, 1.0));
+  }
+  else
+  {
+    const glm::dvec3 target = box.centre + 0.5 * d * r.uniform() * r.direction();
+    distance = d * r.logUniform(0.6, 20.0);
+    eye = target - distance * direction;
+  }
+  glm::dvec3 up = r.direction();
+  if (glm::length(glm::cross(up, direction)) < 1e-3)
+  {
+    up = glm::dvec3(direction.y, direction.z, direction.x) + glm::dvec3(0.1, 0.0, 0.0);
+  }
+  const glm::dmat4 view = glm::lookAt(eye, eye + direction, up);
+  const double ratio = r.logUniform(2.0, 1e6);
+  glm::dmat4 projection;
+  if (r.chance(0.6))
+  {
+    const double nearPlane = inside
+      ? d * r.logUniform(1e-6, 0.1)
+      : std::max(distance - d, distance * 1e-3) * r.uniform(0.01, 1.0);
+    const double farPlane = nearPlane * ratio;
+    const double fovy = r.uniform(2.0, 120.0) * Pi / 180.0;
+    const double top = nearPlane * std::tan(0.5 * fovy);
+    const double right = top * aspect;
+    const double shiftX = r.chance(0.2) ? r.uniform(-1.0, 1.0) * right : 0.0;
+    const double shiftY = r.chance(0.2) ? r.uniform(-1.0, 1.0) * top : 0.0;
+    projection = glm::frustum(
+      -right + shiftX, right + shiftX, -top + shiftY, top + shiftY, nearPlane, farPlane);
+    log << "perspective fovy " << fovy * 180.0 / Pi << " near " << nearPlane << " far " << farPlane;
+  }
+  else
+  {
+    const double half = d * r.logUniform(0.05, 2.0);
+    const double nearPlane = inside ? -d * r.uniform(0.0, 1.0) : distance - d * r.uniform(0.5, 2.0);
+    const double farPlane = nearPlane + d * r.logUniform(0.01, 1e3);
+    projection = glm::ortho(-half * aspect, half * aspect, -half, half, nearPlane, farPlane);
+    log << "parallel half height " << half << " near " << nearPlane << " far " << farPlane;
+  }
+  log << (inside ? " (camera inside the volume)" : "");
+  return projection * view;
+}
+
+//------------------------------------------------------------------------------
+/// A piecewise-linear transfer function of random nodes over (and a little beyond) [low, high]:
+/// opacities of exactly 0 and 1 among them, steep ramps now and then.
+void makeFunctions(Random& r, double low, double high, hv::PiecewiseLinear functions[4])
+{
+  double lo = low;
+  double hi = high;
+  if (!(hi > lo) || !std::isfinite(hi - lo))
+  {
+    lo = std::isfinite(low) ? low - 1.0 : -1.0;
+    hi = std::isfinite(low) ? low + 1.0 : 1.0;
+  }
+  const double span = hi - lo;
+  const int nodes = r.integer(2, 8);
+  std::vector<double> x(nodes);
+  for (double& v : x)
+  {
+    v = lo + span * r.uniform(-0.2, 1.2);
+  }
+  std::sort(x.begin(), x.end());
+  if (r.chance(0.3))
+  {
+    const int i = r.integer(1, nodes - 1);
+    x[i] = x[i - 1] + span * r.logUniform(1e-6, 1e-2); // a steep ramp
+  }
+  for (int i = 1; i < nodes; ++i)
+  {
+    x[i] = std::max(x[i], std::nextafter(x[i - 1], std::numeric_limits<double>::infinity()));
+  }
+  const int opacityKind = r.integer(0, 19);
+  for (int f = 0; f < 4; ++f)
+  {
+    functions[f].x = x;
+    functions[f].y.resize(nodes);
+    functions[f].clamp = r.chance(0.8);
+    for (double& y : functions[f].y)
+    {
+      const int kind = r.integer(0, 9);
+      y = kind < 3 ? 0.0 : (kind < 5 ? 1.0 : r.uniform());
+      if (f == 3 && opacityKind == 0)
+      {
+        y = 0.0; // all transparent
+      }
+      else if (f == 3 && opacityKind == 1)
+      {
+        y = 1.0; // all opaque
+      }
+    }
+  }
+}
+
+/// A value of the function at table entry position v, which may not be finite where the range is
+/// not (the end values there, as a table over an infinite range can only hold). As
+/// PiecewiseLinear's operator() evaluates, which the core does not export.
+double evaluateAt(const hv::PiecewiseLinear& f, double v, bool lowerHalf)
+{
+  if (!std::isfinite(v))
+  {
+    return lowerHalf ? f.y.front() : f.y.back();
+  }
+  if (!f.clamp && (v < f.x.front() || v > f.x.back()))
+  {
+    return 0.0;
+  }
+  return hv::evaluatePiecewiseLinear(f.x, f.y, v);
+}
+
+//------------------------------------------------------------------------------
+struct Case
+{
+  std::uint64_t seed = 0;
+  long long iteration = 0;
+  std::string description;
+
+  Volume volume;
+  double low = 0.0; ///< the table's (and the bins') scalar range
+  double high = 1.0;
+  hv::PiecewiseLinear functions[4]; ///< red, green, blue, opacity
+  std::vector<float> rgbTable;
+  std::vector<float> alphaTable;
+  int tableSize = 4096;
+  double unitDistance = 1.0;
+  hv::TransferTable table;
+  Box box;
+
+  hv::RayCastFrame frame;
+  std::vector<double> isoValues;
+  std::vector<glm::vec3> isoColors;
+  std::vector<float> firstHit;
+  std::vector<float> lastHit;
+  std::vector<float> sceneDepth;
+  bool wantHitDistance = false;
+  int otherThreads = 0; ///< > 0: cast again with this many threads and compare
+
+  bool reference = false;
+  hv::ReferenceFrame referenceFrame;
+
+  int brickSize = 1;
+  int brickThreads = 1;
+  double binLow = 0.0;
+  double binHigh = 1.0;
+};
+
+void makeBounds(Random& r, Case& c, std::ostream& log)
+{
+  const int w = c.frame.width;
+  const int h = c.frame.height;
+  const std::size_t pixels = static_cast<std::size_t>(w) * h;
+  c.firstHit.assign(pixels, 2.0f); // the mapper's "nothing hit" (cleared to 2, last = 1 - 2)
+  c.lastHit.assign(pixels, -1.0f);
+  const int mode = r.integer(0, 5);
+  const char* modes[] = { "none hit", "all of [0, 1]", "random", "random", "box", "box" };
+  log << "bounds " << modes[mode];
+  if (mode == 1)
+  {
+    std::fill(c.firstHit.begin(), c.firstHit.end(), 0.0f);
+    std::fill(c.lastHit.begin(), c.lastHit.end(), 1.0f);
+  }
+  else if (mode == 2 || mode == 3)
+  {
+    for (std::size_t p = 0; p < pixels; ++p)
+    {
+      if (r.chance(0.3))
+      {
+        continue;
+      }
+      float first = static_cast<float>(r.uniform());
+      float last = static_cast<float>(r.uniform(first, 1.0));
+      if (r.chance(0.05))
+      {
+        std::swap(first, last); // inconsistent, as a driver bug might produce
+      }
+      if (r.chance(0.05))
+      {
+        first = 0.0f;
+      }
+      if (r.chance(0.05))
+      {
+        last = 1.0f;
+      }
+      c.firstHit[p] = first;
+      c.lastHit[p] = last;
+    }
+  }
+  else if (mode >= 4)
+  {
+    // Where the box is entered and left along each pixel's ray, shrunk inwards now and then
+    // (lossy, but valid): the depths a pass 1 would give, roughly.
+    const hv::ViewGeometry view(c.frame.worldToNdc, w, h);
+    const glm::dmat4 worldToIndex = glm::inverse(c.frame.indexToWorld);
+    const glm::dvec3 boxMax(c.volume.dims - 1);
+    const double shrink = r.chance(0.5) ? 0.0 : r.uniform(0.0, 0.5);
+    for (int py = 0; py < h; ++py)
+    {
+      for (int px = 0; px < w; ++px)
+      {
+        const hv::Ray ray = view.pixelRay(px, py);
+        const glm::dvec3 origin(worldToIndex * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 direction = glm::dmat3(worldToIndex) * ray.direction;
+        double t0 = 0.0;
+        double t1 = 0.0;
+        if (!hv::clipSegmentToBox(
+              origin, direction, glm::dvec3(0.0), boxMax, 0.0, ray.length, t0, t1))
+        {
+          continue;
+        }
+        const double inset = shrink * (t1 - t0);
+        const double d0 = view.distanceToDepth(ray, t0 + inset);
+        const double d1 = view.distanceToDepth(ray, t1 - inset);
+        const std::size_t p = static_cast<std::size_t>(py) * w + px;
+        c.firstHit[p] = static_cast<float>(std::min(std::max(d0, 0.0), 1.0));
+        c.lastHit[p] = static_cast<float>(std::min(std::max(d1, 0.0), 1.0));
+      }
+    }
+  }
+  c.frame.usePassOneBounds = true;
+  c.frame.bounds.firstHitDepth = c.firstHit.data();
+  c.frame.bounds.lastHitDepth = c.lastHit.data();
+  c.frame.bounds.stackAxis = r.integer(0, 2);
+  c.frame.bounds.halfSlabThickness = 0.5 * r.integer(1, 8);
+  log << " axis " << c.frame.bounds.stackAxis << " half slab " << c.frame.bounds.halfSlabThickness;
+}
+
+/// The scalar range and the transfer table. The range is the finite range of the data, as the
+/// mapper's is for finite data; with infinite voxels now and then the range VTK's GetRange gives
+/// (NaN skipped, infinities kept); now and then any range, narrower, wider or empty. The table is
+/// sampled from the functions as the mapper samples VTK's.
+void makeTable(Random& r, const Options& options, Case& c, std::ostream& log)
+{
+  c.low = c.volume.finiteLow;
+  c.high = c.volume.finiteHigh;
+  const double span = c.high - c.low;
+  if (c.volume.anyInfinite && r.chance(0.3))
+  {
+    for (double v : c.volume.values)
+    {
+      if (!std::isnan(v))
+      {
+        c.low = std::min(c.low, v);
+        c.high = std::max(c.high, v);
+      }
+    }
+    log << ", range with infinities";
+  }
+  else if (r.chance(0.08))
+  {
+    const double base = span > 0.0 ? span : std::max(std::abs(c.low), 1.0);
+    c.low += base * r.uniform(-0.5, 0.5);
+    c.high = r.chance(0.2) ? c.low : c.low + base * r.logUniform(1e-3, 2.0);
+    log << ", random range";
+  }
+  log << ", range [" << c.low << ", " << c.high << "]";
+
+  makeFunctions(r, c.low, c.high, c.functions);
+  const int sizeKind = r.integer(0, 99);
+  const int randomSize = r.integer(2, 4096);
+  c.tableSize = sizeKind < 50 ? 4096 : (sizeKind < 99 || !options.tinyTables ? randomSize : 1);
+  c.rgbTable.resize(3 * static_cast<std::size_t>(c.tableSize));
+  c.alphaTable.resize(c.tableSize);
+  for (int i = 0; i < c.tableSize; ++i)
+  {
+    const double t = c.tableSize > 1 ? static_cast<double>(i) / (c.tableSize - 1) : 0.0;
+    const double v = c.low + t * (c.high - c.low);
+    const bool lowerHalf = 2 * i < c.tableSize;
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      c.rgbTable[3 * i + channel] =
+        static_cast<float>(evaluateAt(c.functions[channel], v, lowerHalf));
+    }
+    c.alphaTable[i] = static_cast<float>(evaluateAt(c.functions[3], v, lowerHalf));
+  }
+  c.frame.table = &c.table; // built by checkRayCaster, once the case is named
+}
+
+/// The step, in voxels of the smallest spacing; now and then one so small that only a bound on
+/// the samples per ray keeps the frame finite (a window of a few pixels then). Elsewhere fewer
+/// pixels (then a longer step) where the nominal work is beyond the budget.
+void makeStep(Random& r, const Options& options, int width, int height, Case& c, std::ostream& log)
+{
+  const bool tinyDrawn = r.chance(0.02);
+  const double tinyVoxels = r.logUniform(1e-12, 1e-5);
+  const bool tiny = tinyDrawn && options.tinySteps;
+  double voxels = r.logUniform(1.0 / 64.0, 4.0);
+  if (tiny)
+  {
+    voxels = tinyVoxels;
+    width = std::min(width, 3);
+    height = std::min(height, 3);
+  }
+  else
+  {
+    const double perRay = c.box.diagonal / (voxels * c.box.minSpacing) + 2.0;
+    const double excess = static_cast<double>(width) * height * perRay / RayCastBudget;
+    if (excess > 1.0)
+    {
+      const double shrink = 1.0 / std::sqrt(excess);
+      width = std::max(1, static_cast<int>(width * shrink));
+      height = std::max(1, static_cast<int>(height * shrink));
+      const double left = static_cast<double>(width) * height * perRay / RayCastBudget;
+      if (left > 1.0)
+      {
+        voxels *= left;
+      }
+    }
+  }
+  c.frame.width = width;
+  c.frame.height = height;
+  c.frame.sampleDistance = voxels * c.box.minSpacing;
+  log << "\n  window " << width << "x" << height << ", step " << voxels << " voxel ("
+      << c.frame.sampleDistance << ")" << (tiny ? " (tiny)" : "");
+}
+
+/// Shading, termination, refinement, threads, and the iso-surfaces (a quarter of the cases).
+void makeSettings(Random& r, Case& c, std::ostream& log)
+{
+  c.unitDistance = c.box.minSpacing * r.logUniform(0.05, 20.0);
+  log << ", unit distance " << c.unitDistance << ", table of " << c.tableSize << ", "
+      << c.functions[3].x.size() << " nodes";
+  c.frame.shading.enabled = r.chance(0.5);
+  if (c.frame.shading.enabled && r.chance(0.7))
+  {
+    c.frame.shading.ambient = static_cast<float>(r.uniform());
+    c.frame.shading.diffuse = static_cast<float>(r.uniform());
+    c.frame.shading.specular = static_cast<float>(r.chance(0.2) ? 0.0 : r.uniform());
+    c.frame.shading.specularPower = static_cast<float>(r.logUniform(1.0, 128.0));
+  }
+  const int termination = r.integer(0, 9);
+  c.frame.earlyTerminationOpacity =
+    termination < 5 ? 0.95f : (termination < 7 ? 1.0f : static_cast<float>(r.uniform(0.05, 1.0)));
+  const int refinement = r.integer(0, 9);
+  c.frame.refinementThreshold = refinement < 2
+    ? 0.0f
+    : (refinement < 6 ? 1.0f / 16.0f : static_cast<float>(r.logUniform(1e-3, 1.0)));
+  const int gradient = r.integer(0, 9);
+  const double range = c.volume.finiteHigh - c.volume.finiteLow;
+  c.frame.minimumGradient =
+    gradient < 2 ? 0.0f : (gradient < 6 ? 1e-6f : static_cast<float>(1e-6 * range));
+  c.frame.threads = r.integer(1, 4);
+  log << "\n  shading " << (c.frame.shading.enabled ? "on" : "off") << ", termination "
+      << c.frame.earlyTerminationOpacity << ", refinement " << c.frame.refinementThreshold
+      << ", minimum gradient " << c.frame.minimumGradient << ", threads " << c.frame.threads;
+  c.wantHitDistance = r.chance(0.5);
+  c.otherThreads = r.chance(0.25) ? r.integer(1, 4) : 0;
+
+  if (!r.chance(0.25))
+  {
+    log << ", composite";
+    return;
+  }
+  const int count = r.integer(1, 4);
+  for (int i = 0; i < count; ++i)
+  {
+    const int kind = r.integer(0, 9);
+    const std::size_t voxel =
+      static_cast<std::size_t>(r.next() % static_cast<std::uint64_t>(c.volume.values.size()));
+    const double lo = c.volume.finiteLow;
+    const double hi = c.volume.finiteHigh;
+    double value = lo + (hi - lo) * r.uniform(-0.1, 1.1);
+    if (kind < 3 && std::isfinite(c.volume.values[voxel]))
+    {
+      value = c.volume.values[voxel]; // exactly a voxel's value
+    }
+    else if (kind < 5)
+    {
+      value = r.chance(0.5) ? lo : hi;
+    }
+    c.isoValues.push_back(value);
+    c.isoColors.emplace_back(r.uniform(), r.uniform(), r.uniform());
+  }
+  c.frame.isoValues = c.isoValues.data();
+  c.frame.isoColors = c.isoColors.data();
+  c.frame.isoCount = count;
+  log << ", iso-surfaces at";
+  for (double v : c.isoValues)
+  {
+    log << " " << v;
+  }
+}
+
+/// Pass-1 bounds (half the cases) and the depth of opaque geometry (a third).
+void makeScene(Random& r, Case& c, std::ostream& log)
+{
+  log << "\n  ";
+  if (r.chance(0.5))
+  {
+    makeBounds(r, c, log);
+  }
+  else
+  {
+    log << "no bounds";
+  }
+  if (r.chance(0.3))
+  {
+    const int mode = r.integer(0, 3);
+    const float constant = static_cast<float>(r.uniform());
+    c.sceneDepth.resize(static_cast<std::size_t>(c.frame.width) * c.frame.height);
+    for (float& d : c.sceneDepth)
+    {
+      d = mode == 0 ? 1.0f
+                    : (mode == 1 ? 0.0f : (mode == 2 ? constant : static_cast<float>(r.uniform())));
+    }
+    c.frame.sceneDepth = c.sceneDepth.data();
+    const char* modes[] = { "1 (none)", "0", "constant", "random" };
+    log << ", scene depth " << modes[mode];
+  }
+}
+
+/// The reference (two cases in five): a smaller window over the same view, its step within its
+/// own budget.
+void makeReference(Random& r, Case& c, std::ostream& log)
+{
+  c.reference = r.chance(0.4);
+  if (!c.reference)
+  {
+    return;
+  }
+  hv::ReferenceFrame& f = c.referenceFrame;
+  f.volume = c.frame.volume;
+  f.indexToWorld = c.frame.indexToWorld;
+  f.worldToNdc = c.frame.worldToNdc;
+  f.width = std::min(c.frame.width, r.integer(1, 12));
+  f.height = std::min(c.frame.height, r.integer(1, 12));
+  f.red = c.functions[0];
+  f.green = c.functions[1];
+  f.blue = c.functions[2];
+  f.opacity = c.functions[3];
+  f.unitDistance = c.unitDistance;
+  f.shading.enabled = c.frame.shading.enabled;
+  f.shading.ambient = c.frame.shading.ambient;
+  f.shading.diffuse = c.frame.shading.diffuse;
+  f.shading.specular = c.frame.shading.specular;
+  f.shading.specularPower = c.frame.shading.specularPower;
+  f.scalarRange[0] = c.low;
+  f.scalarRange[1] = c.high;
+  f.background = glm::dvec3(r.uniform(), r.uniform(), r.uniform());
+  f.stepFraction = r.logUniform(1.0 / 16.0, 1.0);
+  const double perRay = c.box.diagonal / (f.stepFraction * c.box.minSpacing) + 2.0;
+  const double excess = static_cast<double>(f.width) * f.height * perRay / ReferenceBudget;
+  if (excess > 1.0)
+  {
+    f.stepFraction *= excess;
+  }
+  f.threads = r.integer(1, 4);
+  f.sceneDepth = nullptr;
+  log << "\n  reference " << f.width << "x" << f.height << " step fraction " << f.stepFraction
+      << ", background (" << f.background.r << ", " << f.background.g << ", " << f.background.b
+      << ")";
+}
+
+void makeCase(std::uint64_t seed, long long iteration, const Options& options, Case& c)
+{
+  // One stream per part of the case, so that an option that leaves a part out (--no-nonfinite,
+  // --no-tiny-steps, --no-tiny-tables) leaves the rest of the case as it was.
+  const std::uint64_t caseSeed =
+    mix(seed) ^ mix(static_cast<std::uint64_t>(iteration) + 0x632be59bd9b4e019ULL);
+  auto stream = [caseSeed](std::uint64_t part) { return Random(mix(caseSeed + part)); };
+  std::ostringstream log;
+  log.precision(4);
+  c.seed = seed;
+  c.iteration = iteration;
+  log << "iteration " << iteration << " of seed " << seed << " (--seed " << seed << " --first "
+      << iteration << " --iterations 1):\n  volume ";
+  Random volumeRandom = stream(1);
+  Random specialRandom = stream(2);
+  c.volume = makeVolume(volumeRandom, specialRandom, options, log);
+  c.frame.volume = c.volume.view();
+  Random tableRandom = stream(3);
+  makeTable(tableRandom, options, c, log);
+
+  Random geometryRandom = stream(4);
+  c.frame.indexToWorld = makeIndexToWorld(geometryRandom, log << "\n  index to world: ");
+  c.box = worldBox(c.frame.indexToWorld, c.volume.dims);
+  const int width = geometryRandom.integer(1, 48);
+  const int height = geometryRandom.integer(1, 48);
+  const double aspect = geometryRandom.chance(0.9) ? static_cast<double>(width) / height
+                                                   : geometryRandom.logUniform(0.1, 10.0);
+  c.frame.worldToNdc = makeWorldToNdc(
+    geometryRandom, c.frame.indexToWorld, c.volume.dims, c.box, aspect, log << "\n  camera: ");
+  Random stepRandom = stream(5);
+  makeStep(stepRandom, options, width, height, c, log);
+  Random settingsRandom = stream(6);
+  makeSettings(settingsRandom, c, log);
+  Random sceneRandom = stream(7);
+  makeScene(sceneRandom, c, log);
+  Random referenceRandom = stream(8);
+  makeReference(referenceRandom, c, log);
+
+  Random brickRandom = stream(9);
+  c.brickSize = brickRandom.integer(1, 8);
+  c.brickThreads = brickRandom.integer(1, 4);
+  c.binLow = c.volume.finiteLow;
+  c.binHigh = c.volume.finiteHigh;
+  if (brickRandom.chance(0.2))
+  {
+    c.binLow = c.low;
+    c.binHigh = c.high; // the table's range, random or infinite as it may be
+  }
+  log << "\n  bricks of " << c.brickSize << ", bins [" << c.binLow << ", " << c.binHigh << "]";
+  if (c.otherThreads > 0)
+  {
+    log << ", again with " << c.otherThreads << " threads";
+  }
+  log << "\n";
+  c.description = log.str();
+}
+
+//------------------------------------------------------------------------------
+/// Failures of one case: counted, the first few described.
+class Failures
+{
+public:
+  void add(const std::string& message)
+  {
+    if (this->Messages.size() < 8)
+    {
+      this->Messages.push_back(message);
+    }
+    ++this->Count;
+  }
+  int count() const { return this->Count; }
+  const std::vector<std::string>& messages() const { return this->Messages; }
+
+private:
+  std::vector<std::string> Messages;
+  int Count = 0;
+};
+
+std::string pixelName(const char* what, int px, int py, const float* v, int channels)
+{
+  std::ostringstream s;
+  s.precision(9);
+  s << what << " pixel (" << px << ", " << py << ") = (";
+  for (int c = 0; c < channels; ++c)
+  {
+    s << (c ? ", " : "") << v[c];
+  }
+  s << ")";
+  return s.str();
+}
+
+/// What the run covered, for its summary: a run whose rays all miss tests little.
+struct Coverage
+{
+  long long pixels = 0;
+  long long visiblePixels = 0; ///< alpha > 0
+  long long raysCast = 0;
+  long long samples = 0;
+  long long referencePixels = 0;
+};
+Coverage Covered;
+
+/// Premultiplied RGBA: finite, alpha in [0, 1], colour in [0, alpha] (within rounding).
+void checkImage(const hv::RayCastFrame& frame, const std::vector<float>& rgba,
+  const std::vector<float>& hitDistance, Failures& failures)
+{
+  constexpr float tolerance = 1e-4f;
+  for (int py = 0; py < frame.height; ++py)
+  {
+    for (int px = 0; px < frame.width; ++px)
+    {
+      const std::size_t p = static_cast<std::size_t>(py) * frame.width + px;
+      const float* v = &rgba[4 * p];
+      bool good = std::isfinite(v[3]) && v[3] >= 0.0f && v[3] <= 1.0f;
+      for (int c = 0; c < 3; ++c)
+      {
+        good = good && std::isfinite(v[c]) && v[c] >= 0.0f && v[c] <= 1.0f + tolerance &&
+          v[c] <= v[3] + tolerance;
+      }
+      Covered.visiblePixels += v[3] > 0.0f ? 1 : 0;
+      if (!good)
+      {
+        failures.add(pixelName("castRays", px, py, v, 4) +
+          ": not finite, alpha outside [0, 1] or colour outside [0, min(1, alpha)]");
+      }
+      if (!hitDistance.empty())
+      {
+        const float d = hitDistance[p];
+        if (!std::isfinite(d) || !(d == -1.0f || d >= 0.0f))
+        {
+          failures.add(pixelName("castRays firstHitDistance", px, py, &d, 1) +
+            ": neither -1 nor a finite distance >= 0");
+        }
+      }
+    }
+  }
+}
+
+hv::RayCastStatistics cast(const Case& c, int threads, std::vector<float>& rgba,
+  std::vector<float>& hitDistance, Watchdog& watchdog, double& seconds)
+{
+  hv::RayCastFrame frame = c.frame;
+  frame.threads = threads;
+  const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
+  // NaN everywhere first: a pixel that castRays forgets to write fails the finite check.
+  rgba.assign(4 * pixels, std::numeric_limits<float>::quiet_NaN());
+  hitDistance.assign(c.wantHitDistance ? pixels : 0, std::numeric_limits<float>::quiet_NaN());
+  frame.firstHitDistance = c.wantHitDistance ? hitDistance.data() : nullptr;
+  watchdog.begin("castRays");
+  const hv::RayCastStatistics stats = hv::castRays(frame, rgba.data());
+  seconds = std::max(seconds, watchdog.end());
+  return stats;
+}
+
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b)
+{
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+
+bool sameStatistics(const hv::RayCastStatistics& a, const hv::RayCastStatistics& b)
+{
+  return a.raysCast == b.raysCast && a.samples == b.samples && a.cellsVisited == b.cellsVisited &&
+    a.oracleSamples == b.oracleSamples;
+}
+
+void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& seconds)
+{
+  watchdog.begin("TransferTable::build");
+  c.table.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
+    c.frame.sampleDistance, c.unitDistance);
+  seconds = std::max(seconds, watchdog.end());
+  std::vector<float> rgba;
+  std::vector<float> hitDistance;
+  const hv::RayCastStatistics stats =
+    cast(c, c.frame.threads, rgba, hitDistance, watchdog, seconds);
+  checkImage(c.frame, rgba, hitDistance, failures);
+  const long long pixels = static_cast<long long>(c.frame.width) * c.frame.height;
+  Covered.pixels += pixels;
+  Covered.raysCast += stats.raysCast;
+  Covered.samples += stats.samples;
+  if (stats.raysCast < 0 || stats.raysCast > pixels || stats.samples < 0 ||
+    stats.cellsVisited < 0 || stats.oracleSamples < 0 || stats.oracleSamples > stats.samples)
+  {
+    std::ostringstream s;
+    s << "castRays statistics: " << stats.raysCast << " rays of " << pixels << " pixels, "
+      << stats.samples << " samples, " << stats.oracleSamples << " oracle samples, "
+      << stats.cellsVisited << " cells";
+    failures.add(s.str());
+  }
+  if (c.otherThreads > 0)
+  {
+    // Pixels are independent: any thread count must give the same bits (a race would not).
+    std::vector<float> again;
+    std::vector<float> againHit;
+    const hv::RayCastStatistics other = cast(c, c.otherThreads, again, againHit, watchdog, seconds);
+    if (!sameBits(rgba, again) || !sameBits(hitDistance, againHit) || !sameStatistics(stats, other))
+    {
+      failures.add("castRays with " + std::to_string(c.otherThreads) + " threads differs from " +
+        std::to_string(c.frame.threads) + " threads");
+    }
+  }
+}
+
+void checkReference(const Case& c, Watchdog& watchdog, Failures& failures, double& seconds)
+{
+  const hv::ReferenceFrame& f = c.referenceFrame;
+  std::vector<float> rgb(
+    3 * static_cast<std::size_t>(f.width) * f.height, std::numeric_limits<float>::quiet_NaN());
+  watchdog.begin("renderReference");
+  hv::renderReference(f, rgb.data());
+  seconds = std::max(seconds, watchdog.end());
+  Covered.referencePixels += static_cast<long long>(f.width) * f.height;
+  for (int py = 0; py < f.height; ++py)
+  {
+    for (int px = 0; px < f.width; ++px)
+    {
+      const float* v = &rgb[3 * (static_cast<std::size_t>(py) * f.width + px)];
+      bool good = true;
+      for (int channel = 0; channel < 3; ++channel)
+      {
+        good =
+          good && std::isfinite(v[channel]) && v[channel] >= 0.0f && v[channel] <= 1.0f + 1e-4f;
+      }
+      if (!good)
+      {
+        failures.add(pixelName("renderReference", px, py, v, 3) + ": not finite or outside [0, 1]");
+      }
+    }
+  }
+}
+
+/// Shape of the brick grid; every finite voxel of a brick's cells within its (dilated) range.
+void checkBricks(const Case& c, Watchdog& watchdog, Failures& failures, double& seconds)
+{
+  const hv::ValueBins bins(c.binLow, c.binHigh);
+  watchdog.begin("computeBrickRanges");
+  const hv::BrickRanges ranges =
+    hv::computeBrickRanges(c.frame.volume, c.brickSize, bins, c.brickThreads);
+  seconds = std::max(seconds, watchdog.end());
+  const glm::ivec3 dims = c.volume.dims;
+  const int b = c.brickSize;
+  const glm::ivec3 expected = (dims - 1 + b - 1) / b;
+  const std::size_t count = static_cast<std::size_t>(expected.x) * expected.y * expected.z;
+  if (ranges.bricks != expected || ranges.ranges.size() != 2 * count || ranges.brickSize != b)
+  {
+    failures.add("computeBrickRanges: brick grid " + std::to_string(ranges.bricks.x) + "x" +
+      std::to_string(ranges.bricks.y) + "x" + std::to_string(ranges.bricks.z) + " of size " +
+      std::to_string(ranges.brickSize) + " with " + std::to_string(ranges.ranges.size()) +
+      " bytes, expected " + std::to_string(expected.x) + "x" + std::to_string(expected.y) + "x" +
+      std::to_string(expected.z));
+    return;
+  }
+  if (ranges.halfSlabThickness() != 0.5 * b)
+  {
+    failures.add("computeBrickRanges: half slab thickness " +
+      std::to_string(ranges.halfSlabThickness()) + " for bricks of " + std::to_string(b));
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int slab = 0; slab < expected[axis]; ++slab)
+    {
+      const double centre = ranges.slabCentre(dims, axis, slab);
+      if (!(centre >= slab * b && centre <= std::min((slab + 1) * b, dims[axis] - 1)))
+      {
+        failures.add("BrickRanges::slabCentre(axis " + std::to_string(axis) + ", slab " +
+          std::to_string(slab) + ") = " + std::to_string(centre) + " outside the slab");
+      }
+    }
+  }
+  for (int bk = 0; bk < expected.z; ++bk)
+  {
+    for (int bj = 0; bj < expected.y; ++bj)
+    {
+      for (int bi = 0; bi < expected.x; ++bi)
+      {
+        const std::uint8_t* range =
+          &ranges.ranges[2 * (bi + expected.x * (bj + static_cast<std::size_t>(expected.y) * bk))];
+        for (int k = bk * b; k <= std::min((bk + 1) * b, dims.z - 1); ++k)
+        {
+          for (int j = bj * b; j <= std::min((bj + 1) * b, dims.y - 1); ++j)
+          {
+            for (int i = bi * b; i <= std::min((bi + 1) * b, dims.x - 1); ++i)
+            {
+              const double v = c.volume.at(i, j, k);
+              if (!std::isfinite(v))
+              {
+                continue;
+              }
+              const int bin = bins.bin(v);
+              if (bin < range[0] || bin > range[1])
+              {
+                std::ostringstream s;
+                s.precision(9);
+                s << "computeBrickRanges: voxel (" << i << ", " << j << ", " << k << ") = " << v
+                  << " in bin " << bin << " outside brick (" << bi << ", " << bj << ", " << bk
+                  << ")'s range [" << int(range[0]) << ", " << int(range[1]) << "]";
+                failures.add(s.str());
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void usage(const char* program)
+{
+  std::printf(
+    "usage: %s [--seed S] [--iterations N] [--first I] [--time-limit SECONDS]\n"
+    "          [--frame-timeout SECONDS] [--no-nonfinite] [--no-tiny-steps] [--no-tiny-tables]\n"
+    "          [--verbose]\n"
+    "Fuzzes hv::castRays, hv::renderReference and hv::computeBrickRanges with random cases.\n"
+    "  --seed S            seed of the run (default 1)\n"
+    "  --iterations N      number of cases (default 1000)\n"
+    "  --first I           index of the first case (default 0): case I of seed S is the same\n"
+    "                      whatever ran before it\n"
+    "  --time-limit T      start no case after T seconds (default 0: no limit)\n"
+    "  --frame-timeout T   a call longer than T seconds fails the run (default 5)\n"
+    "  --no-nonfinite      no NaN or infinite voxels\n"
+    "  --no-tiny-steps     no steps below 1/64 voxel\n"
+    "  --no-tiny-tables    no transfer tables of one entry\n"
+    "  --verbose           describe every case\n",
+    program);
+}
+
+bool parse(int argc, char* argv[], Options& options)
+{
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    const bool hasValue = i + 1 < argc;
+    char* end = nullptr;
+    if (arg == "--seed" && hasValue)
+    {
+      options.seed = std::strtoull(argv[++i], &end, 10);
+    }
+    else if (arg == "--iterations" && hasValue)
+    {
+      options.iterations = std::strtoll(argv[++i], &end, 10);
+    }
+    else if (arg == "--first" && hasValue)
+    {
+      options.first = std::strtoll(argv[++i], &end, 10);
+    }
+    else if (arg == "--time-limit" && hasValue)
+    {
+      options.timeLimit = std::strtod(argv[++i], &end);
+    }
+    else if (arg == "--frame-timeout" && hasValue)
+    {
+      options.frameTimeout = std::strtod(argv[++i], &end);
+    }
+    else if (arg == "--no-nonfinite")
+    {
+      options.nonFinite = false;
+    }
+    else if (arg == "--no-tiny-steps")
+    {
+      options.tinySteps = false;
+    }
+    else if (arg == "--no-tiny-tables")
+    {
+      options.tinyTables = false;
+    }
+    else if (arg == "--verbose")
+    {
+      options.verbose = true;
+    }
+    else
+    {
+      return false;
+    }
+    if (end && *end != '\0')
+    {
+      return false;
+    }
+  }
+  return options.iterations >= 0 && options.first >= 0 && options.frameTimeout > 0.0;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Options options;
+  if (!parse(argc, argv, options))
+  {
+    usage(argv[0]);
+    return 2;
+  }
+  installCrashHandlers();
+  Watchdog watchdog(options.frameTimeout);
+  const Clock::time_point start = Clock::now();
+  long long cases = 0;
+  long long failedCases = 0;
+  long long failures = 0;
+  double slowest = 0.0;
+  long long slowestCase = -1;
+  for (long long iteration = options.first; iteration < options.first + options.iterations;
+       ++iteration)
+  {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    if (options.timeLimit > 0.0 && elapsed >= options.timeLimit)
+    {
+      break;
+    }
+    Case c;
+    watchdog.begin("making the case");
+    makeCase(options.seed, iteration, options, c);
+    watchdog.end();
+    std::snprintf(CaseHeader, sizeof(CaseHeader), "%s", c.description.c_str());
+    if (options.verbose)
+    {
+      std::printf("%s", c.description.c_str());
+      std::fflush(stdout);
+    }
+    Failures caseFailures;
+    double seconds = 0.0;
+    checkRayCaster(c, watchdog, caseFailures, seconds);
+    if (c.reference)
+    {
+      checkReference(c, watchdog, caseFailures, seconds);
+    }
+    checkBricks(c, watchdog, caseFailures, seconds);
+    ++cases;
+    if (seconds > slowest)
+    {
+      slowest = seconds;
+      slowestCase = iteration;
+    }
+    if (caseFailures.count() > 0)
+    {
+      ++failedCases;
+      failures += caseFailures.count();
+      if (failedCases <= 20)
+      {
+        std::printf("FAIL: %d failure(s) in %s", caseFailures.count(), c.description.c_str());
+        for (const std::string& message : caseFailures.messages())
+        {
+          std::printf("    %s\n", message.c_str());
+        }
+        std::fflush(stdout);
+      }
+    }
+  }
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  std::printf("hvFuzzRayCaster: %lld pixels cast (%lld rays, %lld samples, %lld pixels not "
+              "transparent), %lld reference pixels\n",
+    Covered.pixels, Covered.raysCast, Covered.samples, Covered.visiblePixels,
+    Covered.referencePixels);
+  std::printf("hvFuzzRayCaster: seed %llu, %lld case(s) from %lld in %.1f s (slowest call %.3f s, "
+              "case %lld): %lld failure(s) in %lld case(s)\n",
+    static_cast<unsigned long long>(options.seed), cases, options.first, elapsed, slowest,
+    slowestCase, failures, failedCases);
+  return failedCases > 0 ? 1 : 0;
+}
