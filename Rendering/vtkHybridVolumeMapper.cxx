@@ -1218,6 +1218,24 @@ void vtkHybridVolumeMapper::GetLastHitDepths(vtkFloatArray* first, vtkFloatArray
 }
 
 //------------------------------------------------------------------------------
+double* vtkHybridVolumeMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds();
+  const bool finite = std::all_of(bounds, bounds + 6, [](double b) { return std::isfinite(b); });
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!finite && image)
+  {
+    const int* extent = image->GetExtent();
+    for (int i = 0; i < 6; ++i)
+    {
+      this->Bounds[i] = extent[i];
+    }
+    return this->Bounds;
+  }
+  return bounds;
+}
+
+//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::GetLastImage(vtkFloatArray* rgba)
 {
   if (!rgba)

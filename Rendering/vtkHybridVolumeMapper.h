@@ -292,6 +292,14 @@ public:
   double GetLastOracleSamplesPerRay();
   ///@}
 
+  /**
+   * The input's bounds; where they are not finite (a NaN or infinite spacing or origin), those
+   * of its extent instead, so that the volume is not culled silently and Render reports the
+   * problem.
+   */
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using vtkVolumeMapper::GetBounds;
+
   /// Renders the volume into the renderer's viewport. Called by vtkVolume.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 

@@ -262,7 +262,12 @@ public:
     // so that a ray that skips takes bit-identical samples to one that does not.
     long firstSample = 0;
     long endSample = 0;
-    if (!sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats))
+    const bool sampled =
+      sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
+    // A ray that crosses the volume for less than half a step (near a silhouette edge) holds no
+    // sample of the lattice; it still holds material: one sample in the middle of its crossing.
+    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
+    if (!sampled && !shortRay)
     {
       return;
     }
@@ -331,8 +336,16 @@ public:
       firstVisible = firstVisible < 0 ? m : firstVisible;
     };
 
-    Point current = classify(static_cast<double>(firstSample));
-    if (firstSample == 0)
+    const double length = seg.stop - seg.entry;
+    if (shortRay)
+    {
+      const double middle = 0.5 * length / step - 0.5;
+      const Point only = classify(middle);
+      add(only, only, length, middle, 0);
+      endSample = 0;
+    }
+    Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
+    if (firstSample == 0 && !shortRay)
     {
       add(current, current, 0.5 * step, 0.0, 0);
     }
@@ -341,7 +354,9 @@ public:
       const double sm = static_cast<double>(m);
       if (m + 1 >= endSample)
       {
-        add(current, current, 0.5 * step, sm, m);
+        // The rest of the crossing after the last sample (at most one step).
+        const double tail = std::min(std::max(length / step - (sm + 0.5), 0.0), 1.0) * step;
+        add(current, current, tail, sm, m);
         break;
       }
       const Point next = classify(sm + 1.0);
