@@ -264,6 +264,14 @@ std::string findViewportProblem(int width, int height)
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
   glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxViewport);
   const int limit = std::min<int>(maxTexture, std::min(maxViewport[0], maxViewport[1]));
+  if (static_cast<double>(width) * height > vtkHybridVolumeMapper::MaximumViewportPixels)
+  {
+    std::ostringstream s;
+    s << "the viewport is " << width << " x " << height << " pixels; the mapper renders at most "
+      << vtkHybridVolumeMapper::MaximumViewportPixels << " (8192 x 8192) per frame, whose float "
+      << "buffers take about 3 GiB: render a smaller window, or tile it with vtkRenderLargeImage";
+    return s.str();
+  }
   if (limit > 0 && (width > limit || height > limit))
   {
     std::ostringstream s;

@@ -300,6 +300,14 @@ public:
   double* GetBounds() VTK_SIZEHINT(6) override;
   using vtkVolumeMapper::GetBounds;
 
+  /**
+   * The largest viewport a frame renders, in pixels (8192 x 8192): the per-pixel float buffers
+   * of pass 1, the ray-cast image and the scene's depth take about 44 bytes a pixel between CPU
+   * and OpenGL (3 GiB there). A larger viewport is an error that says so; vtkRenderLargeImage
+   * renders larger images in tiles.
+   */
+  static constexpr double MaximumViewportPixels = 8192.0 * 8192.0;
+
   /// Renders the volume into the renderer's viewport. Called by vtkVolume.
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 

@@ -336,50 +336,58 @@ public:
       firstVisible = firstVisible < 0 ? m : firstVisible;
     };
 
-    const double length = seg.stop - seg.entry;
+    // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
+    // in sub-steps of the true field where the opacity changes sharply across it.
+    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    {
+      const double span = mb - ma;
+      const bool finite = a.x >= 0.0f && b.x >= 0.0f;
+      const bool visible = !(a.e == b.e && a.x != b.x);
+      const float change =
+        finite && visible ? std::abs(table.entry(b.x).a - table.entry(a.x).a) * float(span) : 0.0f;
+      if (refinement > 0.0f && change > refinement)
+      {
+        const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
+        const double inverse = span / substeps;
+        Point from = a;
+        for (int j = 0; j < substeps && acc.alpha < termination; ++j)
+        {
+          const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
+          add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+          from = to;
+        }
+      }
+      else
+      {
+        add(a, b, step * span, ma + 0.5 * span, m);
+      }
+    };
+
+    // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
+    // ray starts at it, and the end of the traversal (the exit, the opaque depth or the bound),
+    // so that material right at a face is integrated up to the face.
+    const double endParameter = (seg.stop - seg.entry) / step - 0.5;
     if (shortRay)
     {
-      const double middle = 0.5 * length / step - 0.5;
-      const Point only = classify(middle);
-      add(only, only, length, middle, 0);
+      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
       endSample = 0;
     }
     Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
     if (firstSample == 0 && !shortRay)
     {
-      add(current, current, 0.5 * step, 0.0, 0);
+      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
     }
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
       const double sm = static_cast<double>(m);
-      if (m + 1 >= endSample)
+      const bool last = m + 1 >= endSample;
+      const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
+      if (!(mNext > sm))
       {
-        // The rest of the crossing after the last sample (at most one step).
-        const double tail = std::min(std::max(length / step - (sm + 0.5), 0.0), 1.0) * step;
-        add(current, current, tail, sm, m);
         break;
       }
-      const Point next = classify(sm + 1.0);
-      const bool finite = current.x >= 0.0f && next.x >= 0.0f;
-      const bool visible = !(current.e == next.e && current.x != next.x);
-      const float change =
-        finite && visible ? std::abs(table.entry(next.x).a - table.entry(current.x).a) : 0.0f;
-      if (refinement > 0.0f && change > refinement)
-      {
-        const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
-        const double inverse = 1.0 / substeps;
-        Point a = current;
-        for (int j = 0; j < substeps && acc.alpha < termination; ++j)
-        {
-          const Point b = j + 1 == substeps ? next : classify(sm + (j + 1) * inverse);
-          add(a, b, step * inverse, sm + (j + 0.5) * inverse, m);
-          a = b;
-        }
-      }
-      else
-      {
-        add(current, next, step, sm + 0.5, m);
-      }
+      const Point next = classify(mNext);
+      integrateStep(current, sm, next, mNext, m);
       current = next;
     }
     stats.samples += samples;

@@ -267,6 +267,17 @@ def group_views():
     scene.render()
     check(any("GL_MAX_TEXTURE_SIZE" in e for e in scene.errors),
           "window 40000 x 8: a clear error (%s)" % scene.errors[:1])
+    # 16384^2 (within llvmpipe's texture limit) is beyond the mapper's documented pixel budget:
+    # an error at once, not minutes of work or an allocation failure. Rendered through the
+    # mapper alone (a tiled renderer's viewport), so that no 16384^2 window is allocated.
+    scene.window.SetSize(16384, 16384)
+    scene.errors.clear()
+    start = time.time()
+    scene.render()
+    # (The time is VTK's own: allocating and clearing a 16384^2 window; the mapper casts nothing.)
+    check(any("8192 x 8192" in e for e in scene.errors) and scene.mapper.GetLastRaysCast() == 0,
+          "window 16384 x 16384: a clear error, no rays, window frame %.1f s (%s)" %
+          (time.time() - start, scene.errors[:1]))
     scene.window.SetSize(96, 96)
     scene.errors.clear()
     check(np.array_equal(scene.render(), normal) and not scene.errors,
