@@ -208,8 +208,11 @@ public:
 
   ///@{
   /**
-   * A ray stops once its accumulated opacity reaches this value, in [0, 1]. Default 0.95, as in
-   * the paper; 1 turns early ray termination off.
+   * A ray stops once its accumulated opacity reaches this value, in [0, 1]. Default
+   * 1 - 0.5 / 255 (0.998): what the rest of the ray could still add is then below half an 8-bit
+   * step of any pixel, an error budget that does not depend on the step (the paper's 0.95 leaves
+   * up to 5% of the light out, and more of it the finer the step, so that the error grew as the
+   * step shrank). 1 turns early ray termination off.
    */
   vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
@@ -329,7 +332,7 @@ protected:
   vtkTypeBool PreviewAfterTransferFunctionEdit = 0;
   vtkTypeBool LastFrameWasPreview = 0;
   double AlphaTestThreshold = 0.0;
-  double EarlyRayTerminationOpacity = 0.95;
+  double EarlyRayTerminationOpacity = 1.0 - 0.5 / 255.0;
   double RefinementThreshold = 1.0 / 16.0;
   int NumberOfThreads = 0;
   int MaximumSamplesPerRay = 1 << 16;

@@ -343,8 +343,19 @@ public:
       const double span = mb - ma;
       const bool finite = a.x >= 0.0f && b.x >= 0.0f;
       const bool visible = !(a.e == b.e && a.x != b.x);
-      const float change =
-        finite && visible ? std::abs(table.entry(b.x).a - table.entry(a.x).a) * float(span) : 0.0f;
+      // Split where the opacity changes sharply (a surface inside the step), and where an opaque
+      // step's colour changes: the pre-integrated colour is the step's mean, without the
+      // self-attenuation that makes its front count more (of the order of alpha x the change).
+      float change = 0.0f;
+      if (finite && visible)
+      {
+        const glm::vec4 ea = table.entry(a.x);
+        const glm::vec4 eb = table.entry(b.x);
+        const glm::vec3 dc = glm::abs(glm::vec3(eb) - glm::vec3(ea));
+        change = std::max(std::abs(eb.a - ea.a),
+                   std::max(ea.a, eb.a) * std::max({ dc.r, dc.g, dc.b })) *
+          float(span);
+      }
       if (refinement > 0.0f && change > refinement)
       {
         const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
@@ -363,19 +374,64 @@ public:
       }
     };
 
+    // The trilinear field along the ray has a kink wherever the ray crosses a voxel plane; a
+    // feature one voxel thin sits at such a kink, between two samples that both miss it (an
+    // axis-aligned view samples every ray at the same depths). Each step is therefore split
+    // where it crosses a voxel plane of the axis most parallel to the ray, with the field sampled
+    // there: crossings depend only on the ray, so skipping rays take the same points.
+    int major = 0;
+    for (int axis = 1; axis < 3; ++axis)
+    {
+      major = std::abs(delta[axis]) > std::abs(delta[major]) ? axis : major;
+    }
+    const double majorStart = entryPoint[major] + 0.5 * delta[major];
+    const double majorStep = delta[major];
+    auto integrateSplit = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    {
+      const double ca = majorStart + ma * majorStep;
+      const double cb = majorStart + mb * majorStep;
+      const double first = std::floor(std::min(ca, cb)) + 1.0;
+      const double last = std::ceil(std::max(ca, cb)) - 1.0;
+      if (!(last >= first) || last - first > 8.0)
+      {
+        integrateStep(a, ma, b, mb, m);
+        return;
+      }
+      Point from = a;
+      double mFrom = ma;
+      const int count = static_cast<int>(last - first) + 1;
+      for (int i = 0; i < count && acc.alpha < termination; ++i)
+      {
+        const double plane = majorStep > 0.0 ? first + i : last - i;
+        const double mc = (plane - majorStart) / majorStep;
+        if (!(mc > mFrom && mc < mb))
+        {
+          continue;
+        }
+        const Point c = classify(mc);
+        integrateStep(from, mFrom, c, mc, m);
+        from = c;
+        mFrom = mc;
+      }
+      if (acc.alpha < termination)
+      {
+        integrateStep(from, mFrom, b, mb, m);
+      }
+    };
+
     // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
     // ray starts at it, and the end of the traversal (the exit, the opaque depth or the bound),
     // so that material right at a face is integrated up to the face.
     const double endParameter = (seg.stop - seg.entry) / step - 0.5;
     if (shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
+      integrateSplit(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
       endSample = 0;
     }
     Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
     if (firstSample == 0 && !shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
+      integrateSplit(classify(-0.5), -0.5, current, 0.0, 0);
     }
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
@@ -387,7 +443,7 @@ public:
         break;
       }
       const Point next = classify(mNext);
-      integrateStep(current, sm, next, mNext, m);
+      integrateSplit(current, sm, next, mNext, m);
       current = next;
     }
     stats.samples += samples;
@@ -414,8 +470,19 @@ private:
 RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
 {
   RayCastStatistics total;
-  if (frame.width <= 0 || frame.height <= 0 || !frame.table || frame.table->empty())
+  if (frame.width <= 0 || frame.height <= 0)
   {
+    return total;
+  }
+  if (!frame.table || frame.table->empty())
+  {
+    // Nothing to classify with: a transparent image, no hits.
+    const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
+    std::fill(rgba, rgba + 4 * pixels, 0.0f);
+    if (frame.firstHitDistance)
+    {
+      std::fill(frame.firstHitDistance, frame.firstHitDistance + pixels, -1.0f);
+    }
     return total;
   }
   const FrameCaster caster(frame);

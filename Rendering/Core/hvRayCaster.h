@@ -40,7 +40,7 @@ struct RayCastFrame
   const TransferTable* table = nullptr; ///< built for sampleDistance
   ShadingParameters shading;
   double sampleDistance = 0.5; ///< world units
-  float earlyTerminationOpacity = 0.95f;
+  float earlyTerminationOpacity = 1.0f - 0.5f / 255.0f; ///< what is left: < half an 8-bit step
   /// A segment between two samples whose opacities differ by more than this is integrated with
   /// up to 16 sub-steps (change / threshold of them); 0 turns refinement off.
   float refinementThreshold = 1.0f / 16.0f;

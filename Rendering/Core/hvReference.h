@@ -16,7 +16,7 @@ namespace hv
 /// A piecewise-linear function of the scalar value (nodes x ascending), exactly as VTK's
 /// transfer functions evaluate with default midpoints and sharpness. Outside the nodes it clamps
 /// to the end values, or is 0 where clamping is off.
-struct PiecewiseLinear
+struct HVRENDERINGCORE_EXPORT PiecewiseLinear
 {
   std::vector<double> x;
   std::vector<double> y;

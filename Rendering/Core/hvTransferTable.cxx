@@ -19,17 +19,29 @@ double correctOpacity(double opacity, double step, double unitDistance)
 void TransferTable::build(const float* rgb, const float* opacity, int size, double low, double high,
   double step, double unitDistance)
 {
+  // A table of one entry is constant (two equal entries); none, or a range that is not finite,
+  // is no table (lookups of an empty table must not happen: castRays refuses it).
+  if (size < 1 || !std::isfinite(low) || !std::isfinite(high))
+  {
+    this->Entries.clear();
+    return;
+  }
+  const int given = size;
   size = std::max(size, 2);
   this->Entries.resize(size);
   this->Extinction.resize(size);
   this->ExtinctionSum.resize(size);
   this->EmissionSum.resize(size);
+  auto finiteOrZero = [](float v) { return std::isfinite(v) ? v : 0.0f; };
   for (int i = 0; i < size; ++i)
   {
-    // NaN opacities (a broken function) are transparent; values above 1 clamp (optical model).
-    const double a = std::isnan(opacity[i]) ? 0.0 : clampOpacity(opacity[i]);
-    const glm::vec3 color = glm::clamp(glm::vec3(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]), 0.0f,
-      1.0f);
+    const int j = std::min(i, given - 1);
+    // NaN opacities and colours (a broken function) are transparent and black; opacities above
+    // 1 clamp (optical model).
+    const double a = std::isnan(opacity[j]) ? 0.0 : clampOpacity(opacity[j]);
+    const glm::vec3 color = glm::clamp(glm::vec3(finiteOrZero(rgb[3 * j]),
+                                         finiteOrZero(rgb[3 * j + 1]), finiteOrZero(rgb[3 * j + 2])),
+      0.0f, 1.0f);
     this->Entries[i] = glm::vec4(color, static_cast<float>(correctOpacity(a, step, unitDistance)));
     this->Extinction[i] = -std::log(1.0 - a) / unitDistance;
   }

@@ -33,7 +33,8 @@ class HVRENDERINGCORE_EXPORT TransferTable
 public:
   /// rgb: 3 * size values, opacity: size values (per unitDistance, clamped to [0, 1 - 1e-6]),
   /// both sampled at low + i (high - low) / (size - 1). `step` is the sample distance in the same
-  /// units as unitDistance.
+  /// units as unitDistance. A size below 1 or a range that is not finite leaves the table empty
+  /// (castRays then draws nothing); NaN entries are transparent and black.
   void build(const float* rgb, const float* opacity, int size, double low, double high, double step,
     double unitDistance);
 

@@ -30,7 +30,7 @@ int TestHybridVolumeSettings(int argc, char* argv[])
 
   // Defaults.
   expect(mapper->GetSampleDistance() == 0.0 && mapper->GetSliceDistance() == 1 &&
-      mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 0.95 &&
+      mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 1.0 - 0.5 / 255.0 &&
       mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1 &&
       mapper->GetRefinementThreshold() == 1.0 / 16.0 &&
       mapper->GetPassOneMode() == vtkHybridVolumeMapper::BRICK_RANGES &&
@@ -38,7 +38,8 @@ int TestHybridVolumeSettings(int argc, char* argv[])
       mapper->GetInteractiveMode() == vtkHybridVolumeMapper::INTERACTIVE_AUTO &&
       mapper->GetInteractiveUpdateRate() == 1.0 &&
       mapper->GetPreviewAfterTransferFunctionEdit() == 0 && mapper->GetCullingFunction() == nullptr,
-    "defaults: automatic step, slice distance 1, threshold 0, termination 0.95, all threads");
+    "defaults: automatic step, slice distance 1, threshold 0, termination 1 - 0.5/255, all "
+    "threads");
   window->Render();
   const std::vector<unsigned char> reference = hvtest::readPixels(window);
   const vtkIdType referenceSamples = mapper->GetLastSamples();
@@ -62,15 +63,19 @@ int TestHybridVolumeSettings(int argc, char* argv[])
     "camera moved: rays cast again");
   renderer->GetActiveCamera()->Azimuth(-1.0);
   window->Render();
+  // (The edit is undone from a copy: the function may already have a node at 250.)
+  vtkNew<vtkPiecewiseFunction> saved;
+  saved->DeepCopy(volume->GetProperty()->GetScalarOpacity());
   volume->GetProperty()->GetScalarOpacity()->AddPoint(250.0, 1.0);
   window->Render();
   expect(!mapper->GetLastFrameReused() && mapper->GetLastRaysCast() > 0,
     "transfer function edited: rays cast again");
-  volume->GetProperty()->GetScalarOpacity()->RemovePoint(250.0);
+  volume->GetProperty()->GetScalarOpacity()->DeepCopy(saved);
+  window->Render();
+  const vtkIdType restoredSamples = mapper->GetLastSamples();
   mapper->ReuseUnchangedFramesOff();
   window->Render();
-  window->Render();
-  expect(!mapper->GetLastFrameReused() && mapper->GetLastSamples() == referenceSamples,
+  expect(!mapper->GetLastFrameReused() && mapper->GetLastSamples() == restoredSamples,
     "reuse off: repeated frames cast rays");
   mapper->ReuseUnchangedFramesOn();
 
@@ -105,11 +110,14 @@ int TestHybridVolumeSettings(int argc, char* argv[])
     "refinement off: fewer samples, a different image");
   mapper->SetRefinementThreshold(1.0 / 16.0);
 
-  // Early ray termination off: more samples.
+  // Early ray termination at the paper's 0.95: fewer samples; off: more.
+  mapper->SetEarlyRayTerminationOpacity(0.95);
+  window->Render();
+  expect(mapper->GetLastSamples() < referenceSamples, "termination opacity 0.95: fewer samples");
   mapper->SetEarlyRayTerminationOpacity(1.0);
   window->Render();
   expect(mapper->GetLastSamples() > referenceSamples, "termination opacity 1: more samples");
-  mapper->SetEarlyRayTerminationOpacity(0.95);
+  mapper->SetEarlyRayTerminationOpacity(1.0 - 0.5 / 255.0);
 
   // One thread gives the same image as all of them.
   mapper->SetNumberOfThreads(1);
