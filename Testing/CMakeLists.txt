@@ -1,5 +1,6 @@
 # Tests across modules.
 add_subdirectory(Accuracy)
+add_subdirectory(Stability)
 
 # The installed CMake package and Python package work for a downstream project.
 add_test(NAME Package.Downstream
@@ -12,6 +13,21 @@ add_test(NAME Package.Downstream
     "-DGENERATOR=${CMAKE_GENERATOR}"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Downstream/RunDownstream.cmake")
 set_tests_properties(Package.Downstream PROPERTIES LABELS "HybridVolume;package" TIMEOUT 600)
+
+# The core and its unit tests under ASan and UBSan, and a 45-second fuzz run of the ray caster, in
+# a build of their own (Sanitizers/). Both cores: it builds with two jobs.
+add_test(NAME Sanitizers.Core
+  COMMAND "${CMAKE_COMMAND}"
+    "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Sanitizers"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/Sanitizers"
+    "-DGENERATOR=${CMAKE_GENERATOR}"
+    "-DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}"
+    "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+    "-Dglm_DIR=${glm_DIR}"
+    "-DCTEST=${CMAKE_CTEST_COMMAND}"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Sanitizers/RunSanitizers.cmake")
+set_tests_properties(Sanitizers.Core PROPERTIES LABELS "HybridVolume;sanitizers" TIMEOUT 600
+  PROCESSORS 2)
 
 # The Python example renders a real data set to a file.
 add_test(NAME Examples.Python.RenderVolume

@@ -3,13 +3,14 @@
 // cameras (perspective and parallel, inside the volume too), random transfer tables, settings and
 // pass-1 bounds, straight into hv::castRays, hv::renderReference and hv::computeBrickRanges: no
 // VTK, no OpenGL. Every pixel must be finite, with alpha in [0, 1] and colour in [0, 1] (and no
-// more than alpha: the colour is premultiplied); brick ranges must hold every finite voxel; a
-// second cast with another thread count must give the same bits; and no call may take more than
-// --frame-timeout seconds. Testing/Sanitizers builds it with ASan and UBSan, where any memory
+// more than alpha: the colour is premultiplied); a first-hit distance must lie on its ray; brick
+// ranges must hold every finite voxel; a second cast with another thread count, and one without
+// bounds where the bounds hold the whole box, must give the same bits; and no call may take more
+// than --frame-timeout seconds. Testing/Sanitizers builds it with ASan and UBSan, where any memory
 // error or undefined behaviour ends the run with a stack and the case that caused it.
 //
 // Case I of seed S depends on S and I alone, so that `--seed S --first I --iterations 1`
-// reproduces it without running the cases before it.
+// reproduces it without running the cases before it (--verbose describes it).
 #include "hvCulling.h"
 #include "hvRayCaster.h"
 #include "hvRayGeometry.h"
@@ -29,7 +30,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -70,6 +70,11 @@ struct Options
   bool nonFinite = true;  ///< NaN and infinite voxels in float volumes
   bool tinySteps = true;  ///< now and then a step far below 1/64 voxel
   bool tinyTables = true; ///< now and then a table of one entry
+  /// Now and then a table range with infinite ends where there are infinite voxels (build()
+  /// leaves such a table empty, and castRays draws nothing with it).
+  bool infiniteRanges = true;
+  /// Now and then a NaN among the table's colours (build() makes them black).
+  bool nanColors = true;
   bool verbose = false;
 };
 
@@ -387,12 +392,8 @@ void storeFloat(Random& r, Random& special, const Options& options, const std::v
   const double largeOffset = r.sign() * r.logUniform(1.0, 1e6);
   for (std::size_t i = 0; i < count; ++i)
   {
-    double v = n[i];
-    if (mode < 3)
-    {
-      v = n[i]; // the unit range, as most data sets have after normalisation
-    }
-    else if (mode < 7)
+    double v = n[i]; // modes 0-2: the unit range, as many data sets have
+    if (mode >= 3 && mode < 7)
     {
       v = offset + scale * n[i]; // tiny or huge values
     }
@@ -582,7 +583,7 @@ Box worldBox(const glm::dmat4& indexToWorld, const glm::ivec3& dims)
 /// A camera looking at (or from inside) the box: perspective (symmetric or off-axis frusta,
 /// near/far ratios up to 1e6) or parallel, with any up vector.
 glm::dmat4 makeWorldToNdc(Random& r, const glm::dmat4& indexToWorld, const glm::ivec3& dims,
-  const Box& box, double aspect, std::ostream& log)
+  const Box& box, double aspect, glm::dmat4& view, std::ostream& log)
 {
   const double d = box.diagonal;
   const bool inside = r.chance(0.25);
@@ -606,7 +607,7 @@ glm::dmat4 makeWorldToNdc(Random& r, const glm::dmat4& indexToWorld, const glm::
   {
     up = glm::dvec3(direction.y, direction.z, direction.x) + glm::dvec3(0.1, 0.0, 0.0);
   }
-  const glm::dmat4 view = glm::lookAt(eye, eye + direction, up);
+  view = glm::lookAt(eye, eye + direction, up);
   const double ratio = r.logUniform(2.0, 1e6);
   glm::dmat4 projection;
   if (r.chance(0.6))
@@ -722,9 +723,13 @@ struct Case
   Box box;
 
   hv::RayCastFrame frame;
+  glm::dmat4 view{ 1.0 }; ///< world to eye (the camera's view matrix)
   std::vector<double> isoValues;
   std::vector<glm::vec3> isoColors;
   std::vector<float> firstHit;
+  /// The bounds hold all of every ray inside the box (near to far, or exactly the box): skipping
+  /// must be lossless there, the frame bit-identical to one without bounds.
+  bool boundsConservative = false;
   std::vector<float> lastHit;
   std::vector<float> sceneDepth;
   bool wantHitDistance = false;
@@ -744,55 +749,65 @@ void makeBounds(Random& r, Case& c, std::ostream& log)
   const int w = c.frame.width;
   const int h = c.frame.height;
   const std::size_t pixels = static_cast<std::size_t>(w) * h;
-  c.firstHit.assign(pixels, 2.0f); // the mapper's "nothing hit" (cleared to 2, last = 1 - 2)
-  c.lastHit.assign(pixels, -1.0f);
+  const float infinity = std::numeric_limits<float>::infinity();
+  c.firstHit.assign(pixels, infinity); // nothing hit
+  c.lastHit.assign(pixels, -infinity);
+  // The eye depth plane of the camera (minus row 2 of the view matrix), or now and then any
+  // plane, even one the rays do not move away from.
+  glm::dvec4 plane(-c.view[0][2], -c.view[1][2], -c.view[2][2], -c.view[3][2]);
+  const bool anyPlane = r.chance(0.1);
+  if (anyPlane)
+  {
+    plane = glm::dvec4(r.direction(), c.box.diagonal * r.uniform(-10.0, 10.0));
+  }
   const int mode = r.integer(0, 5);
-  const char* modes[] = { "none hit", "all of [0, 1]", "random", "random", "box", "box" };
-  log << "bounds " << modes[mode];
-  if (mode == 1)
+  const char* modes[] = { "none hit", "near to far", "random", "random", "box", "box" };
+  log << "bounds " << modes[mode] << (anyPlane ? " (any eye depth plane)" : "");
+  const hv::ViewGeometry view(c.frame.worldToNdc, w, h);
+  const glm::dmat4 worldToIndex = glm::inverse(c.frame.indexToWorld);
+  const glm::dvec3 boxMax(c.volume.dims - 1);
+  const double shrink = r.chance(0.5) ? 0.0 : r.uniform(0.0, 0.5);
+  c.boundsConservative = !anyPlane && (mode == 1 || (mode >= 4 && shrink == 0.0));
+  for (int py = 0; py < h && mode > 0; ++py)
   {
-    std::fill(c.firstHit.begin(), c.firstHit.end(), 0.0f);
-    std::fill(c.lastHit.begin(), c.lastHit.end(), 1.0f);
-  }
-  else if (mode == 2 || mode == 3)
-  {
-    for (std::size_t p = 0; p < pixels; ++p)
+    for (int px = 0; px < w; ++px)
     {
-      if (r.chance(0.3))
+      const std::size_t p = static_cast<std::size_t>(py) * w + px;
+      const hv::Ray ray = view.pixelRay(px, py);
+      auto depth = [&](double t)
+      { return glm::dot(glm::dvec3(plane), ray.origin + t * ray.direction) + plane.w; };
+      double first = depth(0.0);
+      double last = depth(ray.length);
+      if (mode == 2 || mode == 3)
       {
-        continue;
+        // Anywhere between the near and the far plane; inconsistent, infinite or at the planes
+        // now and then.
+        if (r.chance(0.3))
+        {
+          continue;
+        }
+        const double u = r.uniform();
+        const double v = r.uniform(u, 1.0);
+        const double near = first;
+        first = near + u * (last - near);
+        last = near + v * (last - near);
+        if (r.chance(0.05))
+        {
+          std::swap(first, last);
+        }
+        if (r.chance(0.05))
+        {
+          first = r.chance(0.5) ? near : -static_cast<double>(infinity);
+        }
+        if (r.chance(0.05))
+        {
+          last = r.chance(0.5) ? depth(ray.length) : static_cast<double>(infinity);
+        }
       }
-      float first = static_cast<float>(r.uniform());
-      float last = static_cast<float>(r.uniform(first, 1.0));
-      if (r.chance(0.05))
+      else if (mode >= 4)
       {
-        std::swap(first, last); // inconsistent, as a driver bug might produce
-      }
-      if (r.chance(0.05))
-      {
-        first = 0.0f;
-      }
-      if (r.chance(0.05))
-      {
-        last = 1.0f;
-      }
-      c.firstHit[p] = first;
-      c.lastHit[p] = last;
-    }
-  }
-  else if (mode >= 4)
-  {
-    // Where the box is entered and left along each pixel's ray, shrunk inwards now and then
-    // (lossy, but valid): the depths a pass 1 would give, roughly.
-    const hv::ViewGeometry view(c.frame.worldToNdc, w, h);
-    const glm::dmat4 worldToIndex = glm::inverse(c.frame.indexToWorld);
-    const glm::dvec3 boxMax(c.volume.dims - 1);
-    const double shrink = r.chance(0.5) ? 0.0 : r.uniform(0.0, 0.5);
-    for (int py = 0; py < h; ++py)
-    {
-      for (int px = 0; px < w; ++px)
-      {
-        const hv::Ray ray = view.pixelRay(px, py);
+        // Where the box is entered and left, shrunk inwards now and then (lossy, but valid): the
+        // depths a pass 1 would give, roughly.
         const glm::dvec3 origin(worldToIndex * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 direction = glm::dmat3(worldToIndex) * ray.direction;
         double t0 = 0.0;
@@ -803,32 +818,38 @@ void makeBounds(Random& r, Case& c, std::ostream& log)
           continue;
         }
         const double inset = shrink * (t1 - t0);
-        const double d0 = view.distanceToDepth(ray, t0 + inset);
-        const double d1 = view.distanceToDepth(ray, t1 - inset);
-        const std::size_t p = static_cast<std::size_t>(py) * w + px;
-        c.firstHit[p] = static_cast<float>(std::min(std::max(d0, 0.0), 1.0));
-        c.lastHit[p] = static_cast<float>(std::min(std::max(d1, 0.0), 1.0));
+        first = depth(t0 + inset);
+        last = depth(t1 - inset);
       }
+      c.firstHit[p] = static_cast<float>(first);
+      c.lastHit[p] = static_cast<float>(last);
     }
   }
   c.frame.usePassOneBounds = true;
-  c.frame.bounds.firstHitDepth = c.firstHit.data();
-  c.frame.bounds.lastHitDepth = c.lastHit.data();
+  c.frame.bounds.firstHitEyeDepth = c.firstHit.data();
+  c.frame.bounds.lastHitEyeDepth = c.lastHit.data();
+  c.frame.bounds.eyeDepthPlane = plane;
   c.frame.bounds.stackAxis = r.integer(0, 2);
   c.frame.bounds.halfSlabThickness = 0.5 * r.integer(1, 8);
   log << " axis " << c.frame.bounds.stackAxis << " half slab " << c.frame.bounds.halfSlabThickness;
 }
 
 /// The scalar range and the transfer table. The range is the finite range of the data, as the
-/// mapper's is for finite data; with infinite voxels now and then the range VTK's GetRange gives
-/// (NaN skipped, infinities kept); now and then any range, narrower, wider or empty. The table is
-/// sampled from the functions as the mapper samples VTK's.
+/// mapper's is; now and then any range, narrower, wider or empty; unless --no-infinite-ranges, with
+/// infinite voxels now and then the range VTK's GetRange gives (NaN skipped, infinities kept).
+/// The table is sampled from the functions as the mapper samples VTK's.
 void makeTable(Random& r, const Options& options, Case& c, std::ostream& log)
 {
   c.low = c.volume.finiteLow;
   c.high = c.volume.finiteHigh;
   const double span = c.high - c.low;
-  if (c.volume.anyInfinite && r.chance(0.3))
+  // Every draw is made whatever the options, so that they change nothing else.
+  const bool infinite = c.volume.anyInfinite && r.chance(0.3) && options.infiniteRanges;
+  const bool random = r.chance(0.08);
+  const double shift = r.uniform(-0.5, 0.5);
+  const bool empty = r.chance(0.2);
+  const double width = r.logUniform(1e-3, 2.0);
+  if (infinite)
   {
     for (double v : c.volume.values)
     {
@@ -840,11 +861,11 @@ void makeTable(Random& r, const Options& options, Case& c, std::ostream& log)
     }
     log << ", range with infinities";
   }
-  else if (r.chance(0.08))
+  else if (random)
   {
     const double base = span > 0.0 ? span : std::max(std::abs(c.low), 1.0);
-    c.low += base * r.uniform(-0.5, 0.5);
-    c.high = r.chance(0.2) ? c.low : c.low + base * r.logUniform(1e-3, 2.0);
+    c.low += base * shift;
+    c.high = empty ? c.low : c.low + base * width;
     log << ", random range";
   }
   log << ", range [" << c.low << ", " << c.high << "]";
@@ -867,12 +888,40 @@ void makeTable(Random& r, const Options& options, Case& c, std::ostream& log)
     }
     c.alphaTable[i] = static_cast<float>(evaluateAt(c.functions[3], v, lowerHalf));
   }
+  // Now and then entries of a broken function: outside [0, 1], which build() clamps, or NaN,
+  // opacities (transparent, says build()) or colours.
+  const int broken = r.integer(0, 99);
+  const int entries = r.integer(1, 8);
+  for (int e = 0; e < entries && broken < 5; ++e)
+  {
+    const int i = r.integer(0, c.tableSize - 1);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    if (broken < 3)
+    {
+      c.alphaTable[i] = static_cast<float>(r.uniform(-1.0, 2.0));
+      c.rgbTable[3 * i + r.integer(0, 2)] = static_cast<float>(r.uniform(-1.0, 2.0));
+    }
+    else if (broken == 3)
+    {
+      c.alphaTable[i] = nan;
+    }
+    else if (options.nanColors)
+    {
+      c.rgbTable[3 * i + r.integer(0, 2)] = nan;
+    }
+  }
+  const char* brokenKinds[] = { "out of [0, 1]", "out of [0, 1]", "out of [0, 1]", "NaN opacity",
+    "NaN colour" };
+  if (broken < 4 || (broken == 4 && options.nanColors))
+  {
+    log << ", broken table entries (" << brokenKinds[broken] << ")";
+  }
   c.frame.table = &c.table; // built by checkRayCaster, once the case is named
 }
 
 /// The step, in voxels of the smallest spacing; now and then one so small that only a bound on
-/// the samples per ray keeps the frame finite (a window of a few pixels then). Elsewhere fewer
-/// pixels (then a longer step) where the nominal work is beyond the budget.
+/// the samples per ray keeps the frame finite (a window of at most 2x2 pixels then). Elsewhere
+/// fewer pixels (then a longer step) where the nominal work is beyond the budget.
 void makeStep(Random& r, const Options& options, int width, int height, Case& c, std::ostream& log)
 {
   const bool tinyDrawn = r.chance(0.02);
@@ -882,8 +931,8 @@ void makeStep(Random& r, const Options& options, int width, int height, Case& c,
   if (tiny)
   {
     voxels = tinyVoxels;
-    width = std::min(width, 3);
-    height = std::min(height, 3);
+    width = std::min(width, 2);
+    height = std::min(height, 2);
   }
   else
   {
@@ -1072,8 +1121,8 @@ void makeCase(std::uint64_t seed, long long iteration, const Options& options, C
   const int height = geometryRandom.integer(1, 48);
   const double aspect = geometryRandom.chance(0.9) ? static_cast<double>(width) / height
                                                    : geometryRandom.logUniform(0.1, 10.0);
-  c.frame.worldToNdc = makeWorldToNdc(
-    geometryRandom, c.frame.indexToWorld, c.volume.dims, c.box, aspect, log << "\n  camera: ");
+  c.frame.worldToNdc = makeWorldToNdc(geometryRandom, c.frame.indexToWorld, c.volume.dims, c.box,
+    aspect, c.view, log << "\n  camera: ");
   Random stepRandom = stream(5);
   makeStep(stepRandom, options, width, height, c, log);
   Random settingsRandom = stream(6);
@@ -1152,6 +1201,7 @@ void checkImage(const hv::RayCastFrame& frame, const std::vector<float>& rgba,
   const std::vector<float>& hitDistance, Failures& failures)
 {
   constexpr float tolerance = 1e-4f;
+  const hv::ViewGeometry view(frame.worldToNdc, frame.width, frame.height);
   for (int py = 0; py < frame.height; ++py)
   {
     for (int px = 0; px < frame.width; ++px)
@@ -1172,22 +1222,26 @@ void checkImage(const hv::RayCastFrame& frame, const std::vector<float>& rgba,
       }
       if (!hitDistance.empty())
       {
+        // On the ray: from its start on the near plane to the far plane (within a step).
         const float d = hitDistance[p];
-        if (!std::isfinite(d) || !(d == -1.0f || d >= 0.0f))
+        const double length = view.pixelRay(px, py).length;
+        if (!std::isfinite(d) ||
+          !(d == -1.0f || (d >= 0.0f && d <= length * (1.0 + 1e-6) + frame.sampleDistance)))
         {
           failures.add(pixelName("castRays firstHitDistance", px, py, &d, 1) +
-            ": neither -1 nor a finite distance >= 0");
+            ": neither -1 nor a distance along the ray, whose length is " + std::to_string(length));
         }
       }
     }
   }
 }
 
-hv::RayCastStatistics cast(const Case& c, int threads, std::vector<float>& rgba,
+hv::RayCastStatistics cast(const Case& c, int threads, bool bounds, std::vector<float>& rgba,
   std::vector<float>& hitDistance, Watchdog& watchdog, double& seconds)
 {
   hv::RayCastFrame frame = c.frame;
   frame.threads = threads;
+  frame.usePassOneBounds = frame.usePassOneBounds && bounds;
   const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
   // NaN everywhere first: a pixel that castRays forgets to write fails the finite check.
   rgba.assign(4 * pixels, std::numeric_limits<float>::quiet_NaN());
@@ -1220,7 +1274,7 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   std::vector<float> rgba;
   std::vector<float> hitDistance;
   const hv::RayCastStatistics stats =
-    cast(c, c.frame.threads, rgba, hitDistance, watchdog, seconds);
+    cast(c, c.frame.threads, true, rgba, hitDistance, watchdog, seconds);
   checkImage(c.frame, rgba, hitDistance, failures);
   const long long pixels = static_cast<long long>(c.frame.width) * c.frame.height;
   Covered.pixels += pixels;
@@ -1240,11 +1294,32 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
     // Pixels are independent: any thread count must give the same bits (a race would not).
     std::vector<float> again;
     std::vector<float> againHit;
-    const hv::RayCastStatistics other = cast(c, c.otherThreads, again, againHit, watchdog, seconds);
+    const hv::RayCastStatistics other =
+      cast(c, c.otherThreads, true, again, againHit, watchdog, seconds);
     if (!sameBits(rgba, again) || !sameBits(hitDistance, againHit) || !sameStatistics(stats, other))
     {
       failures.add("castRays with " + std::to_string(c.otherThreads) + " threads differs from " +
         std::to_string(c.frame.threads) + " threads");
+    }
+  }
+  if (c.frame.usePassOneBounds && c.boundsConservative)
+  {
+    std::vector<float> whole;
+    std::vector<float> wholeHit;
+    cast(c, c.frame.threads, false, whole, wholeHit, watchdog, seconds);
+    if (!sameBits(rgba, whole) || !sameBits(hitDistance, wholeHit))
+    {
+      std::size_t p = 0;
+      while (
+        p + 1 < rgba.size() / 4 && std::memcmp(&rgba[4 * p], &whole[4 * p], 4 * sizeof(float)) == 0)
+      {
+        ++p;
+      }
+      const int px = static_cast<int>(p % c.frame.width);
+      const int py = static_cast<int>(p / c.frame.width);
+      failures.add("skipping is not lossless: with bounds that hold the whole box, " +
+        pixelName("castRays", px, py, &rgba[4 * p], 4) + ", without " +
+        pixelName("castRays", px, py, &whole[4 * p], 4));
     }
   }
 }
@@ -1358,7 +1433,7 @@ void usage(const char* program)
   std::printf(
     "usage: %s [--seed S] [--iterations N] [--first I] [--time-limit SECONDS]\n"
     "          [--frame-timeout SECONDS] [--no-nonfinite] [--no-tiny-steps] [--no-tiny-tables]\n"
-    "          [--verbose]\n"
+    "          [--no-infinite-ranges] [--no-nan-colours] [--verbose]\n"
     "Fuzzes hv::castRays, hv::renderReference and hv::computeBrickRanges with random cases.\n"
     "  --seed S            seed of the run (default 1)\n"
     "  --iterations N      number of cases (default 1000)\n"
@@ -1369,6 +1444,9 @@ void usage(const char* program)
     "  --no-nonfinite      no NaN or infinite voxels\n"
     "  --no-tiny-steps     no steps below 1/64 voxel\n"
     "  --no-tiny-tables    no transfer tables of one entry\n"
+    "  --no-infinite-ranges  no table ranges with infinite ends (VTK's GetRange of data with\n"
+    "                      infinite voxels)\n"
+    "  --no-nan-colours    no NaN among the transfer table's colours\n"
     "  --verbose           describe every case\n",
     program);
 }
@@ -1412,6 +1490,14 @@ bool parse(int argc, char* argv[], Options& options)
     {
       options.tinyTables = false;
     }
+    else if (arg == "--no-infinite-ranges")
+    {
+      options.infiniteRanges = false;
+    }
+    else if (arg == "--no-nan-colours")
+    {
+      options.nanColors = false;
+    }
     else if (arg == "--verbose")
     {
       options.verbose = true;
@@ -1432,6 +1518,11 @@ bool parse(int argc, char* argv[], Options& options)
 int main(int argc, char* argv[])
 {
   Options options;
+  if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0))
+  {
+    usage(argv[0]);
+    return 0;
+  }
   if (!parse(argc, argv, options))
   {
     usage(argv[0]);
