@@ -374,64 +374,19 @@ public:
       }
     };
 
-    // The trilinear field along the ray has a kink wherever the ray crosses a voxel plane; a
-    // feature one voxel thin sits at such a kink, between two samples that both miss it (an
-    // axis-aligned view samples every ray at the same depths). Each step is therefore split
-    // where it crosses a voxel plane of the axis most parallel to the ray, with the field sampled
-    // there: crossings depend only on the ray, so skipping rays take the same points.
-    int major = 0;
-    for (int axis = 1; axis < 3; ++axis)
-    {
-      major = std::abs(delta[axis]) > std::abs(delta[major]) ? axis : major;
-    }
-    const double majorStart = entryPoint[major] + 0.5 * delta[major];
-    const double majorStep = delta[major];
-    auto integrateSplit = [&](const Point& a, double ma, const Point& b, double mb, long m)
-    {
-      const double ca = majorStart + ma * majorStep;
-      const double cb = majorStart + mb * majorStep;
-      const double first = std::floor(std::min(ca, cb)) + 1.0;
-      const double last = std::ceil(std::max(ca, cb)) - 1.0;
-      if (!(last >= first) || last - first > 8.0)
-      {
-        integrateStep(a, ma, b, mb, m);
-        return;
-      }
-      Point from = a;
-      double mFrom = ma;
-      const int count = static_cast<int>(last - first) + 1;
-      for (int i = 0; i < count && acc.alpha < termination; ++i)
-      {
-        const double plane = majorStep > 0.0 ? first + i : last - i;
-        const double mc = (plane - majorStart) / majorStep;
-        if (!(mc > mFrom && mc < mb))
-        {
-          continue;
-        }
-        const Point c = classify(mc);
-        integrateStep(from, mFrom, c, mc, m);
-        from = c;
-        mFrom = mc;
-      }
-      if (acc.alpha < termination)
-      {
-        integrateStep(from, mFrom, b, mb, m);
-      }
-    };
-
     // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
     // ray starts at it, and the end of the traversal (the exit, the opaque depth or the bound),
     // so that material right at a face is integrated up to the face.
     const double endParameter = (seg.stop - seg.entry) / step - 0.5;
     if (shortRay)
     {
-      integrateSplit(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
+      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
       endSample = 0;
     }
     Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
     if (firstSample == 0 && !shortRay)
     {
-      integrateSplit(classify(-0.5), -0.5, current, 0.0, 0);
+      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
     }
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
@@ -443,7 +398,7 @@ public:
         break;
       }
       const Point next = classify(mNext);
-      integrateSplit(current, sm, next, mNext, m);
+      integrateStep(current, sm, next, mNext, m);
       current = next;
     }
     stats.samples += samples;
