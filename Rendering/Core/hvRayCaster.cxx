@@ -265,7 +265,7 @@ public:
     const bool sampled =
       sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
     // A ray that crosses the volume for less than half a step (near a silhouette edge) holds no
-    // sample of the lattice; it still holds material: one sample in the middle of its crossing.
+    // sample of the lattice; it still holds material: one step from its entry to its exit.
     const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
     if (!sampled && !shortRay)
     {
@@ -302,8 +302,7 @@ public:
     // samples is not lost) and shaded at its middle. A step across which the opacity changes
     // sharply (a steep transfer function crossing the ray: a surface) is split into sub-steps of
     // the true field. Where the scalar is not finite the ray holds nothing: a step with one such
-    // end keeps the half next to its finite end. The first sample of a ray that starts at its
-    // entry, and its last sample, also stand for the half step beyond them.
+    // end keeps the half next to its finite end.
     Accumulator acc;
     long long firstVisible = -1;
     long long lastVisible = -1;
