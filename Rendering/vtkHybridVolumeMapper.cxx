@@ -233,6 +233,14 @@ void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 namespace
 {
+/// Drops pending OpenGL errors, so that the next glGetError reports only what follows.
+void clearGLErrors()
+{
+  while (glGetError() != GL_NO_ERROR)
+  {
+  }
+}
+
 /**
  * Whether pass 1's float geometry resolves the view to a fraction of a pixel: the clip
  * coordinates of the volume's corners, where all lie in front of the camera, are at most
@@ -515,9 +523,7 @@ void vtkHybridVolumeMapper::ReadSceneDepth(
   GLint sampleBuffers = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &drawFramebuffer);
   glGetIntegerv(GL_SAMPLE_BUFFERS, &sampleBuffers);
-  while (glGetError() != GL_NO_ERROR)
-  {
-  }
+  clearGLErrors();
   bool ok = false;
   if (sampleBuffers == 0)
   {
@@ -878,9 +884,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
     in.HitTexture->SetContext(renWin);
     in.HitTexture->SetMinificationFilter(vtkTextureObject::Nearest);
     in.HitTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    while (glGetError() != GL_NO_ERROR)
-    {
-    }
+    clearGLErrors();
     if (!in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT) || glGetError() != GL_NO_ERROR)
     {
       in.HitTexture->ReleaseGraphicsResources(renWin);
@@ -970,9 +974,7 @@ void vtkHybridVolumeMapper::DisplayImage(vtkOpenGLRenderWindow* renWin, int widt
   in.ImageTexture->SetContext(renWin);
   in.ImageTexture->SetMinificationFilter(vtkTextureObject::Nearest);
   in.ImageTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  while (glGetError() != GL_NO_ERROR)
-  {
-  }
+  clearGLErrors();
   if (!in.ImageTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, in.Image.data()) ||
     glGetError() != GL_NO_ERROR)
   {

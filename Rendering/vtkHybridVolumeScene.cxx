@@ -1,5 +1,7 @@
 #include "vtkHybridVolumeScene.h"
 
+#include "hvRayGeometry.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
@@ -372,7 +374,6 @@ vtkMTimeType colorTime(vtkVolumeProperty* property)
 
 double halfSmallestSpacing(const glm::dmat4& indexToWorld)
 {
-  const glm::dmat3 linear(indexToWorld);
-  return 0.5 * std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  return 0.5 * hv::smallestSpacing(indexToWorld);
 }
 }

@@ -56,12 +56,10 @@ bool sampleRange(const Segment& seg, double step, long maxSamples, long& firstSa
 /// large as 1e30 (the squared length of a raw gradient would underflow or overflow a float).
 glm::mat3 normalizedGradientToWorld(const glm::dmat4& indexToWorld, const TransferTable& table)
 {
-  const glm::dmat3 linear(indexToWorld);
-  const double spacing =
-    std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  const double spacing = smallestSpacing(indexToWorld);
   const double range = table.high() - table.low();
   const double scale = range > 0.0 && spacing > 0.0 ? spacing / range : 1.0;
-  return glm::mat3(glm::transpose(glm::inverse(linear)) * scale);
+  return glm::mat3(glm::transpose(glm::inverse(glm::dmat3(indexToWorld))) * scale);
 }
 
 class FrameCaster
@@ -303,6 +301,10 @@ public:
     // sharply (a steep transfer function crossing the ray: a surface) is split into sub-steps of
     // the true field. Where the scalar is not finite the ray holds nothing: a step with one such
     // end keeps the half next to its finite end.
+    // True where no value between the two points' has any extinction (the running integral does
+    // not grow between two different values, or the one value is transparent).
+    auto transparent = [&](const Point& a, const Point& b)
+    { return a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f); };
     Accumulator acc;
     long long firstVisible = -1;
     long long lastVisible = -1;
@@ -311,9 +313,9 @@ public:
       glm::vec4 classified;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
-        if (a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f))
+        if (transparent(a, b))
         {
-          return; // no extinction anywhere between the two values
+          return;
         }
         classified = table.integrate(a.x, b.x, a.e, b.e, length);
       }
@@ -341,12 +343,11 @@ public:
     {
       const double span = mb - ma;
       const bool finite = a.x >= 0.0f && b.x >= 0.0f;
-      const bool visible = !(a.e == b.e && a.x != b.x);
       // Split where the opacity changes sharply (a surface inside the step), and where an opaque
       // step's colour changes: the pre-integrated colour is the step's mean, without the
       // self-attenuation that makes its front count more (of the order of alpha x the change).
       float change = 0.0f;
-      if (finite && visible)
+      if (finite && !transparent(a, b))
       {
         const glm::vec4 ea = table.entry(a.x);
         const glm::vec4 eb = table.entry(b.x);

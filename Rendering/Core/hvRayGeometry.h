@@ -54,6 +54,13 @@ private:
   int Height;
 };
 
+/// The smallest voxel edge of an index-to-world map: the length of its shortest column.
+inline double smallestSpacing(const glm::dmat4& indexToWorld)
+{
+  const glm::dmat3 linear(indexToWorld);
+  return std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+}
+
 /**
  * Clips the parametric segment origin + t direction, t in [tMin, tMax], against the axis-aligned
  * box [boxMin, boxMax] (slab method; zero direction components allowed). Returns false when the

@@ -91,8 +91,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
 double renderReference(const ReferenceFrame& frame, float* rgb)
 {
   const glm::dmat3 linear(frame.indexToWorld);
-  const double spacing =
-    std::min({ glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2]) });
+  const double spacing = smallestSpacing(frame.indexToWorld);
   const double step = spacing * frame.stepFraction;
   if (frame.width <= 0 || frame.height <= 0 || !(step > 0.0))
   {

@@ -68,9 +68,6 @@ public:
     return x < 0.0f ? glm::vec4(0.0f) : this->entry(x);
   }
 
-  /// Step opacity only (the cheap test that precedes gradients and shading).
-  float opacity(float v) const { return this->lookup(v).a; }
-
   /// Integral of the extinction (per world unit) over the table coordinate, from 0 to x >= 0.
   double extinctionIntegral(float x) const
   {
