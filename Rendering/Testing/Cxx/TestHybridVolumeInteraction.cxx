@@ -65,11 +65,17 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
   interactor->InvokeEvent(vtkCommand::LeftButtonReleaseEvent);
   expect(!mapper->GetLastFrameWasPreview() && mapper->GetLastRaysCast() > 0,
     "still frame after the release: rays cast");
-  const double stillSeconds = mapper->GetLastTotalTime();
+  double stillSeconds = mapper->GetLastTotalTime();
 
   if (!comparePreview)
   {
     result = vtkRegressionTestImage(window);
+    // The regression test may render again; a frame that casts rays is the still time the mapper
+    // compares the next preview with (a reused image is not).
+    if (!mapper->GetLastFrameReused() && !mapper->GetLastFrameWasPreview())
+    {
+      stillSeconds = mapper->GetLastTotalTime();
+    }
   }
 
   // The next drag previews again only if the preview was the faster of the two (on a CPU-only
@@ -100,7 +106,11 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
   window->SetDesiredUpdateRate(0.0001);
   // A volume given little render time (a level-of-detail application's way) is interactive too:
   // it previews where the preview was the faster.
+  // A frame that casts rays (not one that reuses the last image, which takes no time to speak
+  // of): its time is the one the mapper compares the preview with.
+  mapper->ReuseUnchangedFramesOff();
   window->Render();
+  mapper->ReuseUnchangedFramesOn();
   const double lastStill = mapper->GetLastTotalTime();
   volume->SetAllocatedRenderTime(0.01, renderer);
   mapper->Render(renderer, volume);
