@@ -1,7 +1,7 @@
 set(shader_files
+  glsl/vtkHybridVolumeBrickFacesFS.glsl
+  glsl/vtkHybridVolumeBrickFacesVS.glsl
   glsl/vtkHybridVolumeDisplayFS.glsl
-  glsl/vtkHybridVolumePassOneFS.glsl
-  glsl/vtkHybridVolumePassOneVS.glsl
   glsl/vtkHybridVolumePreviewFS.glsl
   glsl/vtkHybridVolumeSliceHitsFS.glsl
   glsl/vtkHybridVolumeSlicesVS.glsl)
@@ -18,7 +18,7 @@ endforeach ()
 
 vtk_module_add_module(HybridVolume::Rendering
   CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets vtkHybridVolumeReference
-  PRIVATE_CLASSES vtkHybridVolumeScene
+  PRIVATE_CLASSES vtkHybridVolumePassOne vtkHybridVolumeScene
   PRIVATE_HEADERS ${shader_headers}
   SOURCES ${shader_sources})
 vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

@@ -1,5 +1,6 @@
 #include "vtkHybridVolumeMapper.h"
 
+#include "vtkHybridVolumePassOne.h"
 #include "vtkHybridVolumeScene.h"
 
 #include "hvCulling.h"
@@ -18,7 +19,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -34,8 +34,6 @@
 #include "vtk_glew.h"
 
 #include "vtkHybridVolumeDisplayFS.h"
-#include "vtkHybridVolumePassOneFS.h"
-#include "vtkHybridVolumePassOneVS.h"
 #include "vtkHybridVolumePreviewFS.h"
 #include "vtkHybridVolumeSliceHitsFS.h"
 #include "vtkHybridVolumeSlicesVS.h"
@@ -55,6 +53,9 @@ vtkStandardNewMacro(vtkHybridVolumeMapper);
 
 namespace
 {
+/// Index units by which pass 1 grows each visible brick: a ray that grazes the visible region
+/// within rasterization precision is still covered (the bounds only get looser).
+constexpr double FaceMargin = 0.25;
 /// Entries of the pass-2 classification table over the scalar range.
 constexpr int TransferTableSize = 4096;
 /// Entries of the transfer-function texture of the scalar slices (pass 1 SCALAR_SLICES, preview).
@@ -133,10 +134,17 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkMTimeType VolumeBuildTime = 0;
   hvvtk::VolumeData Data;
 
-  // Brick ranges (transfer-function independent), rebuilt with the volume or the slice distance.
-  hv::BrickRanges Bricks;
+  // The brick grid (transfer-function independent), rebuilt with the volume or the brick size;
+  // the visibility of its bricks for pass 2 (exactly as the table classifies) and for pass 1
+  // (the culling function, the alpha test or the iso values), rebuilt with either, in O(bricks).
+  hv::BrickGrid Bricks;
+  vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
-  bool BricksUploaded = false;
+  std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
+  std::vector<std::uint8_t> PassOneVisible; // per coarse brick
+  vtkMTimeType VisibilityTableTime = 0;
+  vtkMTimeType VisibilityBricksTime = 0;
+  vtkNew<vtkHybridVolumePassOne> PassOne;
 
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
@@ -145,12 +153,8 @@ struct vtkHybridVolumeMapper::vtkInternals
   std::vector<float> RangeOpacity;
   vtkMTimeType TableBuildTime = 0;
   double TableSampleDistance = -1.0;
-  bool RangeOpacityUploaded = false;
 
   // OpenGL objects.
-  vtkNew<vtkTextureObject> BrickTexture;
-  vtkNew<vtkTextureObject> RangeOpacityTexture;
-  vtkNew<vtkTextureObject> HitTexture;
   vtkNew<vtkTextureObject> ImageTexture;
   vtkNew<vtkTextureObject> ScalarTexture;   // the voxels, normalized (scalar slices, preview)
   vtkNew<vtkTextureObject> TransferTexture; // row 0: colour + opacity, row 1: culling opacity
@@ -160,7 +164,6 @@ struct vtkHybridVolumeMapper::vtkInternals
   float ScalarToTable[2] = { 0.0f, 1.0f }; // texture value -> table coordinate
   bool HitsValid = false;                  // FirstHit/LastHit hold the last pass 1
   double PassOneMargin = 0.5;              // index units before the first / after the last hit
-  vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
   vtkNew<vtkOpenGLVertexArrayObject> SliceArray;
   std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
 
@@ -170,26 +173,20 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // Per-frame buffers.
   std::vector<float> SceneDepth;
-  std::vector<float> HitDepths;
   std::vector<float> FirstHit;
   std::vector<float> LastHit;
   std::vector<float> Image;
 
   void ReleaseGraphicsResources(vtkWindow* window)
   {
-    this->BrickTexture->ReleaseGraphicsResources(window);
-    this->RangeOpacityTexture->ReleaseGraphicsResources(window);
-    this->HitTexture->ReleaseGraphicsResources(window);
+    this->PassOne->ReleaseGraphicsResources(window);
     this->ImageTexture->ReleaseGraphicsResources(window);
     this->ScalarTexture->ReleaseGraphicsResources(window);
     this->TransferTexture->ReleaseGraphicsResources(window);
     this->ScalarsUploaded = false;
     this->TransferUploaded = false;
-    this->Framebuffer->ReleaseGraphicsResources(window);
     this->SliceArray->ReleaseGraphicsResources();
     this->DisplayQuad.reset();
-    this->BricksUploaded = false;
-    this->RangeOpacityUploaded = false;
   }
 };
 
@@ -365,13 +362,45 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
                       << ": they are rendered as empty space.");
     }
   }
-  if (in.BricksBuildTime == 0 || in.Bricks.brickSize != this->SliceDistance)
+  if (in.BricksBuildTime == 0 || in.Bricks.coarse.size != this->BrickSize)
   {
-    in.Bricks = hv::computeBrickRanges(in.Data.view, this->SliceDistance,
-      hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->NumberOfThreads);
-    in.BricksBuildTime = in.VolumeBuildTime;
-    in.BricksUploaded = false;
+    // Fine bricks of two cells inside the coarse ones where the size allows.
+    in.Bricks = hv::computeBrickGrid(in.Data.view,
+      hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
+      this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads);
+    in.BricksBuilt.Modified();
+    in.BricksBuildTime = in.BricksBuilt.GetMTime();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::UpdateBrickVisibility()
+{
+  vtkInternals& in = *this->Internals;
+  if (in.VisibilityTableTime == in.TableBuildTime && in.VisibilityBricksTime == in.BricksBuildTime)
+  {
+    return;
+  }
+  // Pass 2 leaps over the bricks the table makes transparent; pass 1 bounds the rays by the
+  // bricks the culling function keeps (the same bricks unless a culling function or an alpha
+  // test asks for more to be culled), or by those that hold an iso value.
+  in.LeapVisible = hv::rangeVisibility(in.Bricks.bins, in.Table);
+  std::vector<std::uint8_t> passOneRanges;
+  if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    passOneRanges = hv::rangeVisibility(in.Bricks.bins, in.IsoValues);
+  }
+  else if (this->CullingFunction || this->AlphaTestThreshold > 0.0)
+  {
+    passOneRanges =
+      hv::rangeVisibility(in.RangeOpacity, static_cast<float>(this->AlphaTestThreshold));
+  }
+  in.PassOneVisible = hv::brickVisibility(
+    in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
+  in.PassOne->SetBrickFaces(
+    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin));
+  in.VisibilityTableTime = in.TableBuildTime;
+  in.VisibilityBricksTime = in.BricksBuildTime;
 }
 
 //------------------------------------------------------------------------------
@@ -470,7 +499,6 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
     }
   }
   in.RangeOpacity = hv::rangeMaxOpacity(binMax);
-  in.RangeOpacityUploaded = false;
 
   // The scalar slices' table: colour and opacity of the property, and the culling opacity.
   std::vector<double> sliceRgb(3 * SliceTableSize);
@@ -603,8 +631,6 @@ void setEyeDepthUniform(vtkShaderProgram* program, vtkRenderer* ren, const glm::
   program->SetUniform4f("eyeDepthPlane", &plane.x);
 }
 
-/// Nothing hit: the clear value of pass 1's target (GL_MIN blending keeps anything smaller).
-constexpr float NoHit = 3.0e38f;
 }
 
 //------------------------------------------------------------------------------
@@ -794,175 +820,45 @@ bool vtkHybridVolumeMapper::RenderPreview(
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::DrawBrickSlices(
-  vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis)
-{
-  vtkInternals& in = *this->Internals;
-  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
-  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
-    vtkHybridVolumePassOneVS, vtkHybridVolumePassOneFS, "");
-  if (!program)
-  {
-    vtkErrorMacro(<< "Cannot render: the pass-1 shaders did not compile.");
-    return;
-  }
-  const glm::vec3 dims(in.Data.view.dims);
-  const float textureScale[3] = { 1.0f / (in.Bricks.brickSize * in.Bricks.bricks.x),
-    1.0f / (in.Bricks.brickSize * in.Bricks.bricks.y),
-    1.0f / (in.Bricks.brickSize * in.Bricks.bricks.z) };
-  in.BrickTexture->Activate();
-  in.RangeOpacityTexture->Activate();
-  setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
-  setEyeDepthUniform(program, ren, indexToWorld);
-  program->SetUniform3f("dims", &dims.x);
-  program->SetUniformi("stackAxis", axis);
-  program->SetUniformi("brickSize", in.Bricks.brickSize);
-  program->SetUniform3f("textureScale", textureScale);
-  program->SetUniformi("brickRanges", in.BrickTexture->GetTextureUnit());
-  program->SetUniformi("rangeOpacity", in.RangeOpacityTexture->GetTextureUnit());
-  program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
-  in.SliceArray->Bind();
-  glDrawArraysInstanced(GL_TRIANGLES, 0, 6, in.Bricks.bricks[axis]);
-  in.SliceArray->Release();
-  in.BrickTexture->Deactivate();
-  in.RangeOpacityTexture->Deactivate();
-}
-
-//------------------------------------------------------------------------------
 bool vtkHybridVolumeMapper::RenderPassOne(
   vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height)
 {
   vtkInternals& in = *this->Internals;
-  const Clock::time_point start = Clock::now();
-  vtkOpenGLState* state = renWin->GetState();
-
   const StackChoice stack = chooseStack(ren, vol, in.Data);
   this->LastStackAxis = stack.axis;
-
-  // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF);
-  // or the scalars and the transfer-function table of the scalar slices.
-  if (this->PassOneMode == SCALAR_SLICES && !this->UploadScalarTextures(renWin))
+  const bool slices = this->PassOneMode == SCALAR_SLICES;
+  if (slices && !this->UploadScalarTextures(renWin))
   {
     return false;
   }
-  if (this->PassOneMode == BRICK_RANGES && !in.BricksUploaded)
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  std::string error;
+  auto draw = [&]()
   {
-    in.BrickTexture->SetContext(renWin);
-    in.BrickTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.BrickTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.BrickTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.BrickTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.BrickTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-    if (!in.BrickTexture->Create3DFromRaw(in.Bricks.bricks.x, in.Bricks.bricks.y,
-          in.Bricks.bricks.z, 2, VTK_UNSIGNED_CHAR, in.Bricks.ranges.data()))
-    {
-      vtkErrorMacro(<< "Cannot render: could not create the " << in.Bricks.bricks.x << " x "
-                    << in.Bricks.bricks.y << " x " << in.Bricks.bricks.z
-                    << " brick-range texture of pass 1.");
-      return false;
-    }
-    in.BricksUploaded = true;
-  }
-  if (this->PassOneMode == BRICK_RANGES && !in.RangeOpacityUploaded)
-  {
-    in.RangeOpacityTexture->SetContext(renWin);
-    in.RangeOpacityTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.RangeOpacityTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.RangeOpacityTexture->Create2DFromRaw(
-      hv::ValueBins::Count, hv::ValueBins::Count, 1, VTK_FLOAT, in.RangeOpacity.data());
-    in.RangeOpacityUploaded = true;
-  }
-
-  // A framebuffer of the mapper's own with one RG32F target: red the nearest, green one minus
-  // the farthest depth of the slices that pass the alpha test (GL_MIN blending).
-  state->PushFramebufferBindings();
-  in.Framebuffer->SetContext(renWin);
-  in.Framebuffer->Bind();
-  if (in.HitTexture->GetWidth() != static_cast<unsigned int>(width) ||
-    in.HitTexture->GetHeight() != static_cast<unsigned int>(height) || !in.HitTexture->GetHandle())
-  {
-    in.HitTexture->SetContext(renWin);
-    in.HitTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.HitTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    clearGLErrors();
-    if (!in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT) || glGetError() != GL_NO_ERROR)
-    {
-      in.HitTexture->ReleaseGraphicsResources(renWin);
-      state->PopFramebufferBindings();
-      vtkErrorMacro(<< "Cannot render: OpenGL could not allocate pass 1's " << width << " x "
-                    << height << " RG32F target ("
-                    << (8.0 * width * height / (1024.0 * 1024.0))
-                    << " MiB): render a smaller window, or tile it with vtkRenderLargeImage.");
-      return false;
-    }
-  }
-  in.Framebuffer->AddColorAttachment(0, in.HitTexture);
-  in.Framebuffer->ActivateDrawBuffers(1);
-  in.Framebuffer->ActivateReadBuffer(0);
-  if (!in.Framebuffer->CheckFrameBufferStatus(GL_FRAMEBUFFER))
-  {
-    state->PopFramebufferBindings();
-    vtkErrorMacro(<< "Cannot render: the pass-1 framebuffer (" << width << " x " << height
-                  << ", RG32F) is incomplete.");
-    return false;
-  }
-
-  {
-    vtkOpenGLState::ScopedglViewport viewport(state);
-    vtkOpenGLState::ScopedglClearColor clearColor(state);
-    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
-    vtkOpenGLState::ScopedglDepthMask depthMask(state);
-    vtkOpenGLState::ScopedglColorMask colorMask(state);
-    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-    vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
-    vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
-    state->vtkglViewport(0, 0, width, height);
-    state->vtkglDisable(GL_SCISSOR_TEST);
-    state->vtkglDisable(GL_DEPTH_TEST);
-    state->vtkglDisable(GL_CULL_FACE);
-    state->vtkglDepthMask(GL_FALSE);
-    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    state->vtkglClearColor(NoHit, NoHit, 0.0f, 0.0f);
-    state->vtkglClear(GL_COLOR_BUFFER_BIT);
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglBlendFunc(GL_ONE, GL_ONE);
-    state->vtkglBlendEquation(GL_MIN);
-
-    if (this->PassOneMode == SCALAR_SLICES)
+    if (slices)
     {
       double spacing = 1.0;
       this->DrawScalarSlices(renWin, ren, vol, false, stack.axis, stack.view, spacing);
       in.PassOneMargin = spacing; // a full slice spacing before the first hit, as the paper does
+      return true;
     }
-    else
-    {
-      this->DrawBrickSlices(renWin, ren, vol, stack.axis);
-      in.PassOneMargin = in.Bricks.halfSlabThickness();
-    }
-    state->vtkglBlendEquation(GL_FUNC_ADD);
-    glFinish(); // so that TexRnd and ZbOps are measured apart
-  }
-  this->LastPassOneTime = secondsSince(start);
-
-  const Clock::time_point readStart = Clock::now();
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  in.HitDepths.resize(2 * pixels);
-  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RG, GL_FLOAT, in.HitDepths.data());
-  state->PopFramebufferBindings();
-  in.FirstHit.resize(pixels);
-  in.LastHit.resize(pixels);
-  for (std::size_t p = 0; p < pixels; ++p)
+    in.PassOneMargin = FaceMargin;
+    return in.PassOne->DrawBrickFaces(renWin, hvvtk::worldToNdc(ren) * indexToWorld,
+      hvvtk::eyeDepthPlane(ren) * indexToWorld, error);
+  };
+  double drawSeconds = 0.0;
+  double readSeconds = 0.0;
+  if (!in.PassOne->Render(
+        renWin, width, height, draw, in.FirstHit, in.LastHit, drawSeconds, readSeconds, error))
   {
-    const float first = in.HitDepths[2 * p];
-    const float last = -in.HitDepths[2 * p + 1];
-    const bool hit = first < NoHit;
-    in.FirstHit[p] = hit ? first : std::numeric_limits<float>::infinity();
-    in.LastHit[p] = hit ? last : -std::numeric_limits<float>::infinity();
+    vtkErrorMacro(<< "Cannot render: " << error << ".");
+    return false;
   }
+  this->LastPassOneTime = drawSeconds;
+  this->LastReadBackTime += readSeconds;
+  this->LastPassOneTriangles =
+    slices ? 0 : static_cast<vtkIdType>(in.PassOne->GetNumberOfBrickFaceTriangles());
   in.HitsValid = true;
-  this->LastReadBackTime += secondsSince(readStart);
   return true;
 }
 
@@ -1011,6 +907,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastPassOneTime = this->LastReadBackTime = this->LastRayCastTime = 0.0;
   this->LastDisplayTime = this->LastTotalTime = 0.0;
   this->LastRaysCast = this->LastSamples = this->LastOracleSamples = 0;
+  this->LastBricksLeapt = this->LastPassOneTriangles = 0;
   this->LastFrameReused = 0;
 
   vtkImageData* image = nullptr;
@@ -1035,6 +932,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   this->UpdateVolume(image, scalars);
   const bool edited = this->UpdateTables(property, vol);
+  this->UpdateBrickVisibility();
   this->LastFrameWasPreview = 0;
   in.HitsValid = false;
   if (this->IsPreviewFrame(ren, vol, edited))
@@ -1088,6 +986,11 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
+  if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
+  {
+    frame.bricks = &in.Bricks;
+    frame.rangeVisible = in.LeapVisible.data();
+  }
   if (frame.shading.enabled)
   {
     this->CheckLights(ren);
@@ -1146,7 +1049,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.bounds.lastHitEyeDepth = in.LastHit.data();
       frame.bounds.eyeDepthPlane = hvvtk::eyeDepthPlane(ren);
       frame.bounds.halfSlabThickness = in.PassOneMargin;
-      frame.bounds.stackAxis = this->LastStackAxis;
+      frame.bounds.faceMargin = FaceMargin;
+      frame.bounds.stackAxis = this->PassOneMode == SCALAR_SLICES ? this->LastStackAxis : -1;
     }
 
     start = Clock::now();
@@ -1155,6 +1059,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
     this->LastSamples = static_cast<vtkIdType>(stats.samples);
     this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
+    this->LastBricksLeapt = static_cast<vtkIdType>(stats.bricksLeapt);
     in.LastKey = std::move(key);
     in.LastImageValid = true;
   }

@@ -5,17 +5,18 @@
  * vtkHybridVolumeMapper implements Westermann and Sevenich, "Accelerated Volume Ray-Casting using
  * Texture Mapping" (IEEE Visualization 2001). Each frame has three parts:
  *
- * 1. Pass 1, in the render window's OpenGL context, into a framebuffer of the mapper's own:
- *    object-aligned slices from the stack most parallel to the viewing direction, textured with
- *    the scalar range of each brick of SliceDistance^3 cells (dilated by one brick) and classified
- *    through a lookup table of the largest transfer-function opacity over that range. Fragments at
- *    or below AlphaTestThreshold are discarded (the alpha test); min/max blending keeps, per
- *    pixel, the depth of the first and of the last slice of visible material (section 3.1, in a
- *    single pass). The depths are read back once per frame. Because each slice carries the range
- *    of the bricks around it, a ray started half a slab before the first hit and stopped half a
- *    slab after the last misses no material: the skipping is lossless.
+ * 1. Pass 1, in the render window's OpenGL context, into a framebuffer of the mapper's own. The
+ *    volume is split into bricks of BrickSize^3 cells, each with the range of its voxel values
+ *    (and a rim of one voxel); a brick is visible where the transfer function gives some value of
+ *    that range a non-zero opacity (above AlphaTestThreshold, through the CullingFunction if one
+ *    is set). Pass 1 draws the faces that bound the visible bricks (proxy geometry for the paper's
+ *    classified slices) and min/max blending keeps, per pixel, the depth of the first and last
+ *    visible material (section 3.1, in a single pass). The depths are read back once per frame.
+ *    A ray started at the first face and stopped at the last misses no material: the skipping is
+ *    lossless. PassOneMode SCALAR_SLICES draws the paper's own slices instead.
  * 2. Pass 2, on the CPU on all cores: per pixel a ray through the pixel centre, traversed only
- *    between those depths (and the depth of opaque geometry already drawn), with trilinear
+ *    between those depths (and the depth of opaque geometry already drawn), leaping over the
+ *    invisible bricks between them (UseEmptySpaceLeaping), with trilinear
  *    interpolation, post-classification, opacity correction for the step, on-the-fly
  *    central-difference gradients, Phong shading under the headlight, opacity-weighted
  *    front-to-back compositing and early ray termination (section 3.2).
@@ -72,20 +73,43 @@ public:
 
   ///@{
   /**
-   * Distance between the slices of pass 1, in voxels (an integer: 1 to 64, default 1). It is also
-   * the edge of the bricks whose value ranges classify the slices; it sets how closely pass 1
-   * bounds the rays, independently of SampleDistance (section 3.2, last paragraph).
+   * Distance between the slices of pass 1 in PassOneMode SCALAR_SLICES, in voxels (an integer:
+   * 1 to 64, default 1); it sets how closely those slices bound the rays, independently of
+   * SampleDistance (section 3.2, last paragraph).
    */
   vtkSetClampMacro(SliceDistance, int, 1, 64);
   vtkGetMacro(SliceDistance, int);
   ///@}
 
-  /// How pass 1 classifies its slices.
+  ///@{
+  /**
+   * Edge of the bricks of empty-space skipping, in cells (2 to 64, default 8): pass 1 draws the
+   * faces that bound the visible ones, pass 2 leaps over the invisible ones. Smaller bricks bound
+   * the rays more closely and cost more faces and more leaps.
+   */
+  vtkSetClampMacro(BrickSize, int, 2, 64);
+  vtkGetMacro(BrickSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Pass 2 leaps over the invisible bricks between a ray's first and last hit (a 3D DDA over the
+   * brick grid, landing on the ray's own sample lattice: the image does not change). Default on;
+   * composite mode.
+   */
+  vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
+  vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);
+  vtkBooleanMacro(UseEmptySpaceLeaping, vtkTypeBool);
+  ///@}
+
+  /// What pass 1 draws.
   enum PassOneModes
   {
-    /// Each slice carries the value range of the bricks around it: conservative, lossless (the
+    /// The faces that bound the visible bricks: conservative, lossless, for any view (the
     /// default).
-    BRICK_RANGES = 0,
+    BRICK_FACES = 0,
+    /// The former name of BRICK_FACES.
+    BRICK_RANGES = BRICK_FACES,
     /// The paper's slices: the trilinearly interpolated scalar at the slice, through the culling
     /// function. Thin material between slices can be missed; rays start one slice spacing before
     /// the first hit.
@@ -93,11 +117,18 @@ public:
   };
 
   ///@{
-  /// Pass 1's classification (PassOneModes), default BRICK_RANGES.
-  vtkSetClampMacro(PassOneMode, int, BRICK_RANGES, SCALAR_SLICES);
+  /// Pass 1's geometry (PassOneModes), default BRICK_FACES.
+  vtkSetClampMacro(PassOneMode, int, BRICK_FACES, SCALAR_SLICES);
   vtkGetMacro(PassOneMode, int);
-  void SetPassOneModeToBrickRanges() { this->SetPassOneMode(BRICK_RANGES); }
+  void SetPassOneModeToBrickFaces() { this->SetPassOneMode(BRICK_FACES); }
+  void SetPassOneModeToBrickRanges() { this->SetPassOneMode(BRICK_FACES); }
   void SetPassOneModeToScalarSlices() { this->SetPassOneMode(SCALAR_SLICES); }
+  ///@}
+
+  ///@{
+  /// The last frame's invisible bricks crossed by a leap, and pass 1's brick-face triangles.
+  vtkGetMacro(LastBricksLeapt, vtkIdType);
+  vtkGetMacro(LastPassOneTriangles, vtkIdType);
   ///@}
 
   ///@{
@@ -187,8 +218,9 @@ public:
 
   ///@{
   /**
-   * Pass 1 discards fragments whose largest transfer-function opacity is at or below this value
-   * (the alpha test), in [0, 1]. Default 0: only material of zero opacity is skipped.
+   * Pass 1 treats as empty a brick (in PassOneMode SCALAR_SLICES, a fragment) whose largest
+   * opacity is at or below this value (the alpha test), in [0, 1]. Default 0: only material of
+   * zero opacity is skipped, and the skipping is lossless; above 0 it is lossy by request.
    */
   vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlphaTestThreshold, double);
@@ -287,9 +319,9 @@ public:
 
   ///@{
   /**
-   * The samples an ideal skipper would still have taken in the last frame: per ray, from the
-   * first to the last sample with non-zero opacity before termination, summed over the rays; and
-   * per ray cast.
+   * The samples an ideal skipper would still have taken in the last frame: those of the steps
+   * that add something (non-zero opacity) before termination, sub-steps of refined steps
+   * included, summed over the rays; and per ray cast.
    */
   vtkGetMacro(LastOracleSamples, vtkIdType);
   double GetLastOracleSamplesPerRay();
@@ -323,8 +355,10 @@ protected:
 
   double SampleDistance = 0.0;
   int SliceDistance = 1;
+  int BrickSize = 8;
+  vtkTypeBool UseEmptySpaceLeaping = 1;
   vtkPiecewiseFunction* CullingFunction = nullptr;
-  int PassOneMode = BRICK_RANGES;
+  int PassOneMode = BRICK_FACES;
   vtkTypeBool ViewIndependentSampling = 1;
   double PassOneSampleBound = 0.5;
   int InteractiveMode = INTERACTIVE_AUTO;
@@ -349,6 +383,8 @@ protected:
   vtkIdType LastRaysCast = 0;
   vtkIdType LastSamples = 0;
   vtkIdType LastOracleSamples = 0;
+  vtkIdType LastBricksLeapt = 0;
+  vtkIdType LastPassOneTriangles = 0;
 
 private:
   vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;
@@ -360,7 +396,7 @@ private:
   void DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol,
     bool preview, int axis, const double viewIndex[3], double& sliceSpacing);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
-  void DrawBrickSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis);
+  void UpdateBrickVisibility();
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
   void CheckLights(vtkRenderer* ren);
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);

@@ -1,6 +1,7 @@
 #include "hvCulling.h"
 
 #include "hvParallel.h"
+#include "hvTransferTable.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,126 +16,275 @@ ValueBins::ValueBins(double low, double high)
 {
 }
 
-double BrickRanges::slabCentre(const glm::ivec3& dims, int axis, int slab) const
-{
-  const int cells = dims[axis] - 1;
-  const int first = slab * this->brickSize;
-  const int last = std::min(first + this->brickSize, cells);
-  return 0.5 * (first + last);
-}
-
 namespace
 {
-/// Combines bin ranges [lo, hi] pairs.
-inline void widen(std::uint8_t* target, const std::uint8_t* source)
-{
-  target[0] = std::min(target[0], source[0]);
-  target[1] = std::max(target[1], source[1]);
-}
+constexpr std::uint8_t EmptyLow = ValueBins::Count - 1;
+constexpr std::uint8_t EmptyHigh = 0;
 
+/// The fine level: for each slab of bricks along z, the range of each brick's voxels and rim,
+/// reduced along x, then y, plane by plane, then over the slab's planes.
 template <typename T>
-void planeRanges(const Field<T>& field, int k, int brickSize, const glm::ivec3& bricks,
-  const ValueBins& bins, std::uint8_t* out)
+void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level, int threads)
 {
   const glm::ivec3 dims = field.dims();
-  for (int bj = 0; bj < bricks.y; ++bj)
-  {
-    const int j0 = bj * brickSize;
-    const int j1 = std::min(j0 + brickSize, dims.y - 1);
-    for (int bi = 0; bi < bricks.x; ++bi)
+  const glm::ivec3 n = level.bricks;
+  const int f = level.size;
+  const float infinity = std::numeric_limits<float>::infinity();
+  parallelFor(n.z, threads,
+    [&](int bk, int)
     {
-      const int i0 = bi * brickSize;
-      const int i1 = std::min(i0 + brickSize, dims.x - 1);
-      // Non-finite voxels are left out: the field is not finite in the cells around them, and
-      // there it adds nothing (optical model).
-      float lo = std::numeric_limits<float>::infinity();
-      float hi = -lo;
-      for (int j = j0; j <= j1; ++j)
+      std::vector<float> rowLow(static_cast<std::size_t>(n.x) * dims.y);
+      std::vector<float> rowHigh(rowLow.size());
+      std::vector<float> low(static_cast<std::size_t>(n.x) * n.y, infinity);
+      std::vector<float> high(low.size(), -infinity);
+      const int k0 = std::max(bk * f - 1, 0);
+      const int k1 = std::min((bk + 1) * f + 1, dims.z - 1);
+      for (int k = k0; k <= k1; ++k)
       {
-        for (int i = i0; i <= i1; ++i)
+        for (int j = 0; j < dims.y; ++j)
         {
-          const float v = field.value(i, j, k);
-          if (std::isfinite(v))
+          for (int bi = 0; bi < n.x; ++bi)
           {
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
+            float lo = infinity;
+            float hi = -infinity;
+            const int i1 = std::min((bi + 1) * f + 1, dims.x - 1);
+            for (int i = std::max(bi * f - 1, 0); i <= i1; ++i)
+            {
+              // Non-finite voxels are left out: the field is not finite in the cells around
+              // them, and there it adds nothing (optical model).
+              const float v = field.value(i, j, k);
+              if (std::isfinite(v))
+              {
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+              }
+            }
+            rowLow[bi + static_cast<std::size_t>(n.x) * j] = lo;
+            rowHigh[bi + static_cast<std::size_t>(n.x) * j] = hi;
+          }
+        }
+        for (int bj = 0; bj < n.y; ++bj)
+        {
+          const int j1 = std::min((bj + 1) * f + 1, dims.y - 1);
+          for (int j = std::max(bj * f - 1, 0); j <= j1; ++j)
+          {
+            for (int bi = 0; bi < n.x; ++bi)
+            {
+              const std::size_t at = bi + static_cast<std::size_t>(n.x) * bj;
+              const std::size_t row = bi + static_cast<std::size_t>(n.x) * j;
+              low[at] = std::min(low[at], rowLow[row]);
+              high[at] = std::max(high[at], rowHigh[row]);
+            }
           }
         }
       }
-      std::uint8_t* r = out + 2 * (bi + bricks.x * bj);
-      const bool empty = lo > hi;
-      r[0] = static_cast<std::uint8_t>(empty ? ValueBins::Count - 1 : bins.bin(lo));
-      r[1] = static_cast<std::uint8_t>(empty ? 0 : bins.bin(hi));
-    }
-  }
-}
-}
-
-BrickRanges computeBrickRanges(
-  const VolumeView& volume, int brickSize, const ValueBins& bins, int threads)
-{
-  BrickRanges result;
-  result.brickSize = std::max(brickSize, 1);
-  const int b = result.brickSize;
-  const glm::ivec3 dims = volume.dims;
-  result.bricks = (dims - 1 + b - 1) / b;
-  const glm::ivec3 n = result.bricks;
-  const std::size_t planeSize = 2 * static_cast<std::size_t>(n.x) * n.y;
-
-  // Ranges of each z plane of voxels over each brick's x-y footprint.
-  std::vector<std::uint8_t> planes(planeSize * dims.z);
-  dispatchField(volume,
-    [&](const auto& field)
-    {
-      parallelFor(dims.z, threads,
-        [&](int k, int) { planeRanges(field, k, b, n, bins, planes.data() + planeSize * k); });
+      std::uint8_t* out = level.ranges.data() + 2 * static_cast<std::size_t>(n.x) * n.y * bk;
+      for (std::size_t at = 0; at < low.size(); ++at)
+      {
+        const bool empty = low[at] > high[at];
+        out[2 * at] = empty ? EmptyLow : static_cast<std::uint8_t>(bins.bin(low[at]));
+        out[2 * at + 1] = empty ? EmptyHigh : static_cast<std::uint8_t>(bins.bin(high[at]));
+      }
     });
+}
+}
 
-  // Combine the planes of each brick (a brick of b cells spans b + 1 voxel planes).
-  std::vector<std::uint8_t> raw(planeSize * n.z);
-  for (int bk = 0; bk < n.z; ++bk)
+BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int coarseSize,
+  int fineSize, int threads)
+{
+  BrickGrid grid;
+  grid.bins = bins;
+  grid.dims = volume.dims;
+  const int c = std::max(coarseSize, 1);
+  const int f = fineSize >= 1 && c % fineSize == 0 ? fineSize : c;
+  grid.fine.size = f;
+  grid.fine.bricks = (volume.dims - 1 + f - 1) / f;
+  const glm::ivec3 nf = grid.fine.bricks;
+  grid.fine.ranges.assign(2 * static_cast<std::size_t>(nf.x) * nf.y * nf.z, 0);
+  dispatchField(volume, [&](const auto& field) { fineRanges(field, bins, grid.fine, threads); });
+
+  // A coarse brick's voxels and rim are those of the fine bricks inside it.
+  grid.coarse.size = c;
+  grid.coarse.bricks = (volume.dims - 1 + c - 1) / c;
+  const glm::ivec3 nc = grid.coarse.bricks;
+  grid.coarse.ranges.assign(2 * static_cast<std::size_t>(nc.x) * nc.y * nc.z, 0);
+  const int r = c / f;
+  for (int bk = 0; bk < nc.z; ++bk)
   {
-    std::uint8_t* target = raw.data() + planeSize * bk;
-    const int k0 = bk * b;
-    const int k1 = std::min(k0 + b, dims.z - 1);
-    std::copy(planes.begin() + planeSize * k0, planes.begin() + planeSize * (k0 + 1), target);
-    for (int k = k0 + 1; k <= k1; ++k)
+    for (int bj = 0; bj < nc.y; ++bj)
     {
-      for (std::size_t e = 0; e < planeSize; e += 2)
+      for (int bi = 0; bi < nc.x; ++bi)
       {
-        widen(target + e, planes.data() + planeSize * k + e);
+        std::uint8_t lo = EmptyLow;
+        std::uint8_t hi = EmptyHigh;
+        const glm::ivec3 first = glm::ivec3(bi, bj, bk) * r;
+        const glm::ivec3 end = glm::min(first + r, nf);
+        for (int k = first.z; k < end.z; ++k)
+        {
+          for (int j = first.y; j < end.y; ++j)
+          {
+            for (int i = first.x; i < end.x; ++i)
+            {
+              const std::uint8_t* range = &grid.fine.ranges[2 * grid.fine.index({ i, j, k })];
+              lo = std::min(lo, range[0]);
+              hi = std::max(hi, range[1]);
+            }
+          }
+        }
+        std::uint8_t* out = &grid.coarse.ranges[2 * grid.coarse.index({ bi, bj, bk })];
+        out[0] = lo;
+        out[1] = hi;
       }
     }
   }
+  return grid;
+}
 
-  // Dilate by one brick along each axis in turn (separable 3x3x3 min/max).
-  const glm::ivec3 stride(2, 2 * n.x, 2 * n.x * n.y);
-  for (int axis = 0; axis < 3; ++axis)
+std::vector<std::uint8_t> rangeVisibility(const ValueBins& bins, const TransferTable& table)
+{
+  const int n = ValueBins::Count;
+  std::vector<std::uint8_t> visible(static_cast<std::size_t>(n) * n, 0);
+  if (table.empty())
   {
-    std::vector<std::uint8_t> dilated(raw);
-    for (int k = 0; k < n.z; ++k)
+    return visible;
+  }
+  // The end bins also hold every value beyond the bins' range (ValueBins::bin clamps): they
+  // reach the ends of the table. Two table entries of margin elsewhere: a float trilinear sample
+  // may round a little outside the values it interpolates.
+  std::vector<float> from(n);
+  std::vector<float> to(n);
+  for (int b = 0; b < n; ++b)
+  {
+    from[b] = b == 0 ? 0.0f : table.coordinate(static_cast<float>(bins.binLow(b))) - 2.0f;
+    to[b] = b == n - 1 ? std::numeric_limits<float>::max()
+                       : table.coordinate(static_cast<float>(bins.binHigh(b))) + 2.0f;
+  }
+  for (int high = 0; high < n; ++high)
+  {
+    for (int low = 0; low <= high; ++low)
     {
-      for (int j = 0; j < n.y; ++j)
+      visible[static_cast<std::size_t>(high) * n + low] =
+        table.transparentBetween(from[low], to[high]) ? 0 : 1;
+    }
+  }
+  return visible;
+}
+
+std::vector<std::uint8_t> rangeVisibility(const std::vector<float>& rangeOpacity, float threshold)
+{
+  const int n = ValueBins::Count;
+  std::vector<std::uint8_t> visible(static_cast<std::size_t>(n) * n, 0);
+  for (int high = 0; high < n; ++high)
+  {
+    for (int low = 0; low <= high; ++low)
+    {
+      const std::size_t at = static_cast<std::size_t>(high) * n + low;
+      visible[at] = rangeOpacity[at] > threshold ? 1 : 0;
+    }
+  }
+  return visible;
+}
+
+std::vector<std::uint8_t> rangeVisibility(
+  const ValueBins& bins, const std::vector<double>& isoValues)
+{
+  const int n = ValueBins::Count;
+  std::vector<std::uint8_t> visible(static_cast<std::size_t>(n) * n, 0);
+  for (int high = 0; high < n; ++high)
+  {
+    for (int low = 0; low <= high; ++low)
+    {
+      const double a = low == 0 ? -std::numeric_limits<double>::infinity() : bins.binLow(low);
+      const double z =
+        high == n - 1 ? std::numeric_limits<double>::infinity() : bins.binHigh(high);
+      for (double iso : isoValues)
       {
-        for (int i = 0; i < n.x; ++i)
+        if (iso >= a && iso <= z)
         {
-          const glm::ivec3 index(i, j, k);
-          const std::size_t at = 2 * (i + n.x * (j + static_cast<std::size_t>(n.y) * k));
-          if (index[axis] > 0)
+          visible[static_cast<std::size_t>(high) * n + low] = 1;
+          break;
+        }
+      }
+    }
+  }
+  return visible;
+}
+
+std::vector<std::uint8_t> brickVisibility(
+  const BrickLevel& level, const std::vector<std::uint8_t>& rangeVisible)
+{
+  std::vector<std::uint8_t> visible(level.count(), 0);
+  for (std::size_t b = 0; b < visible.size(); ++b)
+  {
+    const std::uint8_t lo = level.ranges[2 * b];
+    const std::uint8_t hi = level.ranges[2 * b + 1];
+    visible[b] = lo <= hi ? rangeVisible[static_cast<std::size_t>(hi) * ValueBins::Count + lo] : 0;
+  }
+  return visible;
+}
+
+std::vector<float> visibleBrickFaces(const BrickLevel& level, const glm::ivec3& dims,
+  const std::vector<std::uint8_t>& visible, double margin)
+{
+  std::vector<float> triangles;
+  if (visible.size() != level.count())
+  {
+    return triangles;
+  }
+  const glm::ivec3 n = level.bricks;
+  auto isVisible = [&](const glm::ivec3& b)
+  {
+    return b.x >= 0 && b.y >= 0 && b.z >= 0 && b.x < n.x && b.y < n.y && b.z < n.z &&
+      visible[level.index(b)] != 0;
+  };
+  for (int k = 0; k < n.z; ++k)
+  {
+    for (int j = 0; j < n.y; ++j)
+    {
+      for (int i = 0; i < n.x; ++i)
+      {
+        const glm::ivec3 brick(i, j, k);
+        if (!isVisible(brick))
+        {
+          continue;
+        }
+        glm::dvec3 lo;
+        glm::dvec3 hi;
+        level.box(brick, dims, lo, hi);
+        lo -= margin;
+        hi += margin;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          for (int side = 0; side < 2; ++side)
           {
-            widen(dilated.data() + at, raw.data() + at - stride[axis]);
-          }
-          if (index[axis] + 1 < n[axis])
-          {
-            widen(dilated.data() + at, raw.data() + at + stride[axis]);
+            glm::ivec3 neighbour = brick;
+            neighbour[axis] += side ? 1 : -1;
+            if (isVisible(neighbour))
+            {
+              continue; // inside the visible region
+            }
+            // The face's four corners: `axis` fixed, the other two axes spanning the box.
+            const int u = (axis + 1) % 3;
+            const int v = (axis + 2) % 3;
+            glm::dvec3 corner[4];
+            for (int c = 0; c < 4; ++c)
+            {
+              corner[c][axis] = side ? hi[axis] : lo[axis];
+              corner[c][u] = (c == 1 || c == 2) ? hi[u] : lo[u];
+              corner[c][v] = (c >= 2) ? hi[v] : lo[v];
+            }
+            for (int t : { 0, 1, 2, 0, 2, 3 })
+            {
+              triangles.push_back(static_cast<float>(corner[t].x));
+              triangles.push_back(static_cast<float>(corner[t].y));
+              triangles.push_back(static_cast<float>(corner[t].z));
+            }
           }
         }
       }
     }
-    raw.swap(dilated);
   }
-  result.ranges.swap(raw);
-  return result;
+  return triangles;
 }
 
 std::vector<float> rangeMaxOpacity(const std::vector<float>& binMaxOpacity)

@@ -37,29 +37,85 @@ private:
   double Scale;
 };
 
-/**
- * The range (lowest and highest value bin) of the voxels of each brick of brickSize^3 cells,
- * dilated by one brick in every direction. A ray crossing the slab of bricks k along the stack
- * axis, through the slab's centre plane at a point of brick (i, j, k), stays inside the dilated
- * brick's footprint as long as its slope against the stack axis is at most 2 (in index space):
- * the trilinear field it meets there lies within the dilated range. TF-independent.
- */
-struct HVRENDERINGCORE_EXPORT BrickRanges
+class TransferTable;
+
+/// One level of a brick grid: bricks of `size`^3 cells, x fastest, each with the value bins of
+/// its voxels and a rim of one voxel around them.
+struct HVRENDERINGCORE_EXPORT BrickLevel
 {
-  int brickSize = 1;
-  glm::ivec3 bricks{ 0 };
-  /// Two bytes per brick, x fastest: lowest bin, highest bin; (255, 0), an empty range, for a
-  /// brick with no finite voxel.
+  int size = 1;
+  glm::ivec3 bricks{ 0 }; ///< per axis: ceil((dims - 1) / size)
+  /// Two bytes per brick: lowest and highest bin of its finite values; (255, 0), an empty range,
+  /// where the brick and its rim hold no finite value.
   std::vector<std::uint8_t> ranges;
 
-  /// Centre of slab `slab` along `axis`, and the largest half thickness of any slab, in index
-  /// units.
-  double slabCentre(const glm::ivec3& dims, int axis, int slab) const;
-  double halfSlabThickness() const { return 0.5 * this->brickSize; }
+  std::size_t count() const { return this->ranges.size() / 2; }
+  std::size_t index(const glm::ivec3& b) const
+  {
+    return static_cast<std::size_t>(b.x) +
+      static_cast<std::size_t>(this->bricks.x) *
+      (static_cast<std::size_t>(b.y) + static_cast<std::size_t>(this->bricks.y) * b.z);
+  }
+  /// Index-space box of brick b: cells [b size, (b + 1) size), clamped to the volume's dims.
+  void box(const glm::ivec3& b, const glm::ivec3& dims, glm::dvec3& lo, glm::dvec3& hi) const
+  {
+    lo = glm::dvec3(b * this->size);
+    hi = glm::dvec3(glm::min((b + 1) * this->size, dims - 1));
+  }
 };
 
-HVRENDERINGCORE_EXPORT BrickRanges computeBrickRanges(
-  const VolumeView& volume, int brickSize, const ValueBins& bins, int threads);
+/**
+ * The bricks that empty-space skipping works with, at two levels: coarse bricks (pass 1 draws the
+ * faces of the visible ones; pass 2 leaps over the invisible ones) and fine bricks inside them
+ * (pass 2 leaps over those too). Each brick holds the value bins of its voxels widened by a rim
+ * of one voxel: a step of at most one voxel along each axis that starts inside a brick meets (in
+ * the trilinear field, and on the straight line between its two end values that pre-integration
+ * assumes) only values within those bins. Transfer-function independent; a transfer-function edit
+ * reclassifies the 256 x 256 bin ranges (rangeVisibility), not the bricks.
+ */
+struct HVRENDERINGCORE_EXPORT BrickGrid
+{
+  ValueBins bins;
+  glm::ivec3 dims{ 0 }; ///< voxels of the volume
+  BrickLevel coarse;
+  BrickLevel fine; ///< fine.size divides coarse.size
+};
+
+/// The grid for bricks of coarseSize cells and, inside them, fineSize cells (a divisor of
+/// coarseSize; otherwise fineSize = coarseSize).
+HVRENDERINGCORE_EXPORT BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins,
+  int coarseSize, int fineSize, int threads);
+
+/**
+ * Visibility of every range of bins, entry [highBin * 256 + lowBin]: 1 where a value in
+ * [binLow(low), binHigh(high)] has non-zero extinction in `table` (exactly as the ray caster
+ * classifies, with a margin of two table entries for the rounding of float samples), 0 where
+ * every step within that range is transparent. O(256^2).
+ */
+HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> rangeVisibility(
+  const ValueBins& bins, const TransferTable& table);
+
+/// Likewise, 1 where the largest bin opacity (rangeMaxOpacity) exceeds `threshold` (a culling
+/// function or an alpha test of the user's choice: lossy by request).
+HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> rangeVisibility(
+  const std::vector<float>& rangeOpacity, float threshold);
+
+/// Likewise, 1 where the range holds one of the iso values (iso-surface mode).
+HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> rangeVisibility(
+  const ValueBins& bins, const std::vector<double>& isoValues);
+
+/// Per brick of `level`: its range's visibility. O(bricks).
+HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> brickVisibility(
+  const BrickLevel& level, const std::vector<std::uint8_t>& rangeVisible);
+
+/**
+ * The faces of the visible bricks of `level` that bound the visible region (a face between two
+ * visible bricks is left out), as triangles: 9 floats (three index-space vertices) each, every
+ * brick box grown by `margin` index units so that a pixel whose ray grazes the region is
+ * covered. The first and last face a ray meets are where it enters and leaves visible material.
+ */
+HVRENDERINGCORE_EXPORT std::vector<float> visibleBrickFaces(const BrickLevel& level,
+  const glm::ivec3& dims, const std::vector<std::uint8_t>& visible, double margin);
 
 /**
  * For each pair (lowBin <= highBin), the largest of binMaxOpacity[lowBin..highBin]: the largest

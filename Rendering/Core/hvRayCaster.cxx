@@ -98,27 +98,46 @@ public:
     seg.stop = tEnd;
     if (this->Frame.usePassOneBounds)
     {
-      this->applyBounds(pixel, ray, indexDirection, tEnter, tExit, seg);
+      this->applyBounds(pixel, ray, indexOrigin, indexDirection, tEnter, tExit, seg);
     }
     return seg.stop > seg.start;
   }
 
-  void applyBounds(std::size_t pixel, const Ray& ray,
+  void applyBounds(std::size_t pixel, const Ray& ray, const glm::dvec3& origin,
     const glm::dvec3& indexDirection, double tEnter, double tExit, Segment& seg) const
   {
     const PassOneBounds& b = this->Frame.bounds;
     const int axis = b.stackAxis;
-    const double along = std::abs(indexDirection[axis]);
-    const double across =
-      std::max(std::abs(indexDirection[(axis + 1) % 3]), std::abs(indexDirection[(axis + 2) % 3]));
-    if (!(along > 0.0) || across > 2.0 * along)
+    double slabMargin = 0.0; // world distance: half a slab along the ray (slices only)
+    bool nearOpen = tEnter <= 0.0;
+    bool farOpen = tExit >= ray.length;
+    if (axis >= 0)
     {
-      return; // too oblique for the slab argument: cast the whole ray
+      const double along = std::abs(indexDirection[axis]);
+      const double across = std::max(
+        std::abs(indexDirection[(axis + 1) % 3]), std::abs(indexDirection[(axis + 2) % 3]));
+      if (!(along > 0.0) || across > 2.0 * along)
+      {
+        return; // too oblique for the slab argument: cast the whole ray
+      }
+      slabMargin = b.halfSlabThickness / along * 1.0001;
     }
-    // A ray that starts (ends) inside the volume may meet material in a slab whose centre slice
-    // was clipped by the near (far) plane: there pass 1 says nothing and that end stays open.
-    const bool nearOpen = tEnter <= 0.0;
-    const bool farOpen = tExit >= ray.length;
+    else
+    {
+      // The brick faces reach faceMargin beyond the volume: a ray that starts (ends) within that
+      // of the volume may start (end) inside a visible brick, whose clipped faces say nothing.
+      double grownEnter = 0.0;
+      double grownExit = 0.0;
+      const glm::dvec3 grow(b.faceMargin);
+      if (clipSegmentToBox(
+            origin, indexDirection, -grow, this->BoxMax + grow, 0.0, ray.length, grownEnter, grownExit))
+      {
+        nearOpen = nearOpen || grownEnter <= 0.0;
+        farOpen = farOpen || grownExit >= ray.length;
+      }
+    }
+    // A ray that starts (ends) inside the volume may meet material that the near (far) plane
+    // clipped from pass 1: there pass 1 says nothing and that end stays open.
     const float first = b.firstHitEyeDepth[pixel];
     const float last = b.lastHitEyeDepth[pixel];
     const bool hit = first <= last;
@@ -143,7 +162,7 @@ public:
     const double precision =
       std::ldexp(std::max(std::abs(double(first)), std::abs(double(last))), -20) /
       depthPerDistance;
-    const double margin = b.halfSlabThickness / along * 1.0001 + precision;
+    const double margin = slabMargin + precision;
     // One step more at each end: the segment that straddles a bound is integrated as the
     // unbounded ray integrates it.
     const double slack = margin + this->Frame.sampleDistance;
@@ -250,6 +269,46 @@ public:
     }
   }
 
+  /**
+   * The brick of `level` holding the cell of index-space sample position p (as Field::sample
+   * locates it): whether it is visible, and the index of the last sample of the ray (sample m at
+   * distance entry + (m + 1/2) step along origin + t direction) inside it.
+   */
+  long lastSampleInBrick(const BrickLevel& level, const glm::vec3& p, const glm::dvec3& origin,
+    const glm::dvec3& direction, double entry, double step, bool& visible) const
+  {
+    const glm::ivec3& dims = this->Frame.bricks->dims;
+    glm::ivec3 brick;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+      const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
+      brick[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+    }
+    const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
+    visible = range[0] <= range[1] &&
+      this->Frame.rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
+    glm::dvec3 lo;
+    glm::dvec3 hi;
+    level.box(brick, dims, lo, hi);
+    double exit = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (direction[axis] > 0.0)
+      {
+        exit = std::min(exit, (hi[axis] - origin[axis]) / direction[axis]);
+      }
+      else if (direction[axis] < 0.0)
+      {
+        exit = std::min(exit, (lo[axis] - origin[axis]) / direction[axis]);
+      }
+    }
+    const double last = std::floor((exit - entry) / step - 0.5);
+    // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
+    return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
+                         : std::numeric_limits<long>::max() - 1;
+  }
+
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
     const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
@@ -307,7 +366,11 @@ public:
     { return a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f); };
     Accumulator acc;
     long long firstVisible = -1;
-    long long lastVisible = -1;
+    // Samples taken when the current step began (its end point included), and whether the step
+    // added anything: the oracle counts the samples of the steps that did.
+    long long stepStart = 0;
+    bool stepVisible = false;
+    long long oracle = 0;
     auto add = [&](const Point& a, const Point& b, double length, double middle, long m)
     {
       glm::vec4 classified;
@@ -333,14 +396,16 @@ public:
         return;
       }
       acc.add(this->sampleColor(field, position(middle), classified, worldDirection), classified.a);
-      lastVisible = m;
       firstVisible = firstVisible < 0 ? m : firstVisible;
+      stepVisible = true;
     };
 
     // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
     // in sub-steps of the true field where the opacity changes sharply across it.
     auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
     {
+      stepStart = samples - 1;
+      stepVisible = false;
       const double span = mb - ma;
       const bool finite = a.x >= 0.0f && b.x >= 0.0f;
       // Split where the opacity changes sharply (a surface inside the step), and where an opaque
@@ -372,6 +437,7 @@ public:
       {
         add(a, b, step * span, ma + 0.5 * span, m);
       }
+      oracle += stepVisible ? samples - stepStart : 0;
     };
 
     // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
@@ -388,8 +454,65 @@ public:
     {
       integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
     }
+    // Empty-space leaping: where sample m lies in an invisible brick, every step up to the last
+    // sample inside that brick is transparent, and so is the step out of it where a step moves at
+    // most one voxel along each axis (its end lies within the brick's rim): the ray then leaps
+    // from brick to brick and takes its next sample in the first visible one. Positions come
+    // from the sample index, so the samples it takes are those it would take without leaping.
+    const bool leap = this->Frame.bricks && this->Frame.rangeVisible && this->Frame.isoCount == 0;
+    const glm::dvec3 indexStep = glm::abs(delta);
+    const bool rimCovers = std::max({ indexStep.x, indexStep.y, indexStep.z }) <= 1.0;
+    long nextCheck = firstSample;
+    bool rayDone = false;
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
+      if (leap && m >= nextCheck)
+      {
+        long target = m;
+        for (;;)
+        {
+          // The coarse brick first; inside a visible one, the fine brick.
+          const glm::vec3 p = position(static_cast<double>(target));
+          bool visible = true;
+          long lastInside = this->lastSampleInBrick(
+            this->Frame.bricks->coarse, p, origin, direction, seg.entry, step, visible);
+          if (visible)
+          {
+            lastInside = this->lastSampleInBrick(
+              this->Frame.bricks->fine, p, origin, direction, seg.entry, step, visible);
+          }
+          if (visible || lastInside < target)
+          {
+            nextCheck = std::max(lastInside, target) + 1;
+            break;
+          }
+          ++stats.bricksLeapt;
+          if (!rimCovers)
+          {
+            // Land on the brick's last sample: the step out of it is integrated.
+            target = std::min(lastInside, endSample - 1);
+            nextCheck = target + 1;
+            break;
+          }
+          target = lastInside + 1;
+          if (target >= endSample)
+          {
+            // The rest of the ray, up to its end point within a step of the last sample, lies in
+            // invisible bricks and their rims.
+            rayDone = true;
+            break;
+          }
+        }
+        if (rayDone)
+        {
+          break;
+        }
+        if (target > m)
+        {
+          m = target;
+          current = classify(static_cast<double>(m));
+        }
+      }
       const double sm = static_cast<double>(m);
       const bool last = m + 1 >= endSample;
       const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
@@ -402,7 +525,7 @@ public:
       current = next;
     }
     stats.samples += samples;
-    stats.oracleSamples += firstVisible < 0 ? 0 : lastVisible - firstVisible + 1;
+    stats.oracleSamples += oracle;
     if (hitDistance && firstVisible >= 0)
     {
       *hitDistance = static_cast<float>(seg.entry + (firstVisible + 0.5) * step);
@@ -458,6 +581,7 @@ RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
     total.oracleSamples += s.oracleSamples;
     total.cellsVisited += s.cellsVisited;
     total.truncatedRays += s.truncatedRays;
+    total.bricksLeapt += s.bricksLeapt;
   }
   return total;
 }

@@ -2,6 +2,7 @@
 #ifndef hvRayCaster_h
 #define hvRayCaster_h
 
+#include "hvCulling.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -11,13 +12,18 @@
 namespace hv
 {
 /**
- * Per-pixel bounds from pass 1 (section 3.1): the eye depths of the first and last slice of
- * visible material, and the slice stack they came from. Eye depth is linear in world space
- * (eyeDepthPlane), so that it keeps its precision whatever the near and far planes (a window
- * depth in [0, 1] does not: with near 1e-6 and far 1e9 every depth of a scene rounds to 1). The
- * slices sit at slab centres; a slab is at most 2 * halfSlabThickness thick (index units), so the
- * traversal starts half a slab before the first hit and ends half a slab after the last, which
- * keeps the skipping lossless.
+ * Per-pixel bounds from pass 1 (section 3.1): the eye depths of the first and last visible
+ * material pass 1 found. Eye depth is linear in world space (eyeDepthPlane), so that it keeps its
+ * precision whatever the near and far planes (a window depth in [0, 1] does not: with near 1e-6
+ * and far 1e9 every depth of a scene rounds to 1).
+ *
+ * Two kinds of pass 1 give them:
+ * - stackAxis < 0: the faces of the visible bricks (BrickGrid), grown by faceMargin index units.
+ *   The nearest and farthest face a ray meets bound its visible material whatever its direction.
+ * - stackAxis 0, 1 or 2: slices perpendicular to that axis at slab centres, each slab at most
+ *   2 * halfSlabThickness thick (index units): the traversal starts half a slab before the first
+ *   hit and ends half a slab after the last, for rays whose slope against the axis is at most 2
+ *   (steeper rays are cast whole).
  */
 struct PassOneBounds
 {
@@ -25,8 +31,9 @@ struct PassOneBounds
   const float* lastHitEyeDepth = nullptr;  ///< per pixel; -infinity where nothing was hit
   /// Eye depth of world point p: dot(eyeDepthPlane, (p, 1)) (minus row 2 of the view matrix).
   glm::dvec4 eyeDepthPlane{ 0.0, 0.0, -1.0, 0.0 };
-  int stackAxis = 2;              ///< index-space axis the slices are perpendicular to
-  double halfSlabThickness = 0.5; ///< index units
+  int stackAxis = -1;             ///< index-space axis of the slices; < 0: brick faces
+  double halfSlabThickness = 0.5; ///< index units (slices)
+  double faceMargin = 0.25;       ///< index units the brick faces were grown by (brick faces)
 };
 
 /// Everything one frame of pass 2 reads. Pixels are bottom-up, x fastest (OpenGL's order).
@@ -56,6 +63,14 @@ struct RayCastFrame
   bool usePassOneBounds = false;
   PassOneBounds bounds;
 
+  /// Empty-space leaping between the bounds (composite mode): the brick grid of the volume and
+  /// the visibility of each range of its value bins for this frame's table (rangeVisibility). A
+  /// ray that reaches an invisible brick (coarse, or fine inside a visible coarse one) moves on to
+  /// its last sample inside it: the steps it leaps over are transparent, so the image is the same
+  /// as without leaping. nullptr: no leaping.
+  const BrickGrid* bricks = nullptr;
+  const std::uint8_t* rangeVisible = nullptr;
+
   /// Iso-surface mode (section 4): the nearest crossing of any iso value, shaded with its colour,
   /// ends the ray at full opacity. isoCount = 0: composite mode.
   const double* isoValues = nullptr;
@@ -75,10 +90,12 @@ struct RayCastStatistics
   /// ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
   long long samples = 0;
   long long cellsVisited = 0; ///< iso-surface mode: cells whose corners were examined
-  /// Samples an ideal skipper would still take: per ray, from the first to the last sample with
-  /// non-zero opacity before termination.
+  /// Samples an ideal skipper would still take: those of the steps that add something (non-zero
+  /// opacity) before termination, the sub-steps of refined steps included (an ideal skipper
+  /// integrates visible material as this ray caster does, and takes nothing else).
   long long oracleSamples = 0;
   long long truncatedRays = 0; ///< rays cut at maxSamplesPerRay
+  long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling
 };
 
 /**

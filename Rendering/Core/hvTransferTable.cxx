@@ -58,6 +58,11 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
       0.5 * (s0 * glm::dvec3(glm::vec3(this->Entries[i - 1])) +
               s1 * glm::dvec3(glm::vec3(this->Entries[i])));
   }
+  this->ExtinctCount.assign(size + 1, 0);
+  for (int i = 0; i < size; ++i)
+  {
+    this->ExtinctCount[i + 1] = this->ExtinctCount[i] + (this->Extinction[i] > 0.0 ? 1 : 0);
+  }
   this->Low = low;
   this->High = high;
   this->Step = step;
@@ -65,6 +70,24 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
   this->Scale = high > low ? static_cast<float>((size - 1) / (high - low)) : 0.0f;
   this->LastIndex = static_cast<float>(size - 1);
   this->LastCell = size - 2;
+}
+
+bool TransferTable::transparentBetween(float x0, float x1) const
+{
+  if (this->Entries.empty())
+  {
+    return true;
+  }
+  if (std::isnan(x0) || std::isnan(x1))
+  {
+    return false;
+  }
+  const float a = std::min(std::max(std::min(x0, x1), 0.0f), this->LastIndex);
+  const float b = std::min(std::max(std::max(x0, x1), 0.0f), this->LastIndex);
+  // A coordinate in cell i interpolates entries i and i + 1.
+  const int first = std::min(static_cast<int>(a), this->LastCell);
+  const int last = std::min(static_cast<int>(b), this->LastCell) + 1;
+  return this->ExtinctCount[last + 1] == this->ExtinctCount[first];
 }
 
 glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, double length) const

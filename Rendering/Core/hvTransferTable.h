@@ -85,11 +85,17 @@ public:
    */
   glm::vec4 integrate(float x0, float x1, double e0, double e1, double length) const;
 
+  /// True where no table coordinate between x0 and x1 (clamped to the table) has any
+  /// extinction: a step whose two end values lie there adds nothing, however it is integrated.
+  /// O(1) (a running count of the entries with extinction).
+  bool transparentBetween(float x0, float x1) const;
+
 private:
   std::vector<glm::vec4> Entries;
   std::vector<double> Extinction;      ///< per world unit, at each entry
   std::vector<double> ExtinctionSum;   ///< integral of Extinction from entry 0 to entry i
   std::vector<glm::dvec3> EmissionSum; ///< integral of Extinction * colour likewise
+  std::vector<int> ExtinctCount;       ///< entries with extinction > 0 among [0, i)
   double Low = 0.0;
   double High = 1.0;
   double Step = 1.0;

@@ -5,7 +5,7 @@ set(core_tests
   TestTrilinearSampling
   TestCompositing
   TestFirstSampleAlignment
-  TestBrickRanges
+  TestBrickGrid
   TestReferenceClosedForm
   TestIsoSurface)
 set(core_test_sources)

@@ -740,8 +740,8 @@ struct Case
 
   int brickSize = 1;
   int brickThreads = 1;
-  double binLow = 0.0;
-  double binHigh = 1.0;
+  int fineBricks = 1; ///< coarse bricks of brickSize * fineBricks cells
+  bool leap = false;  ///< cast with empty-space leaping too, and compare
 };
 
 void makeBounds(Random& r, Case& c, std::ostream& log)
@@ -829,9 +829,11 @@ void makeBounds(Random& r, Case& c, std::ostream& log)
   c.frame.bounds.firstHitEyeDepth = c.firstHit.data();
   c.frame.bounds.lastHitEyeDepth = c.lastHit.data();
   c.frame.bounds.eyeDepthPlane = plane;
-  c.frame.bounds.stackAxis = r.integer(0, 2);
+  c.frame.bounds.stackAxis = r.integer(-1, 2); // -1: brick faces
+  c.frame.bounds.faceMargin = 0.25 * r.integer(0, 4);
   c.frame.bounds.halfSlabThickness = 0.5 * r.integer(1, 8);
-  log << " axis " << c.frame.bounds.stackAxis << " half slab " << c.frame.bounds.halfSlabThickness;
+  log << " axis " << c.frame.bounds.stackAxis << " half slab " << c.frame.bounds.halfSlabThickness
+      << " face margin " << c.frame.bounds.faceMargin;
 }
 
 /// The scalar range and the transfer table. The range is the finite range of the data, as the
@@ -1135,14 +1137,10 @@ void makeCase(std::uint64_t seed, long long iteration, const Options& options, C
   Random brickRandom = stream(9);
   c.brickSize = brickRandom.integer(1, 8);
   c.brickThreads = brickRandom.integer(1, 4);
-  c.binLow = c.volume.finiteLow;
-  c.binHigh = c.volume.finiteHigh;
-  if (brickRandom.chance(0.2))
-  {
-    c.binLow = c.low;
-    c.binHigh = c.high; // the table's range, random or infinite as it may be
-  }
-  log << "\n  bricks of " << c.brickSize << ", bins [" << c.binLow << ", " << c.binHigh << "]";
+  c.leap = brickRandom.chance(0.8);
+  c.fineBricks = brickRandom.integer(1, 4);
+  log << "\n  bricks of " << c.brickSize << " in " << c.brickSize * c.fineBricks
+      << (c.leap ? ", leaping" : "");
   if (c.otherThreads > 0)
   {
     log << ", again with " << c.otherThreads << " threads";
@@ -1237,11 +1235,16 @@ void checkImage(const hv::RayCastFrame& frame, const std::vector<float>& rgba,
 }
 
 hv::RayCastStatistics cast(const Case& c, int threads, bool bounds, std::vector<float>& rgba,
-  std::vector<float>& hitDistance, Watchdog& watchdog, double& seconds)
+  std::vector<float>& hitDistance, Watchdog& watchdog, double& seconds, bool leap = true)
 {
   hv::RayCastFrame frame = c.frame;
   frame.threads = threads;
   frame.usePassOneBounds = frame.usePassOneBounds && bounds;
+  if (!leap)
+  {
+    frame.bricks = nullptr;
+    frame.rangeVisible = nullptr;
+  }
   const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
   // NaN everywhere first: a pixel that castRays forgets to write fails the finite check.
   rgba.assign(4 * pixels, std::numeric_limits<float>::quiet_NaN());
@@ -1271,6 +1274,19 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   c.table.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
     c.frame.sampleDistance, c.unitDistance);
   seconds = std::max(seconds, watchdog.end());
+  // Empty-space leaping over a brick grid classified by this table, in most cases.
+  hv::BrickGrid grid;
+  std::vector<std::uint8_t> visible;
+  if (c.leap)
+  {
+    watchdog.begin("brickVisibility");
+    grid = hv::computeBrickGrid(c.frame.volume, hv::ValueBins(c.volume.finiteLow, c.volume.finiteHigh),
+      c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
+    visible = hv::rangeVisibility(grid.bins, c.table);
+    seconds = std::max(seconds, watchdog.end());
+    c.frame.bricks = &grid;
+    c.frame.rangeVisible = visible.data();
+  }
   std::vector<float> rgba;
   std::vector<float> hitDistance;
   const hv::RayCastStatistics stats =
@@ -1302,6 +1318,33 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
         std::to_string(c.frame.threads) + " threads");
     }
   }
+  if (c.leap)
+  {
+    // Leaping lands on the ray's own samples and leaps only over transparent steps: the same
+    // bits as without it, for any data, table and bounds.
+    std::vector<float> plain;
+    std::vector<float> plainHit;
+    const hv::RayCastStatistics without =
+      cast(c, c.frame.threads, true, plain, plainHit, watchdog, seconds, false);
+    if (!sameBits(rgba, plain) || !sameBits(hitDistance, plainHit) ||
+      without.oracleSamples != stats.oracleSamples || stats.samples > without.samples)
+    {
+      std::size_t p = 0;
+      while (
+        p + 1 < rgba.size() / 4 && std::memcmp(&rgba[4 * p], &plain[4 * p], 4 * sizeof(float)) == 0)
+      {
+        ++p;
+      }
+      const int px = static_cast<int>(p % c.frame.width);
+      const int py = static_cast<int>(p / c.frame.width);
+      failures.add("leaping is not lossless: with it, " +
+        pixelName("castRays", px, py, &rgba[4 * p], 4) + ", without " +
+        pixelName("castRays", px, py, &plain[4 * p], 4) + " (samples " +
+        std::to_string(stats.samples) + " vs " + std::to_string(without.samples) + ")");
+    }
+  }
+  c.frame.bricks = nullptr;
+  c.frame.rangeVisible = nullptr;
   if (c.frame.usePassOneBounds && c.boundsConservative)
   {
     std::vector<float> whole;
@@ -1352,72 +1395,61 @@ void checkReference(const Case& c, Watchdog& watchdog, Failures& failures, doubl
   }
 }
 
-/// Shape of the brick grid; every finite voxel of a brick's cells within its (dilated) range.
+/// Shape of the brick grid; every finite voxel of a brick's cells and rim within its bins, at
+/// both levels.
 void checkBricks(const Case& c, Watchdog& watchdog, Failures& failures, double& seconds)
 {
-  const hv::ValueBins bins(c.binLow, c.binHigh);
-  watchdog.begin("computeBrickRanges");
-  const hv::BrickRanges ranges =
-    hv::computeBrickRanges(c.frame.volume, c.brickSize, bins, c.brickThreads);
+  const hv::ValueBins bins(c.volume.finiteLow, c.volume.finiteHigh);
+  watchdog.begin("computeBrickGrid");
+  const hv::BrickGrid grid = hv::computeBrickGrid(
+    c.frame.volume, bins, c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
   seconds = std::max(seconds, watchdog.end());
   const glm::ivec3 dims = c.volume.dims;
-  const int b = c.brickSize;
-  const glm::ivec3 expected = (dims - 1 + b - 1) / b;
-  const std::size_t count = static_cast<std::size_t>(expected.x) * expected.y * expected.z;
-  if (ranges.bricks != expected || ranges.ranges.size() != 2 * count || ranges.brickSize != b)
+  for (const hv::BrickLevel* level : { &grid.fine, &grid.coarse })
   {
-    failures.add("computeBrickRanges: brick grid " + std::to_string(ranges.bricks.x) + "x" +
-      std::to_string(ranges.bricks.y) + "x" + std::to_string(ranges.bricks.z) + " of size " +
-      std::to_string(ranges.brickSize) + " with " + std::to_string(ranges.ranges.size()) +
-      " bytes, expected " + std::to_string(expected.x) + "x" + std::to_string(expected.y) + "x" +
-      std::to_string(expected.z));
-    return;
-  }
-  if (ranges.halfSlabThickness() != 0.5 * b)
-  {
-    failures.add("computeBrickRanges: half slab thickness " +
-      std::to_string(ranges.halfSlabThickness()) + " for bricks of " + std::to_string(b));
-  }
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    for (int slab = 0; slab < expected[axis]; ++slab)
+    const int b = level->size;
+    const glm::ivec3 expected = (dims - 1 + b - 1) / b;
+    const std::size_t count = static_cast<std::size_t>(expected.x) * expected.y * expected.z;
+    if (level->bricks != expected || level->count() != count)
     {
-      const double centre = ranges.slabCentre(dims, axis, slab);
-      if (!(centre >= slab * b && centre <= std::min((slab + 1) * b, dims[axis] - 1)))
-      {
-        failures.add("BrickRanges::slabCentre(axis " + std::to_string(axis) + ", slab " +
-          std::to_string(slab) + ") = " + std::to_string(centre) + " outside the slab");
-      }
+      failures.add("computeBrickGrid: brick grid " + std::to_string(level->bricks.x) + "x" +
+        std::to_string(level->bricks.y) + "x" + std::to_string(level->bricks.z) + " of size " +
+        std::to_string(b) + " with " + std::to_string(level->count()) + " bricks, expected " +
+        std::to_string(expected.x) + "x" + std::to_string(expected.y) + "x" +
+        std::to_string(expected.z));
+      return;
     }
-  }
-  for (int bk = 0; bk < expected.z; ++bk)
-  {
-    for (int bj = 0; bj < expected.y; ++bj)
+    for (int bk = 0; bk < expected.z; ++bk)
     {
-      for (int bi = 0; bi < expected.x; ++bi)
+      for (int bj = 0; bj < expected.y; ++bj)
       {
-        const std::uint8_t* range =
-          &ranges.ranges[2 * (bi + expected.x * (bj + static_cast<std::size_t>(expected.y) * bk))];
-        for (int k = bk * b; k <= std::min((bk + 1) * b, dims.z - 1); ++k)
+        for (int bi = 0; bi < expected.x; ++bi)
         {
-          for (int j = bj * b; j <= std::min((bj + 1) * b, dims.y - 1); ++j)
+          const std::uint8_t* range = &level->ranges[2 * level->index({ bi, bj, bk })];
+          for (int k = std::max(bk * b - 1, 0); k <= std::min((bk + 1) * b + 1, dims.z - 1); ++k)
           {
-            for (int i = bi * b; i <= std::min((bi + 1) * b, dims.x - 1); ++i)
+            for (int j = std::max(bj * b - 1, 0); j <= std::min((bj + 1) * b + 1, dims.y - 1); ++j)
             {
-              const double v = c.volume.at(i, j, k);
-              if (!std::isfinite(v))
+              for (int i = std::max(bi * b - 1, 0); i <= std::min((bi + 1) * b + 1, dims.x - 1);
+                   ++i)
               {
-                continue;
-              }
-              const int bin = bins.bin(v);
-              if (bin < range[0] || bin > range[1])
-              {
-                std::ostringstream s;
-                s.precision(9);
-                s << "computeBrickRanges: voxel (" << i << ", " << j << ", " << k << ") = " << v
-                  << " in bin " << bin << " outside brick (" << bi << ", " << bj << ", " << bk
-                  << ")'s range [" << int(range[0]) << ", " << int(range[1]) << "]";
-                failures.add(s.str());
+                const double v = c.volume.at(i, j, k);
+                if (!std::isfinite(v))
+                {
+                  continue;
+                }
+                const int bin = bins.bin(static_cast<float>(v));
+                if (bin < range[0] || bin > range[1])
+                {
+                  std::ostringstream s;
+                  s.precision(9);
+                  s << "computeBrickGrid: voxel (" << i << ", " << j << ", " << k << ") = " << v
+                    << " in bin " << bin << " outside brick (" << bi << ", " << bj << ", " << bk
+                    << ") of size " << b << ": bins [" << int(range[0]) << ", " << int(range[1])
+                    << "]";
+                  failures.add(s.str());
+                  return;
+                }
               }
             }
           }

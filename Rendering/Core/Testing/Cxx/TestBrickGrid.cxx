@@ -1,0 +1,190 @@
+// The brick grid of empty-space skipping is conservative: every trilinear value a step of at most
+// one voxel per axis meets, starting inside a brick, lies within the brick's range; visibility
+// follows the table exactly; the faces bound the visible region; the range-opacity table takes
+// the largest bin opacity.
+#include "hvCulling.h"
+#include "hvTestCheck.h"
+#include "hvTransferTable.h"
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+int TestBrickGrid(int, char*[])
+{
+  int failures = 0;
+  const glm::ivec3 dims(9, 7, 5);
+  std::vector<std::uint8_t> values(dims.x * dims.y * dims.z, 0);
+  // One bright voxel at (4, 3, 2).
+  values[4 + dims.x * (3 + dims.y * 2)] = 200;
+  hv::VolumeView view{ values.data(), hv::ScalarType::UInt8, dims };
+  const hv::ValueBins bins(0.0, 200.0);
+  const int bright = bins.bin(200.0);
+
+  for (int coarse : { 1, 2, 3, 4, 8 })
+  {
+    const int fine = coarse % 2 == 0 ? 2 : coarse;
+    const hv::BrickGrid g = hv::computeBrickGrid(view, bins, coarse, fine, 2);
+    HV_CHECK(g.fine.size == fine && g.coarse.size == coarse);
+    for (const hv::BrickLevel* level : { &g.fine, &g.coarse })
+    {
+      const int b = level->size;
+      HV_CHECK(level->bricks.x == (dims.x - 1 + b - 1) / b);
+      HV_CHECK(level->count() ==
+        static_cast<std::size_t>(level->bricks.x) * level->bricks.y * level->bricks.z);
+      for (int bk = 0; bk < level->bricks.z; ++bk)
+        for (int bj = 0; bj < level->bricks.y; ++bj)
+          for (int bi = 0; bi < level->bricks.x; ++bi)
+          {
+            const std::uint8_t* range = &level->ranges[2 * level->index({ bi, bj, bk })];
+            HV_CHECK(range[0] == 0);
+            // The brick's voxels [b B, (b + 1) B] and a rim of one voxel.
+            auto holds = [&](int brick, int voxel)
+            { return voxel >= brick * b - 1 && voxel <= (brick + 1) * b + 1; };
+            const bool expectBright = holds(bi, 4) && holds(bj, 3) && holds(bk, 2);
+            HV_CHECK((range[1] == bright) == expectBright);
+          }
+    }
+  }
+
+  // Every value within one voxel (per axis) of a brick lies within its bins: random data, random
+  // points in a brick and random steps of at most one voxel from them.
+  {
+    const glm::ivec3 d(21, 18, 13);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> value(-50.0f, 50.0f);
+    std::vector<float> data(d.x * d.y * d.z);
+    for (float& v : data)
+      v = value(random);
+    const hv::VolumeView fv{ data.data(), hv::ScalarType::Float32, d };
+    const hv::Field<float> field(fv);
+    const hv::ValueBins fb(-50.0, 50.0);
+    const hv::BrickGrid g = hv::computeBrickGrid(fv, fb, 4, 2, 2);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::uniform_real_distribution<double> offset(-1.0, 1.0);
+    int outside = 0;
+    for (const hv::BrickLevel* level : { &g.fine, &g.coarse })
+    {
+      for (int n = 0; n < 20000; ++n)
+      {
+        const glm::ivec3 b(static_cast<int>(unit(random) * level->bricks.x),
+          static_cast<int>(unit(random) * level->bricks.y),
+          static_cast<int>(unit(random) * level->bricks.z));
+        glm::dvec3 lo, hi;
+        level->box(b, d, lo, hi);
+        const glm::dvec3 p = lo + glm::dvec3(unit(random), unit(random), unit(random)) * (hi - lo);
+        const glm::dvec3 q = p + glm::dvec3(offset(random), offset(random), offset(random));
+        const std::uint8_t* range = &level->ranges[2 * level->index(b)];
+        for (const glm::dvec3& x : { p, q })
+        {
+          const int bin = fb.bin(field.sample(glm::vec3(x)));
+          outside += (bin < range[0] || bin > range[1]) ? 1 : 0;
+        }
+      }
+    }
+    HV_CHECK(outside == 0);
+  }
+
+  // A brick of non-finite voxels only is empty; finite neighbours are not affected.
+  {
+    const glm::ivec3 d(17, 3, 3);
+    std::vector<float> data(d.x * d.y * d.z, 1.0f);
+    for (int k = 0; k < d.z; ++k)
+      for (int j = 0; j < d.y; ++j)
+        for (int i = 8; i < d.x; ++i)
+          data[i + d.x * (j + d.y * k)] = std::numeric_limits<float>::quiet_NaN();
+    const hv::BrickGrid g = hv::computeBrickGrid(
+      hv::VolumeView{ data.data(), hv::ScalarType::Float32, d }, hv::ValueBins(0.0, 2.0), 4, 4, 1);
+    HV_CHECK(g.coarse.bricks.x == 4);
+    HV_CHECK(g.coarse.ranges[0] == g.coarse.ranges[1] && g.coarse.ranges[0] == 128);
+    HV_CHECK(g.coarse.ranges[6] > g.coarse.ranges[7]); // brick 3: empty
+  }
+
+  // Visibility through the table: opacity only at the top of the range [0, 200].
+  {
+    const hv::BrickGrid g = hv::computeBrickGrid(view, bins, 4, 2, 1);
+    const int size = 201;
+    std::vector<float> rgb(3 * size, 1.0f);
+    std::vector<float> opacity(size, 0.0f);
+    opacity[200] = 0.5f;
+    hv::TransferTable table;
+    table.build(rgb.data(), opacity.data(), size, 0.0, 200.0, 0.5, 1.0);
+    HV_CHECK(table.transparentBetween(0.0f, 190.0f));
+    HV_CHECK(!table.transparentBetween(0.0f, 199.5f)); // interpolates towards entry 200
+    HV_CHECK(!table.transparentBetween(200.0f, 200.0f));
+    const std::vector<std::uint8_t> ranges = hv::rangeVisibility(bins, table);
+    // A range is visible exactly where it reaches within two entries of the opaque end.
+    const int n = hv::ValueBins::Count;
+    for (int high = 0; high < n; ++high)
+      for (int low = 0; low <= high; ++low)
+      {
+        const bool reaches = high == n - 1 || bins.binHigh(high) + 2.0 >= 199.0;
+        HV_CHECK((ranges[high * n + low] != 0) == reaches);
+      }
+    HV_CHECK(ranges[0 * n + 1] == 0); // low > high: empty
+    for (const hv::BrickLevel* level : { &g.fine, &g.coarse })
+    {
+      const std::vector<std::uint8_t> visible = hv::brickVisibility(*level, ranges);
+      for (std::size_t b = 0; b < level->count(); ++b)
+        HV_CHECK((visible[b] != 0) == (level->ranges[2 * b + 1] == bright));
+    }
+    // Fully transparent: nothing visible, no faces.
+    std::fill(opacity.begin(), opacity.end(), 0.0f);
+    table.build(rgb.data(), opacity.data(), size, 0.0, 200.0, 0.5, 1.0);
+    const std::vector<std::uint8_t> none =
+      hv::brickVisibility(g.coarse, hv::rangeVisibility(bins, table));
+    HV_CHECK(std::count(none.begin(), none.end(), 1) == 0);
+    HV_CHECK(hv::visibleBrickFaces(g.coarse, dims, none, 0.25).empty());
+    // Iso values: ranges that hold one.
+    const std::vector<std::uint8_t> iso = hv::brickVisibility(
+      g.coarse, hv::rangeVisibility(bins, std::vector<double>{ 100.0 }));
+    for (std::size_t b = 0; b < g.coarse.count(); ++b)
+      HV_CHECK((iso[b] != 0) == (g.coarse.ranges[2 * b + 1] == bright));
+  }
+
+  // Faces: one visible brick has six (12 triangles), two adjacent ones ten (20 triangles), each
+  // grown by the margin.
+  {
+    std::vector<std::uint8_t> zeros(9 * 9 * 9, 0);
+    const glm::ivec3 d(9, 9, 9);
+    const hv::BrickGrid g = hv::computeBrickGrid(
+      hv::VolumeView{ zeros.data(), hv::ScalarType::UInt8, d }, bins, 4, 2, 1);
+    std::vector<std::uint8_t> visible(g.coarse.count(), 0);
+    visible[g.coarse.index({ 0, 0, 0 })] = 1;
+    std::vector<float> faces = hv::visibleBrickFaces(g.coarse, d, visible, 0.25);
+    HV_CHECK(faces.size() == 12 * 9);
+    float lowest = 1e9f, highest = -1e9f;
+    for (float c : faces)
+    {
+      lowest = std::min(lowest, c);
+      highest = std::max(highest, c);
+    }
+    HV_CHECK_NEAR(lowest, -0.25, 1e-6);
+    HV_CHECK_NEAR(highest, 4.25, 1e-6);
+    visible[g.coarse.index({ 1, 0, 0 })] = 1;
+    faces = hv::visibleBrickFaces(g.coarse, d, visible, 0.25);
+    HV_CHECK(faces.size() == 20 * 9);
+  }
+
+  // Range-opacity: the largest bin opacity between the two bins.
+  std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
+  binMax[10] = 0.3f;
+  binMax[40] = 0.8f;
+  const std::vector<float> table = hv::rangeMaxOpacity(binMax);
+  auto at = [&](int lo, int hi) { return table[hi * hv::ValueBins::Count + lo]; };
+  HV_CHECK_NEAR(at(0, 9), 0.0, 0.0);
+  HV_CHECK_NEAR(at(0, 10), 0.3, 1e-7);
+  HV_CHECK_NEAR(at(10, 39), 0.3, 1e-7);
+  HV_CHECK_NEAR(at(5, 200), 0.8, 1e-7);
+  HV_CHECK_NEAR(at(41, 255), 0.0, 0.0);
+
+  // Piecewise-linear evaluation.
+  const std::vector<double> x = { 0, 10, 20 }, y = { 0, 1, 0.5 };
+  HV_CHECK_NEAR(hv::evaluatePiecewiseLinear(x, y, 5), 0.5, 1e-12);
+  HV_CHECK_NEAR(hv::evaluatePiecewiseLinear(x, y, 15), 0.75, 1e-12);
+  HV_CHECK_NEAR(hv::evaluatePiecewiseLinear(x, y, -5), 0.0, 1e-12);
+  HV_CHECK_NEAR(hv::evaluatePiecewiseLinear(x, y, 25), 0.5, 1e-12);
+  return failures == 0 ? 0 : 1;
+}
