@@ -21,8 +21,8 @@ namespace
 constexpr std::uint8_t EmptyLow = ValueBins::Count - 1;
 constexpr std::uint8_t EmptyHigh = 0;
 
-/// The fine level: for each slab of bricks along z, the range of each brick's voxels and rim,
-/// reduced along x, then y, plane by plane, then over the slab's planes.
+/// The fine level: for each slab of bricks along z, the range of each brick's voxels, reduced
+/// along x, then y, plane by plane, then over the slab's planes.
 template <typename T>
 void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level, int threads)
 {
@@ -37,8 +37,8 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
       std::vector<float> rowHigh(rowLow.size());
       std::vector<float> low(static_cast<std::size_t>(n.x) * n.y, infinity);
       std::vector<float> high(low.size(), -infinity);
-      const int k0 = std::max(bk * f - 1, 0);
-      const int k1 = std::min((bk + 1) * f + 1, dims.z - 1);
+      const int k0 = bk * f;
+      const int k1 = std::min((bk + 1) * f, dims.z - 1);
       for (int k = k0; k <= k1; ++k)
       {
         for (int j = 0; j < dims.y; ++j)
@@ -47,8 +47,8 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
           {
             float lo = infinity;
             float hi = -infinity;
-            const int i1 = std::min((bi + 1) * f + 1, dims.x - 1);
-            for (int i = std::max(bi * f - 1, 0); i <= i1; ++i)
+            const int i1 = std::min((bi + 1) * f, dims.x - 1);
+            for (int i = bi * f; i <= i1; ++i)
             {
               // Non-finite voxels are left out: the field is not finite in the cells around
               // them, and there it adds nothing (optical model).
@@ -65,8 +65,8 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
         }
         for (int bj = 0; bj < n.y; ++bj)
         {
-          const int j1 = std::min((bj + 1) * f + 1, dims.y - 1);
-          for (int j = std::max(bj * f - 1, 0); j <= j1; ++j)
+          const int j1 = std::min((bj + 1) * f, dims.y - 1);
+          for (int j = bj * f; j <= j1; ++j)
           {
             for (int bi = 0; bi < n.x; ++bi)
             {
@@ -103,7 +103,7 @@ BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int 
   grid.fine.ranges.assign(2 * static_cast<std::size_t>(nf.x) * nf.y * nf.z, 0);
   dispatchField(volume, [&](const auto& field) { fineRanges(field, bins, grid.fine, threads); });
 
-  // A coarse brick's voxels and rim are those of the fine bricks inside it.
+  // A coarse brick's voxels are those of the fine bricks inside it.
   grid.coarse.size = c;
   grid.coarse.bricks = (volume.dims - 1 + c - 1) / c;
   const glm::ivec3 nc = grid.coarse.bricks;

@@ -40,13 +40,13 @@ private:
 class TransferTable;
 
 /// One level of a brick grid: bricks of `size`^3 cells, x fastest, each with the value bins of
-/// its voxels and a rim of one voxel around them.
+/// its voxels (those of its cells' corners: [b size, (b + 1) size] along each axis).
 struct HVRENDERINGCORE_EXPORT BrickLevel
 {
   int size = 1;
   glm::ivec3 bricks{ 0 }; ///< per axis: ceil((dims - 1) / size)
   /// Two bytes per brick: lowest and highest bin of its finite values; (255, 0), an empty range,
-  /// where the brick and its rim hold no finite value.
+  /// where the brick holds no finite value.
   std::vector<std::uint8_t> ranges;
 
   std::size_t count() const { return this->ranges.size() / 2; }
@@ -67,11 +67,13 @@ struct HVRENDERINGCORE_EXPORT BrickLevel
 /**
  * The bricks that empty-space skipping works with, at two levels: coarse bricks (pass 1 draws the
  * faces of the visible ones; pass 2 leaps over the invisible ones) and fine bricks inside them
- * (pass 2 leaps over those too). Each brick holds the value bins of its voxels widened by a rim
- * of one voxel: a step of at most one voxel along each axis that starts inside a brick meets (in
- * the trilinear field, and on the straight line between its two end values that pre-integration
- * assumes) only values within those bins. Transfer-function independent; a transfer-function edit
- * reclassifies the 256 x 256 bin ranges (rangeVisibility), not the bricks.
+ * (pass 2 leaps over those too). Each brick holds the value bins of its voxels, so that every
+ * trilinear sample located in one of its cells lies within them. Two bricks that touch (by a
+ * face, an edge or a corner) share voxels, so their ranges overlap: where both are invisible, so
+ * is every value between a sample in one and a sample in the other, and a step between them (in
+ * the straight line between its end values that pre-integration assumes) adds nothing.
+ * Transfer-function independent; a transfer-function edit reclassifies the 256 x 256 bin ranges
+ * (rangeVisibility), not the bricks.
  */
 struct HVRENDERINGCORE_EXPORT BrickGrid
 {

@@ -454,21 +454,23 @@ public:
     {
       integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
     }
-    // Empty-space leaping: where sample m lies in an invisible brick, every step up to the last
-    // sample inside that brick is transparent, and so is the step out of it where a step moves at
-    // most one voxel along each axis (its end lies within the brick's rim): the ray then leaps
-    // from brick to brick and takes its next sample in the first visible one. Positions come
-    // from the sample index, so the samples it takes are those it would take without leaping.
+    // Empty-space leaping: where sample m lies in an invisible brick, every step to another
+    // sample in it is transparent; so is a step to a sample in a touching invisible brick (their
+    // ranges overlap), which a step of at most a fine brick along each axis always reaches. The
+    // ray leaps over a run of invisible bricks and lands on its last sample there: the step out
+    // of the run is integrated. Positions come from the sample index, so the samples it takes
+    // are those it would take without leaping.
     const bool leap = this->Frame.bricks && this->Frame.rangeVisible && this->Frame.isoCount == 0;
     const glm::dvec3 indexStep = glm::abs(delta);
-    const bool rimCovers = std::max({ indexStep.x, indexStep.y, indexStep.z }) <= 1.0;
+    const bool bricksTouch = std::max({ indexStep.x, indexStep.y, indexStep.z }) <
+      0.99 * (leap ? this->Frame.bricks->fine.size : 1);
     long nextCheck = firstSample;
-    bool rayDone = false;
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
       if (leap && m >= nextCheck)
       {
-        long target = m;
+        long target = m; // the sample being examined
+        long land = m;   // the last sample of the run of invisible bricks so far
         for (;;)
         {
           // The coarse brick first; inside a visible one, the fine brick.
@@ -483,33 +485,23 @@ public:
           }
           if (visible || lastInside < target)
           {
+            // Material (or a sample the brick's box disowns): sample from here on.
+            land = target > m ? target - 1 : m;
             nextCheck = std::max(lastInside, target) + 1;
             break;
           }
           ++stats.bricksLeapt;
-          if (!rimCovers)
+          land = std::min(lastInside, endSample - 1);
+          nextCheck = land + 1;
+          if (!bricksTouch || lastInside + 1 >= endSample)
           {
-            // Land on the brick's last sample: the step out of it is integrated.
-            target = std::min(lastInside, endSample - 1);
-            nextCheck = target + 1;
-            break;
+            break; // the next sample may lie in a brick that does not touch this one
           }
           target = lastInside + 1;
-          if (target >= endSample)
-          {
-            // The rest of the ray, up to its end point within a step of the last sample, lies in
-            // invisible bricks and their rims.
-            rayDone = true;
-            break;
-          }
         }
-        if (rayDone)
+        if (land > m)
         {
-          break;
-        }
-        if (target > m)
-        {
-          m = target;
+          m = land;
           current = classify(static_cast<double>(m));
         }
       }

@@ -1,7 +1,7 @@
-// The brick grid of empty-space skipping is conservative: every trilinear value a step of at most
-// one voxel per axis meets, starting inside a brick, lies within the brick's range; visibility
-// follows the table exactly; the faces bound the visible region; the range-opacity table takes
-// the largest bin opacity.
+// The brick grid of empty-space skipping is conservative: every trilinear value in a brick lies
+// within the brick's bins, and touching bricks' ranges overlap; visibility follows the table
+// exactly; the faces bound the visible region; the range-opacity table takes the largest bin
+// opacity.
 #include "hvCulling.h"
 #include "hvTestCheck.h"
 #include "hvTransferTable.h"
@@ -40,17 +40,17 @@ int TestBrickGrid(int, char*[])
           {
             const std::uint8_t* range = &level->ranges[2 * level->index({ bi, bj, bk })];
             HV_CHECK(range[0] == 0);
-            // The brick's voxels [b B, (b + 1) B] and a rim of one voxel.
+            // The brick's voxels [b B, (b + 1) B].
             auto holds = [&](int brick, int voxel)
-            { return voxel >= brick * b - 1 && voxel <= (brick + 1) * b + 1; };
+            { return voxel >= brick * b && voxel <= (brick + 1) * b; };
             const bool expectBright = holds(bi, 4) && holds(bj, 3) && holds(bk, 2);
             HV_CHECK((range[1] == bright) == expectBright);
           }
     }
   }
 
-  // Every value within one voxel (per axis) of a brick lies within its bins: random data, random
-  // points in a brick and random steps of at most one voxel from them.
+  // Every value in a brick lies within its bins (random data, random points), and the ranges of
+  // bricks that touch overlap.
   {
     const glm::ivec3 d(21, 18, 13);
     std::mt19937 random(7);
@@ -63,8 +63,8 @@ int TestBrickGrid(int, char*[])
     const hv::ValueBins fb(-50.0, 50.0);
     const hv::BrickGrid g = hv::computeBrickGrid(fv, fb, 4, 2, 2);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    std::uniform_real_distribution<double> offset(-1.0, 1.0);
     int outside = 0;
+    int apart = 0;
     for (const hv::BrickLevel* level : { &g.fine, &g.coarse })
     {
       for (int n = 0; n < 20000; ++n)
@@ -75,16 +75,19 @@ int TestBrickGrid(int, char*[])
         glm::dvec3 lo, hi;
         level->box(b, d, lo, hi);
         const glm::dvec3 p = lo + glm::dvec3(unit(random), unit(random), unit(random)) * (hi - lo);
-        const glm::dvec3 q = p + glm::dvec3(offset(random), offset(random), offset(random));
         const std::uint8_t* range = &level->ranges[2 * level->index(b)];
-        for (const glm::dvec3& x : { p, q })
-        {
-          const int bin = fb.bin(field.sample(glm::vec3(x)));
-          outside += (bin < range[0] || bin > range[1]) ? 1 : 0;
-        }
+        const int bin = fb.bin(field.sample(glm::vec3(p)));
+        outside += (bin < range[0] || bin > range[1]) ? 1 : 0;
+        const glm::ivec3 t = glm::clamp(b + glm::ivec3(static_cast<int>(unit(random) * 3) - 1,
+                                          static_cast<int>(unit(random) * 3) - 1,
+                                          static_cast<int>(unit(random) * 3) - 1),
+          glm::ivec3(0), level->bricks - 1);
+        const std::uint8_t* other = &level->ranges[2 * level->index(t)];
+        apart += (other[1] < range[0] || other[0] > range[1]) ? 1 : 0;
       }
     }
     HV_CHECK(outside == 0);
+    HV_CHECK(apart == 0);
   }
 
   // A brick of non-finite voxels only is empty; finite neighbours are not affected.

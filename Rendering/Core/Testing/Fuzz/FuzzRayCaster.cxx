@@ -1395,8 +1395,8 @@ void checkReference(const Case& c, Watchdog& watchdog, Failures& failures, doubl
   }
 }
 
-/// Shape of the brick grid; every finite voxel of a brick's cells and rim within its bins, at
-/// both levels.
+/// Shape of the brick grid; every finite voxel of a brick's cells within its bins, at both
+/// levels.
 void checkBricks(const Case& c, Watchdog& watchdog, Failures& failures, double& seconds)
 {
   const hv::ValueBins bins(c.volume.finiteLow, c.volume.finiteHigh);
@@ -1426,12 +1426,11 @@ void checkBricks(const Case& c, Watchdog& watchdog, Failures& failures, double& 
         for (int bi = 0; bi < expected.x; ++bi)
         {
           const std::uint8_t* range = &level->ranges[2 * level->index({ bi, bj, bk })];
-          for (int k = std::max(bk * b - 1, 0); k <= std::min((bk + 1) * b + 1, dims.z - 1); ++k)
+          for (int k = bk * b; k <= std::min((bk + 1) * b, dims.z - 1); ++k)
           {
-            for (int j = std::max(bj * b - 1, 0); j <= std::min((bj + 1) * b + 1, dims.y - 1); ++j)
+            for (int j = bj * b; j <= std::min((bj + 1) * b, dims.y - 1); ++j)
             {
-              for (int i = std::max(bi * b - 1, 0); i <= std::min((bi + 1) * b + 1, dims.x - 1);
-                   ++i)
+              for (int i = bi * b; i <= std::min((bi + 1) * b, dims.x - 1); ++i)
               {
                 const double v = c.volume.at(i, j, k);
                 if (!std::isfinite(v))
