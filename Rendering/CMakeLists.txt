@@ -18,7 +18,8 @@ endforeach ()
 
 vtk_module_add_module(HybridVolume::Rendering
   CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets vtkHybridVolumeReference
-  PRIVATE_CLASSES vtkHybridVolumeScene
+  PRIVATE_CLASSES vtkHybridVolumeGL vtkHybridVolumeImageDisplay vtkHybridVolumeScene
+    vtkHybridVolumeSlicePass
   PRIVATE_HEADERS ${shader_headers}
   SOURCES ${shader_sources})
 vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

@@ -1,6 +1,9 @@
 #include "vtkHybridVolumeMapper.h"
 
+#include "vtkHybridVolumeGL.h"
+#include "vtkHybridVolumeImageDisplay.h"
 #include "vtkHybridVolumeScene.h"
+#include "vtkHybridVolumeSlicePass.h"
 
 #include "hvCulling.h"
 #include "hvRayCaster.h"
@@ -19,7 +22,6 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -33,12 +35,8 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
-#include "vtkHybridVolumeDisplayFS.h"
 #include "vtkHybridVolumePassOneFS.h"
 #include "vtkHybridVolumePassOneVS.h"
-#include "vtkHybridVolumePreviewFS.h"
-#include "vtkHybridVolumeSliceHitsFS.h"
-#include "vtkHybridVolumeSlicesVS.h"
 
 #include "vtkWeakPointer.h"
 
@@ -57,8 +55,6 @@ namespace
 {
 /// Entries of the pass-2 classification table over the scalar range.
 constexpr int TransferTableSize = 4096;
-/// Entries of the transfer-function texture of the scalar slices (pass 1 SCALAR_SLICES, preview).
-constexpr int SliceTableSize = 1024;
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point start)
@@ -66,37 +62,11 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Premultiplied "over" blending (ONE, ONE_MINUS_SRC_ALPHA) with depth writes off, and the depth
-/// test on (against opaque geometry) or off; the previous state comes back at the end of scope.
-struct PremultipliedBlending
-{
-  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
-  vtkOpenGLState::ScopedglDepthMask DepthMask;
-  vtkOpenGLState::ScopedglDepthFunc DepthFunc;
-  vtkOpenGLState::ScopedglEnableDisable Blend;
-  vtkOpenGLState::ScopedglEnableDisable DepthTest;
-
-  PremultipliedBlending(vtkOpenGLState* state, bool depthTest)
-    : BlendFunc(state)
-    , DepthMask(state)
-    , DepthFunc(state)
-    , Blend(state, GL_BLEND)
-    , DepthTest(state, GL_DEPTH_TEST)
-  {
-    state->vtkglEnable(GL_BLEND);
-    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    state->vtkglDepthMask(GL_FALSE);
-    if (depthTest)
-    {
-      state->vtkglEnable(GL_DEPTH_TEST);
-      state->vtkglDepthFunc(GL_LESS);
-    }
-    else
-    {
-      state->vtkglDisable(GL_DEPTH_TEST);
-    }
-  }
-};
+// The GL helpers of vtkHybridVolumeGL.h, shared with the slice pass and the image display, under
+// the names the brick pass (RenderPassOne, DrawBrickSlices) calls them by.
+using hvgl::clearGLErrors;
+using hvgl::setEyeDepthUniform;
+using hvgl::setMatrixUniform;
 
 /// Everything a frame's image depends on, to recognise a frame that would repeat the last one.
 struct FrameKey
@@ -151,18 +121,14 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkNew<vtkTextureObject> BrickTexture;
   vtkNew<vtkTextureObject> RangeOpacityTexture;
   vtkNew<vtkTextureObject> HitTexture;
-  vtkNew<vtkTextureObject> ImageTexture;
-  vtkNew<vtkTextureObject> ScalarTexture;   // the voxels, normalized (scalar slices, preview)
-  vtkNew<vtkTextureObject> TransferTexture; // row 0: colour + opacity, row 1: culling opacity
-  bool ScalarsUploaded = false;
-  bool TransferUploaded = false;
-  std::vector<float> SliceTable;           // SliceTableSize x 2 RGBA
-  float ScalarToTable[2] = { 0.0f, 1.0f }; // texture value -> table coordinate
-  bool HitsValid = false;                  // FirstHit/LastHit hold the last pass 1
-  double PassOneMargin = 0.5;              // index units before the first / after the last hit
+  bool HitsValid = false;     // FirstHit/LastHit hold the last pass 1
+  double PassOneMargin = 0.5; // index units before the first / after the last hit
   vtkNew<vtkOpenGLFramebufferObject> Framebuffer;
-  vtkNew<vtkOpenGLVertexArrayObject> SliceArray;
-  std::unique_ptr<vtkOpenGLQuadHelper> DisplayQuad;
+  vtkNew<vtkOpenGLVertexArrayObject> SliceArray; // the brick slices' (attribute-less draws)
+
+  // The scalar slices (pass 1 SCALAR_SLICES, preview) and the hand-back of the image.
+  vtkNew<vtkHybridVolumeSlicePass> SlicePass;
+  vtkNew<vtkHybridVolumeImageDisplay> ImageDisplay;
 
   // The last frame's inputs, to reuse its image when a frame would repeat it.
   FrameKey LastKey;
@@ -180,16 +146,12 @@ struct vtkHybridVolumeMapper::vtkInternals
     this->BrickTexture->ReleaseGraphicsResources(window);
     this->RangeOpacityTexture->ReleaseGraphicsResources(window);
     this->HitTexture->ReleaseGraphicsResources(window);
-    this->ImageTexture->ReleaseGraphicsResources(window);
-    this->ScalarTexture->ReleaseGraphicsResources(window);
-    this->TransferTexture->ReleaseGraphicsResources(window);
-    this->ScalarsUploaded = false;
-    this->TransferUploaded = false;
     this->Framebuffer->ReleaseGraphicsResources(window);
     this->SliceArray->ReleaseGraphicsResources();
-    this->DisplayQuad.reset();
     this->BricksUploaded = false;
     this->RangeOpacityUploaded = false;
+    this->SlicePass->ReleaseGraphicsResources(window);
+    this->ImageDisplay->ReleaseGraphicsResources(window);
   }
 };
 
@@ -233,14 +195,6 @@ void vtkHybridVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 //------------------------------------------------------------------------------
 namespace
 {
-/// Drops pending OpenGL errors, so that the next glGetError reports only what follows.
-void clearGLErrors()
-{
-  while (glGetError() != GL_NO_ERROR)
-  {
-  }
-}
-
 /**
  * Whether pass 1's float geometry resolves the view to a fraction of a pixel: the clip
  * coordinates of the volume's corners, where all lie in front of the camera, are at most
@@ -352,7 +306,7 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
     in.Input = image;
     in.Scalars = scalars;
     in.Data = hvvtk::describeVolume(image, scalars);
-    in.ScalarsUploaded = false;
+    in.SlicePass->ScalarsModified();
     in.VolumeBuilt.Modified();
     in.VolumeBuildTime = in.VolumeBuilt.GetMTime();
     in.BricksBuildTime = 0;
@@ -473,25 +427,7 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   in.RangeOpacityUploaded = false;
 
   // The scalar slices' table: colour and opacity of the property, and the culling opacity.
-  std::vector<double> sliceRgb(3 * SliceTableSize);
-  std::vector<double> sliceOpacity(SliceTableSize);
-  std::vector<double> sliceCulling(SliceTableSize);
-  hvvtk::sampleColor(property, low, high, SliceTableSize, sliceRgb.data());
-  opacity->GetTable(low, high, SliceTableSize, sliceOpacity.data());
-  culling->GetTable(low, high, SliceTableSize, sliceCulling.data());
-  in.SliceTable.assign(8 * SliceTableSize, 0.0f);
-  for (int i = 0; i < SliceTableSize; ++i)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      in.SliceTable[4 * i + c] = static_cast<float>(sliceRgb[3 * i + c]);
-    }
-    // Opacities clamp to [0, 1], as the optical model and the ray caster's table do.
-    in.SliceTable[4 * i + 3] = static_cast<float>(std::min(std::max(sliceOpacity[i], 0.0), 1.0));
-    in.SliceTable[4 * (SliceTableSize + i)] =
-      static_cast<float>(std::min(std::max(sliceCulling[i], 0.0), 1.0));
-  }
-  in.TransferUploaded = false;
+  in.SlicePass->SetTransferFunctions(property, culling, low, high);
   const bool edited = in.TableBuildTime != 0;
   in.TableBuildTime = tableTime;
   in.TableSampleDistance = step;
@@ -585,210 +521,34 @@ StackChoice chooseStack(vtkRenderer* ren, vtkVolume* vol, const hvvtk::VolumeDat
   return choice;
 }
 
-/// Uploads a GLM matrix (column-major, as GLSL reads it) to a mat4 uniform.
-void setMatrixUniform(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
-{
-  float values[16];
-  for (int i = 0; i < 16; ++i)
-  {
-    values[i] = static_cast<float>(m[i / 4][i % 4]);
-  }
-  program->SetUniformMatrix4x4(name, values);
-}
-
-/// The eye-depth plane of the renderer's camera in voxel index space (vec4 uniform).
-void setEyeDepthUniform(vtkShaderProgram* program, vtkRenderer* ren, const glm::dmat4& indexToWorld)
-{
-  const glm::vec4 plane(hvvtk::eyeDepthPlane(ren) * indexToWorld);
-  program->SetUniform4f("eyeDepthPlane", &plane.x);
-}
-
 /// Nothing hit: the clear value of pass 1's target (GL_MIN blending keeps anything smaller).
 constexpr float NoHit = 3.0e38f;
-}
 
-//------------------------------------------------------------------------------
-bool vtkHybridVolumeMapper::UploadScalarTextures(vtkOpenGLRenderWindow* renWin)
+/// Reports `problem` (a sentence without its full stop) as the mapper's error; whether there was
+/// one. The GL helpers return their problems, so that the mapper's observers see every error.
+bool reportProblem(vtkHybridVolumeMapper* self, const std::string& problem)
 {
-  vtkInternals& in = *this->Internals;
-  const hv::VolumeView& v = in.Data.view;
-  const double low = in.Data.scalarRange[0];
-  const double high = in.Data.scalarRange[1];
-  if (!in.ScalarsUploaded)
+  if (problem.empty())
   {
-    // 8-bit data as it is; 16-bit data normalized over its range; float as it is. The texture's
-    // value t maps back to the scalar offset + scale t.
-    double offset = 0.0;
-    double scale = 1.0;
-    const std::size_t count = static_cast<std::size_t>(v.dims.x) * v.dims.y * v.dims.z;
-    std::vector<std::uint16_t> normalized;
-    const void* data = v.data;
-    int type = VTK_FLOAT;
-    if (v.type == hv::ScalarType::UInt8)
-    {
-      type = VTK_UNSIGNED_CHAR;
-      scale = 255.0;
-    }
-    else if (v.type == hv::ScalarType::Int16 || v.type == hv::ScalarType::UInt16)
-    {
-      normalized.resize(count);
-      const double toUnit = high > low ? 65535.0 / (high - low) : 0.0;
-      hv::dispatchField(v,
-        [&](const auto& field)
-        {
-          (void)field;
-          for (std::size_t i = 0; i < count; ++i)
-          {
-            const double value = v.type == hv::ScalarType::Int16
-              ? static_cast<const std::int16_t*>(v.data)[i]
-              : static_cast<const std::uint16_t*>(v.data)[i];
-            normalized[i] = static_cast<std::uint16_t>(std::lround((value - low) * toUnit));
-          }
-          return 0;
-        });
-      data = normalized.data();
-      type = VTK_UNSIGNED_SHORT;
-      offset = low;
-      scale = high - low;
-    }
-    std::vector<float> finite;
-    if (v.type == hv::ScalarType::Float32 && in.Data.nonFiniteCount > 0)
-    {
-      // A texture must not hold NaN or infinities (filtering spreads them): non-finite voxels
-      // go far below the range, where the slice shaders discard them.
-      const float* values = static_cast<const float*>(v.data);
-      const float below = static_cast<float>(low - 2.0 * (high - low) - 1.0);
-      finite.resize(count);
-      for (std::size_t i = 0; i < count; ++i)
-      {
-        finite[i] = std::isfinite(values[i]) ? values[i] : below;
-      }
-      data = finite.data();
-    }
-    in.ScalarTexture->SetContext(renWin);
-    in.ScalarTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    in.ScalarTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.ScalarTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.ScalarTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.ScalarTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-    if (!in.ScalarTexture->Create3DFromRaw(
-          v.dims.x, v.dims.y, v.dims.z, 1, type, const_cast<void*>(data)))
-    {
-      vtkErrorMacro(<< "Cannot render the scalar slices: could not create the " << v.dims.x << " x "
-                    << v.dims.y << " x " << v.dims.z << " scalar texture.");
-      return false;
-    }
-    // Table coordinate of the texel holding scalar s: (1/2 + (n - 1) (s - low) / (high - low)) / n.
-    const double n = SliceTableSize;
-    const double perScalar = high > low ? (n - 1.0) / (high - low) / n : 0.0;
-    in.ScalarToTable[0] = static_cast<float>(0.5 / n + (offset - low) * perScalar);
-    in.ScalarToTable[1] = static_cast<float>(scale * perScalar);
-    in.ScalarsUploaded = true;
+    return false;
   }
-  if (!in.TransferUploaded)
-  {
-    in.TransferTexture->SetContext(renWin);
-    in.TransferTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->SetMagnificationFilter(vtkTextureObject::Linear);
-    in.TransferTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.TransferTexture->Create2DFromRaw(SliceTableSize, 2, 4, VTK_FLOAT, in.SliceTable.data());
-    in.TransferUploaded = true;
-  }
+  vtkErrorWithObjectMacro(self, << problem << ".");
   return true;
 }
-
-//------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren,
-  vtkVolume* vol, bool preview, int axis, const double viewIndex[3], double& sliceSpacing)
-{
-  vtkInternals& in = *this->Internals;
-  const glm::dvec3 view(viewIndex[0], viewIndex[1], viewIndex[2]);
-  // Slices every voxel plane (the plain stack), or closer so that their distance along the view
-  // direction stays below the bound (section 2.1): spacing along the axis = bound * cos.
-  const double cosine = std::abs(view[axis]) / std::max(glm::length(view), 1e-300);
-  sliceSpacing =
-    this->ViewIndependentSampling ? std::min(1.0, this->PassOneSampleBound * cosine) : 1.0;
-  const int last = in.Data.view.dims[axis] - 1;
-  const int count = static_cast<int>(std::floor(last / sliceSpacing + 1e-9)) + 1;
-  // Back to front for the preview's "over" blending: start at the far end of the stack.
-  const bool towardsHigher = view[axis] > 0.0;
-  const double first = (preview && towardsHigher) ? (count - 1) * sliceSpacing : 0.0;
-  const double step = (preview && towardsHigher) ? -sliceSpacing : sliceSpacing;
-
-  vtkShaderProgram* program = renWin->GetShaderCache()->ReadyShaderProgram(
-    vtkHybridVolumeSlicesVS, preview ? vtkHybridVolumePreviewFS : vtkHybridVolumeSliceHitsFS, "");
-  if (!program)
-  {
-    vtkErrorMacro(<< "Cannot render the scalar slices: their shaders did not compile.");
-    return;
-  }
-  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
-  setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
-  setMatrixUniform(program, "indexToWorld", indexToWorld);
-  setEyeDepthUniform(program, ren, indexToWorld);
-  const glm::vec3 dims(in.Data.view.dims);
-  program->SetUniform3f("dims", &dims.x);
-  program->SetUniformi("stackAxis", axis);
-  program->SetUniformf("firstSlice", static_cast<float>(first));
-  program->SetUniformf("sliceStep", static_cast<float>(step));
-  in.ScalarTexture->Activate();
-  in.TransferTexture->Activate();
-  program->SetUniformi("scalars", in.ScalarTexture->GetTextureUnit());
-  program->SetUniformi("transfer", in.TransferTexture->GetTextureUnit());
-  program->SetUniform2f("scalarToTable", in.ScalarToTable);
-  if (preview)
-  {
-    vtkCamera* camera = ren->GetActiveCamera();
-    const glm::mat3 worldToIndex(glm::inverse(glm::dmat3(indexToWorld)));
-    float linear[9];
-    for (int i = 0; i < 9; ++i)
-    {
-      linear[i] = worldToIndex[i / 3][i % 3];
-    }
-    program->SetUniformMatrix3x3("worldToIndex", linear);
-    program->SetUniformf("sliceSpacing", static_cast<float>(sliceSpacing));
-    program->SetUniformf(
-      "unitDistance", static_cast<float>(vol->GetProperty()->GetScalarOpacityUnitDistance(0)));
-    program->SetUniformi("parallelProjection", camera->GetParallelProjection() ? 1 : 0);
-    const double* dop = camera->GetDirectionOfProjection();
-    const double* eye = camera->GetPosition();
-    const float direction[3] = { static_cast<float>(dop[0]), static_cast<float>(dop[1]),
-      static_cast<float>(dop[2]) };
-    const float position[3] = { static_cast<float>(eye[0]), static_cast<float>(eye[1]),
-      static_cast<float>(eye[2]) };
-    program->SetUniform3f("viewDirection", direction);
-    program->SetUniform3f("cameraPosition", position);
-  }
-  else
-  {
-    program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
-  }
-  in.SliceArray->Bind();
-  glDrawArraysInstanced(GL_TRIANGLES, 0, 6, count);
-  in.SliceArray->Release();
-  in.ScalarTexture->Deactivate();
-  in.TransferTexture->Deactivate();
 }
 
 //------------------------------------------------------------------------------
 bool vtkHybridVolumeMapper::RenderPreview(
   vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol)
 {
+  vtkInternals& in = *this->Internals;
   const Clock::time_point start = Clock::now();
-  if (!this->UploadScalarTextures(renWin))
+  const StackChoice stack = chooseStack(ren, vol, in.Data);
+  if (reportProblem(
+        this, in.SlicePass->RenderPreview(renWin, ren, vol, in.Data, stack.axis, stack.view)))
   {
     return false;
   }
-  vtkOpenGLState* state = renWin->GetState();
-  // Opaque geometry drawn before hides the slices behind it; the slices write no depth.
-  const PremultipliedBlending blending(state, true);
-  vtkOpenGLState::ScopedglEnableDisable cullFace(state, GL_CULL_FACE);
-  state->vtkglDisable(GL_CULL_FACE);
-  const StackChoice stack = chooseStack(ren, vol, this->Internals->Data);
-  double spacing = 1.0;
-  this->DrawScalarSlices(renWin, ren, vol, true, stack.axis, stack.view, spacing);
-  glFinish();
   this->LastPassOneTime = secondsSince(start);
   return true;
 }
@@ -841,7 +601,8 @@ bool vtkHybridVolumeMapper::RenderPassOne(
 
   // Textures: brick ranges (rebuilt with the data) and the range-opacity table (with the TF);
   // or the scalars and the transfer-function table of the scalar slices.
-  if (this->PassOneMode == SCALAR_SLICES && !this->UploadScalarTextures(renWin))
+  if (this->PassOneMode == SCALAR_SLICES &&
+    reportProblem(this, in.SlicePass->UploadTextures(renWin, in.Data)))
   {
     return false;
   }
@@ -931,9 +692,10 @@ bool vtkHybridVolumeMapper::RenderPassOne(
 
     if (this->PassOneMode == SCALAR_SLICES)
     {
-      double spacing = 1.0;
-      this->DrawScalarSlices(renWin, ren, vol, false, stack.axis, stack.view, spacing);
-      in.PassOneMargin = spacing; // a full slice spacing before the first hit, as the paper does
+      reportProblem(
+        this, in.SlicePass->DrawHits(renWin, ren, vol, in.Data, stack.axis, stack.view));
+      // A full slice spacing before the first hit, as the paper does.
+      in.PassOneMargin = in.SlicePass->GetSliceSpacing(stack.axis, stack.view);
     }
     else
     {
@@ -967,44 +729,6 @@ bool vtkHybridVolumeMapper::RenderPassOne(
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height)
-{
-  vtkInternals& in = *this->Internals;
-  vtkOpenGLState* state = renWin->GetState();
-  in.ImageTexture->SetContext(renWin);
-  in.ImageTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-  in.ImageTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  clearGLErrors();
-  if (!in.ImageTexture->Create2DFromRaw(width, height, 4, VTK_FLOAT, in.Image.data()) ||
-    glGetError() != GL_NO_ERROR)
-  {
-    in.ImageTexture->ReleaseGraphicsResources(renWin);
-    vtkErrorMacro(<< "Cannot display the ray-cast image: OpenGL could not allocate its " << width
-                  << " x " << height << " RGBA32F texture: render a smaller window.");
-    return;
-  }
-  if (!in.DisplayQuad)
-  {
-    in.DisplayQuad.reset(new vtkOpenGLQuadHelper(renWin, nullptr, vtkHybridVolumeDisplayFS, ""));
-  }
-  else
-  {
-    renWin->GetShaderCache()->ReadyShaderProgram(in.DisplayQuad->Program);
-  }
-  if (!in.DisplayQuad->Program)
-  {
-    vtkErrorMacro(<< "Cannot display the ray-cast image: its shader did not compile.");
-    return;
-  }
-  // The rays already ended at the opaque geometry: no depth test.
-  const PremultipliedBlending blending(state, false);
-  in.ImageTexture->Activate();
-  in.DisplayQuad->Program->SetUniformi("image", in.ImageTexture->GetTextureUnit());
-  in.DisplayQuad->Render();
-  in.ImageTexture->Deactivate();
-}
-
-//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   const Clock::time_point frameStart = Clock::now();
@@ -1035,6 +759,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   this->UpdateVolume(image, scalars);
   const bool edited = this->UpdateTables(property, vol);
+  in.SlicePass->SetViewIndependentSampling(this->ViewIndependentSampling != 0);
+  in.SlicePass->SetSampleBound(this->PassOneSampleBound);
+  in.SlicePass->SetAlphaTestThreshold(this->AlphaTestThreshold);
   this->LastFrameWasPreview = 0;
   in.HitsValid = false;
   if (this->IsPreviewFrame(ren, vol, edited))
@@ -1160,7 +887,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   start = Clock::now();
-  this->DisplayImage(renWin, width, height);
+  reportProblem(this, in.ImageDisplay->Display(renWin, width, height, in.Image.data()));
   this->LastDisplayTime = secondsSince(start);
   this->LastTotalTime = secondsSince(frameStart);
   if (!this->LastFrameReused)

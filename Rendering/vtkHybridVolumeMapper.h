@@ -356,9 +356,6 @@ private:
 
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
-  bool UploadScalarTextures(vtkOpenGLRenderWindow* renWin);
-  void DrawScalarSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol,
-    bool preview, int axis, const double viewIndex[3], double& sliceSpacing);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void DrawBrickSlices(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int axis);
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
@@ -366,7 +363,6 @@ private:
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
   bool RenderPassOne(
     vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height);
-  void DisplayImage(vtkOpenGLRenderWindow* renWin, int width, int height);
 
   int LastStackAxis = 2;
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
