@@ -63,7 +63,7 @@ double secondsSince(Clock::time_point start)
 }
 
 // The GL helpers of vtkHybridVolumeGL.h, shared with the slice pass and the image display, under
-// the names the brick pass (RenderPassOne, DrawBrickSlices) calls them by.
+// the names ReadSceneDepth and the brick pass (DrawBrickSlices) call them by.
 using hvgl::clearGLErrors;
 using hvgl::setEyeDepthUniform;
 using hvgl::setMatrixUniform;
@@ -608,14 +608,9 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   }
   if (this->PassOneMode == BRICK_RANGES && !in.BricksUploaded)
   {
-    in.BrickTexture->SetContext(renWin);
-    in.BrickTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.BrickTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.BrickTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    in.BrickTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    in.BrickTexture->SetWrapR(vtkTextureObject::ClampToEdge);
-    if (!in.BrickTexture->Create3DFromRaw(in.Bricks.bricks.x, in.Bricks.bricks.y,
-          in.Bricks.bricks.z, 2, VTK_UNSIGNED_CHAR, in.Bricks.ranges.data()))
+    if (!hvgl::createTexture3D(in.BrickTexture, renWin, vtkTextureObject::Nearest,
+          in.Bricks.bricks.x, in.Bricks.bricks.y, in.Bricks.bricks.z, 2, VTK_UNSIGNED_CHAR,
+          in.Bricks.ranges.data()))
     {
       vtkErrorMacro(<< "Cannot render: could not create the " << in.Bricks.bricks.x << " x "
                     << in.Bricks.bricks.y << " x " << in.Bricks.bricks.z
@@ -626,11 +621,13 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   }
   if (this->PassOneMode == BRICK_RANGES && !in.RangeOpacityUploaded)
   {
-    in.RangeOpacityTexture->SetContext(renWin);
-    in.RangeOpacityTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.RangeOpacityTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    in.RangeOpacityTexture->Create2DFromRaw(
-      hv::ValueBins::Count, hv::ValueBins::Count, 1, VTK_FLOAT, in.RangeOpacity.data());
+    if (!hvgl::createTexture2D(in.RangeOpacityTexture, renWin, vtkTextureObject::Nearest,
+          hv::ValueBins::Count, hv::ValueBins::Count, 1, VTK_FLOAT, in.RangeOpacity.data()))
+    {
+      vtkErrorMacro(<< "Cannot render: could not create the " << hv::ValueBins::Count << " x "
+                    << hv::ValueBins::Count << " range-opacity texture of pass 1.");
+      return false;
+    }
     in.RangeOpacityUploaded = true;
   }
 
@@ -642,13 +639,9 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   if (in.HitTexture->GetWidth() != static_cast<unsigned int>(width) ||
     in.HitTexture->GetHeight() != static_cast<unsigned int>(height) || !in.HitTexture->GetHandle())
   {
-    in.HitTexture->SetContext(renWin);
-    in.HitTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-    in.HitTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-    clearGLErrors();
-    if (!in.HitTexture->Allocate2D(width, height, 2, VTK_FLOAT) || glGetError() != GL_NO_ERROR)
+    if (!hvgl::createTexture2D(
+          in.HitTexture, renWin, vtkTextureObject::Nearest, width, height, 2, VTK_FLOAT, nullptr))
     {
-      in.HitTexture->ReleaseGraphicsResources(renWin);
       state->PopFramebufferBindings();
       vtkErrorMacro(<< "Cannot render: OpenGL could not allocate pass 1's " << width << " x "
                     << height << " RG32F target ("
