@@ -2,6 +2,7 @@
 
 #include "vtkHybridVolumeBrickFacesFS.h"
 #include "vtkHybridVolumeBrickFacesVS.h"
+#include "vtkHybridVolumeGL.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -30,24 +31,6 @@ double secondsSince(Clock::time_point start)
 
 /// Nothing hit: the clear value of the target (GL_MIN blending keeps anything smaller).
 constexpr float NoHit = 3.0e38f;
-
-void drainGLErrors()
-{
-  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i)
-  {
-  }
-}
-
-/// Uploads a GLM matrix (column-major, as GLSL reads it) to a mat4 uniform.
-void setMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
-{
-  float values[16];
-  for (int i = 0; i < 16; ++i)
-  {
-    values[i] = static_cast<float>(m[i / 4][i % 4]);
-  }
-  program->SetUniformMatrix4x4(name, values);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -75,13 +58,9 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
   if (this->Target->GetWidth() != static_cast<unsigned int>(width) ||
     this->Target->GetHeight() != static_cast<unsigned int>(height) || !this->Target->GetHandle())
   {
-    this->Target->SetContext(window);
-    this->Target->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Target->SetMagnificationFilter(vtkTextureObject::Nearest);
-    drainGLErrors();
-    if (!this->Target->Allocate2D(width, height, 2, VTK_FLOAT) || glGetError() != GL_NO_ERROR)
+    if (!hvgl::createTexture2D(
+          this->Target, window, vtkTextureObject::Nearest, width, height, 2, VTK_FLOAT, nullptr))
     {
-      this->Target->ReleaseGraphicsResources(window);
       state->PopFramebufferBindings();
       std::ostringstream s;
       s << "OpenGL could not allocate pass 1's " << width << " x " << height << " RG32F target ("
@@ -172,7 +151,7 @@ bool vtkHybridVolumePassOne::DrawBrickFaces(vtkOpenGLRenderWindow* window,
   }
   if (!this->FacesUploaded)
   {
-    drainGLErrors();
+    hvgl::clearGLErrors();
     if (!this->FaceBuffer->Upload(this->Faces, vtkOpenGLBufferObject::ArrayBuffer) ||
       glGetError() != GL_NO_ERROR)
     {
@@ -192,7 +171,7 @@ bool vtkHybridVolumePassOne::DrawBrickFaces(vtkOpenGLRenderWindow* window,
     error = "the pass-1 vertex array could not be set up";
     return false;
   }
-  setMatrix(program, "indexToClip", indexToClip);
+  hvgl::setMatrixUniform(program, "indexToClip", indexToClip);
   const glm::vec4 plane(eyeDepthPlane);
   program->SetUniform4f("eyeDepthPlane", &plane.x);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(this->Faces.size() / 3));

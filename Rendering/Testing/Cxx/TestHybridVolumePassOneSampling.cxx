@@ -4,7 +4,7 @@
 // perspective, at most 0.4 / cos(21.3 degrees) = 0.43 on the others) every pixel whose ray runs
 // through the plate for longer than the bound gets a first hit, on the plate; with the plain stack
 // many are missed (counted and printed). Crossings shortened below the bound by the volume's faces
-// are counted apart. The conservative BRICK_RANGES mode misses none either.
+// are counted apart. The conservative BRICK_FACES mode misses none either.
 #include "hvTestScenes.h"
 
 #include <cmath>
@@ -80,7 +80,7 @@ int TestHybridVolumePassOneSampling(int, char*[])
       for (int mode = 0; mode < 3; ++mode) // view-independent, plain stack, brick ranges
       {
         mapper->SetPassOneMode(
-          mode == 2 ? vtkHybridVolumeMapper::BRICK_RANGES : vtkHybridVolumeMapper::SCALAR_SLICES);
+          mode == 2 ? vtkHybridVolumeMapper::BRICK_FACES : vtkHybridVolumeMapper::SCALAR_SLICES);
         mapper->SetViewIndependentSampling(mode == 0);
         mapper->SetPassOneSampleBound(parallel ? 0.5 : 0.4);
         window->Render();

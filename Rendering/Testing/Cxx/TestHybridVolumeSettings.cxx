@@ -33,7 +33,8 @@ int TestHybridVolumeSettings(int argc, char* argv[])
       mapper->GetAlphaTestThreshold() == 0.0 && mapper->GetEarlyRayTerminationOpacity() == 1.0 - 0.5 / 255.0 &&
       mapper->GetNumberOfThreads() == 0 && mapper->GetUsePassOneBounds() == 1 &&
       mapper->GetRefinementThreshold() == 1.0 / 16.0 &&
-      mapper->GetPassOneMode() == vtkHybridVolumeMapper::BRICK_RANGES &&
+      mapper->GetPassOneMode() == vtkHybridVolumeMapper::BRICK_FACES &&
+      mapper->GetBrickSize() == 8 && mapper->GetUseEmptySpaceLeaping() == 1 &&
       mapper->GetViewIndependentSampling() == 1 && mapper->GetPassOneSampleBound() == 0.5 &&
       mapper->GetInteractiveMode() == vtkHybridVolumeMapper::INTERACTIVE_AUTO &&
       mapper->GetInteractiveUpdateRate() == 1.0 &&
@@ -143,13 +144,23 @@ int TestHybridVolumeSettings(int argc, char* argv[])
   vtkHybridVolumePresets::ApplyTransferFunction(
     volume->GetProperty(), "cthead8", range[0], range[1], "steep");
 
-  // A coarser slice distance bounds the rays less tightly: more samples, same image.
-  mapper->SetSliceDistance(4);
+  // Coarser bricks bound the rays less tightly: more samples, the same image; leaping off: more
+  // samples, the same image, no brick leapt.
+  window->Render();
+  expect(mapper->GetLastBricksLeapt() > 0 && mapper->GetLastPassOneTriangles() > 0,
+    "defaults: bricks leapt, brick faces drawn");
+  mapper->SetBrickSize(32);
   window->Render();
   expect(mapper->GetLastSamples() > referenceSamples &&
-      hvtest::maxDifference(hvtest::readPixels(window), reference) <= 1,
-    "slice distance 4: more samples, same image");
-  mapper->SetSliceDistance(1);
+      hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "brick size 32: more samples, same image");
+  mapper->SetBrickSize(8);
+  mapper->UseEmptySpaceLeapingOff();
+  window->Render();
+  expect(mapper->GetLastSamples() > referenceSamples && mapper->GetLastBricksLeapt() == 0 &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "leaping off: more samples, same image");
+  mapper->UseEmptySpaceLeapingOn();
 
   // The paper's own pass 1 (scalar slices) bounds the rays too: fewer samples than entry to exit,
   // nearly the same image on this data (it may miss thin material between slices).
