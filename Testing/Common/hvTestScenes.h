@@ -12,6 +12,7 @@
 #include "vtkHybridVolumeMapper.h"
 #include "vtkHybridVolumePresets.h"
 #include "vtkHybridVolumeReference.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -176,23 +177,38 @@ struct BoundedAndFull
 {
   std::vector<unsigned char> bounded;
   std::vector<unsigned char> full;
+  vtkNew<vtkFloatArray> boundedImage; ///< the mapper's own float image (GetLastImage)
+  vtkNew<vtkFloatArray> fullImage;
   vtkIdType boundedSamples = 0;
   vtkIdType fullSamples = 0;
+
+  /// True where the two float images hold the same bits.
+  bool identical() const
+  {
+    const vtkIdType n = this->fullImage->GetNumberOfValues();
+    return n > 0 && n == this->boundedImage->GetNumberOfValues() &&
+      std::memcmp(this->fullImage->GetPointer(0), this->boundedImage->GetPointer(0),
+        sizeof(float) * static_cast<std::size_t>(n)) == 0;
+  }
 };
 
-/// Renders `window` with `mapper`'s pass-1 bounds off, then on (left on).
-inline BoundedAndFull renderBoundedAndFull(vtkRenderWindow* window, vtkHybridVolumeMapper* mapper)
+/// Renders `window` with every skip of `mapper` off (pass-1 bounds, empty-space leaping), then
+/// with both on (left on).
+inline void renderBoundedAndFull(
+  vtkRenderWindow* window, vtkHybridVolumeMapper* mapper, BoundedAndFull& result)
 {
-  BoundedAndFull result;
   mapper->UsePassOneBoundsOff();
+  mapper->UseEmptySpaceLeapingOff();
   window->Render();
   result.full = readPixels(window);
   result.fullSamples = mapper->GetLastSamples();
+  mapper->GetLastImage(result.fullImage);
   mapper->UsePassOneBoundsOn();
+  mapper->UseEmptySpaceLeapingOn();
   window->Render();
   result.bounded = readPixels(window);
   result.boundedSamples = mapper->GetLastSamples();
-  return result;
+  mapper->GetLastImage(result.boundedImage);
 }
 
 /// Prints the last frame's statistics in the paper's Table 1 columns.

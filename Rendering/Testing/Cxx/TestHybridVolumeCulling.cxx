@@ -78,7 +78,8 @@ int TestHybridVolumeCulling(int argc, char* argv[])
     volume->GetProperty()->SetScalarOpacity(window1);
     renderer->AddVolume(volume);
     hvtest::obliqueView(renderer, false);
-    const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+    hvtest::BoundedAndFull frames;
+    hvtest::renderBoundedAndFull(window, mapper, frames);
     const std::vector<unsigned char>& bounded = frames.bounded;
     const vtkIdType fullSamples = frames.fullSamples;
     const int black[3] = { 0, 0, 0 };

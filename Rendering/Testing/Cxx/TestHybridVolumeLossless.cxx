@@ -1,7 +1,7 @@
 // Skipping is lossless: on real data, with steep and smooth transfer functions and in
-// iso-surface mode, under perspective and parallel projection, the frame bounded by pass 1 equals
-// the frame of the same ray caster run from entry to exit within 1/255 per channel, with fewer
-// samples.
+// iso-surface mode, under perspective and parallel projection, for several brick sizes, the frame
+// bounded by pass 1's brick faces and leaping over invisible bricks holds the same bits as the
+// frame of the same ray caster run from entry to exit without leaping, with fewer samples.
 #include "hvTestScenes.h"
 
 int TestHybridVolumeLossless(int argc, char* argv[])
@@ -21,10 +21,10 @@ int TestHybridVolumeLossless(int argc, char* argv[])
     {
       for (bool parallel : { false, true })
       {
-        for (int sliceDistance : { 1, 3 })
+        for (int brickSize : { 8, 3, 16 })
         {
           vtkNew<vtkHybridVolumeMapper> mapper;
-          mapper->SetSliceDistance(sliceDistance);
+          mapper->SetBrickSize(brickSize);
           const bool iso = std::string(tf) == "iso";
           vtkSmartPointer<vtkVolume> volume =
             hvtest::makeVolume(image, mapper, data, iso ? "steep" : tf);
@@ -36,17 +36,19 @@ int TestHybridVolumeLossless(int argc, char* argv[])
           renderer->AddVolume(volume);
           hvtest::obliqueView(renderer, parallel);
 
-          const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+          hvtest::BoundedAndFull frames;
+          hvtest::renderBoundedAndFull(window, mapper, frames);
           const vtkIdType boundedSamples = frames.boundedSamples;
           const vtkIdType fullSamples = frames.fullSamples;
           const int difference = hvtest::maxDifference(frames.full, frames.bounded);
           std::cout << data << " " << tf << (parallel ? " parallel" : " perspective")
-                    << " slice distance " << sliceDistance << ": max difference " << difference
+                    << " brick size " << brickSize << ": max difference " << difference
                     << "/255, samples " << boundedSamples << " bounded vs " << fullSamples
                     << " entry-to-exit\n";
-          if (difference > 1)
+          if (!frames.identical() || difference != 0)
           {
-            std::cerr << "  skipping changed the image by " << difference << "/255\n";
+            std::cerr << "  skipping changed the image (window pixels by " << difference
+                      << "/255)\n";
             ++failures;
           }
           // Iso-surface mode counts shaded intersections, the same with and without skipping.

@@ -83,7 +83,8 @@ int TestHybridVolumeTransforms(int argc, char* argv[])
   }
   if (which != "preview")
   {
-    const hvtest::BoundedAndFull frames = hvtest::renderBoundedAndFull(window, mapper);
+    hvtest::BoundedAndFull frames;
+    hvtest::renderBoundedAndFull(window, mapper, frames);
     const int difference = hvtest::maxDifference(frames.full, frames.bounded);
     std::cout << "bounded vs entry-to-exit: " << difference << "/255\n";
     // The scalar slices are the paper's lossy pass 1; the others must be lossless.
