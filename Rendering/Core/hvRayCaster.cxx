@@ -269,45 +269,49 @@ public:
     }
   }
 
-  /**
-   * The brick of `level` holding the cell of index-space sample position p (as Field::sample
-   * locates it): whether it is visible, and the index of the last sample of the ray (sample m at
-   * distance entry + (m + 1/2) step along origin + t direction) inside it.
-   */
-  long lastSampleInBrick(const BrickLevel& level, const glm::vec3& p, const glm::dvec3& origin,
-    const glm::dvec3& direction, double entry, double step, bool& visible) const
+  /// One ray's walk over the brick grid: sample m lies at distance entry + (m + 1/2) step along
+  /// origin + t direction (index space).
+  struct BrickWalk
   {
-    const glm::ivec3& dims = this->Frame.bricks->dims;
-    glm::ivec3 brick;
-    for (int axis = 0; axis < 3; ++axis)
+    const BrickGrid* grid = nullptr;
+    const std::uint8_t* rangeVisible = nullptr;
+    glm::dvec3 origin{ 0.0 };
+    glm::dvec3 inverseDirection{ 0.0 }; ///< 1 / direction, infinite along an axis it does not move
+    double entry = 0.0;
+    double step = 1.0;
+
+    /**
+     * The brick of `level` holding the cell of index-space sample position p (as Field::sample
+     * locates it): whether it is visible, and the index of the ray's last sample inside it.
+     */
+    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible) const
     {
-      const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
-      const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
-      brick[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
-    }
-    const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
-    visible = range[0] <= range[1] &&
-      this->Frame.rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
-    glm::dvec3 lo;
-    glm::dvec3 hi;
-    level.box(brick, dims, lo, hi);
-    double exit = std::numeric_limits<double>::infinity();
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      if (direction[axis] > 0.0)
+      const glm::ivec3& dims = this->grid->dims;
+      glm::ivec3 brick;
+      double exit = std::numeric_limits<double>::infinity();
+      for (int axis = 0; axis < 3; ++axis)
       {
-        exit = std::min(exit, (hi[axis] - origin[axis]) / direction[axis]);
+        const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+        const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
+        brick[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+        const double w = this->inverseDirection[axis];
+        if (w != 0.0 && std::isfinite(w))
+        {
+          // The face the ray leaves through along this axis.
+          const int face = w > 0.0 ? std::min((brick[axis] + 1) * level.size, dims[axis] - 1)
+                                   : brick[axis] * level.size;
+          exit = std::min(exit, (face - this->origin[axis]) * w);
+        }
       }
-      else if (direction[axis] < 0.0)
-      {
-        exit = std::min(exit, (lo[axis] - origin[axis]) / direction[axis]);
-      }
+      const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
+      visible = range[0] <= range[1] &&
+        this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
+      const double last = std::floor((exit - this->entry) / this->step - 0.5);
+      // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
+      return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
+                           : std::numeric_limits<long>::max() - 1;
     }
-    const double last = std::floor((exit - entry) / step - 0.5);
-    // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
-    return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
-                         : std::numeric_limits<long>::max() - 1;
-  }
+  };
 
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
@@ -464,7 +468,18 @@ public:
     const glm::dvec3 indexStep = glm::abs(delta);
     const bool bricksTouch = std::max({ indexStep.x, indexStep.y, indexStep.z }) <
       0.99 * (leap ? this->Frame.bricks->fine.size : 1);
+    BrickWalk walk;
+    if (leap)
+    {
+      walk.grid = this->Frame.bricks;
+      walk.rangeVisible = this->Frame.rangeVisible;
+      walk.origin = origin;
+      walk.inverseDirection = 1.0 / direction;
+      walk.entry = seg.entry;
+      walk.step = step;
+    }
     long nextCheck = firstSample;
+    long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
       if (leap && m >= nextCheck)
@@ -473,15 +488,19 @@ public:
         long land = m;   // the last sample of the run of invisible bricks so far
         for (;;)
         {
-          // The coarse brick first; inside a visible one, the fine brick.
+          // The coarse brick first (unless the sample is known to lie in a visible one); inside
+          // a visible one, the fine brick.
           const glm::vec3 p = position(static_cast<double>(target));
           bool visible = true;
-          long lastInside = this->lastSampleInBrick(
-            this->Frame.bricks->coarse, p, origin, direction, seg.entry, step, visible);
+          long lastInside = 0;
+          if (target >= coarseEnd)
+          {
+            lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
+            coarseEnd = visible ? lastInside + 1 : target;
+          }
           if (visible)
           {
-            lastInside = this->lastSampleInBrick(
-              this->Frame.bricks->fine, p, origin, direction, seg.entry, step, visible);
+            lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
           }
           if (visible || lastInside < target)
           {
