@@ -335,7 +335,7 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   {
     passOneRanges = hv::rangeVisibility(in.Bricks.bins, in.IsoValues);
   }
-  else if (this->CullingFunction || this->AlphaTestThreshold > 0.0)
+  else if (!in.RangeOpacity.empty())
   {
     passOneRanges =
       hv::rangeVisibility(in.RangeOpacity, static_cast<float>(this->AlphaTestThreshold));
@@ -392,33 +392,27 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
 
-  // Largest opacity of each value bin of the culling function (the property's scalar opacity
-  // unless one is set): the function's values at the bin's ends and at the nodes
-  // inside it (each segment of a vtkPiecewiseFunction is monotonic, midpoints and sharpness
-  // included), so that pass 1 culls only material that is truly transparent. In iso-surface mode
-  // a bin is visible (1) where it holds an iso value, so that pass 1 keeps every cell a surface
-  // can cross.
-  const hv::ValueBins bins(low, high);
-  std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
+  // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
   in.IsoValues.clear();
   in.IsoColors.clear();
-  if (isoSurface)
+  for (int i = 0; isoSurface && i < isoValues->GetNumberOfContours(); ++i)
   {
-    for (int i = 0; i < isoValues->GetNumberOfContours(); ++i)
-    {
-      const double value = isoValues->GetValue(i);
-      in.IsoValues.push_back(value);
-      double rgbAtIso[3];
-      hvvtk::colorAt(property, value, rgbAtIso);
-      in.IsoColors.emplace_back(rgbAtIso[0], rgbAtIso[1], rgbAtIso[2]);
-      if (value >= low && value <= high)
-      {
-        binMax[bins.bin(value)] = 1.0f;
-      }
-    }
+    const double value = isoValues->GetValue(i);
+    in.IsoValues.push_back(value);
+    double rgbAtIso[3];
+    hvvtk::colorAt(property, value, rgbAtIso);
+    in.IsoColors.emplace_back(rgbAtIso[0], rgbAtIso[1], rgbAtIso[2]);
   }
-  else
+  // Where a culling function or an alpha test culls more than the table does: the largest
+  // opacity of each value bin of the culling function (the property's scalar opacity unless one
+  // is set), its values at the bin's ends and at the nodes inside it (each segment of a
+  // vtkPiecewiseFunction is monotonic, midpoints and sharpness included), and over every range of
+  // bins. Without either, pass 1 culls exactly what the table makes transparent.
+  in.RangeOpacity.clear();
+  if (!isoSurface && (this->CullingFunction || this->AlphaTestThreshold > 0.0))
   {
+    const hv::ValueBins bins(low, high);
+    std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
     std::vector<double> nodeX(culling->GetSize());
     std::vector<double> nodeY(culling->GetSize());
     for (int i = 0; i < culling->GetSize(); ++i)
@@ -442,8 +436,8 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
       }
       binMax[b] = static_cast<float>(std::min(std::max(largest, 0.0), 1.0));
     }
+    in.RangeOpacity = hv::rangeMaxOpacity(binMax);
   }
-  in.RangeOpacity = hv::rangeMaxOpacity(binMax);
 
   // The scalar slices' table: colour and opacity of the property, and the culling opacity.
   in.SlicePass->SetTransferFunctions(property, culling, low, high);
