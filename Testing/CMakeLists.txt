@@ -38,12 +38,21 @@ add_test(NAME Examples.Python.RenderVolume
 set_tests_properties(Examples.Python.RenderVolume PROPERTIES LABELS "HybridVolume;examples"
   ENVIRONMENT "PYTHONPATH=${HYBRIDVOLUME_PYTHON_BUILD_DIR}"
   PASS_REGULAR_EXPRESSION "Wrote .*example_python.png")
-# The C++ example, and its fallback to the analytic volume where no data file exists.
+# The C++ example (its camera turns between frames, so that every frame casts rays; with a
+# fixed camera the frames after the first are labelled reused and the summary is the first's),
+# and its fallback to the analytic volume where no data file exists.
 add_test(NAME Examples.Cxx.RenderVolume
-  COMMAND HybridVolumeRender "${HYBRIDVOLUME_DATA_DIR}/cthead8.vti" --size 96 --frames 1
+  COMMAND HybridVolumeRender "${HYBRIDVOLUME_DATA_DIR}/cthead8.vti" --size 96 --frames 3
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_cxx.png")
 set_tests_properties(Examples.Cxx.RenderVolume PROPERTIES LABELS "HybridVolume;examples"
-  PASS_REGULAR_EXPRESSION "rays cast [1-9][0-9]*.*Wrote")
+  PASS_REGULAR_EXPRESSION "2  ray cast.*last ray-cast frame \\(2\\): rays cast [1-9][0-9]*.*Wrote"
+  FAIL_REGULAR_EXPRESSION "reused")
+add_test(NAME Examples.Cxx.RenderVolumeFixedCamera
+  COMMAND HybridVolumeRender "${HYBRIDVOLUME_DATA_DIR}/cthead8.vti" --size 96 --frames 2
+    --turn 0 --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_cxx_fixed.png")
+set_tests_properties(Examples.Cxx.RenderVolumeFixedCamera PROPERTIES
+  LABELS "HybridVolume;examples"
+  PASS_REGULAR_EXPRESSION "1  reused.*last ray-cast frame \\(0\\): rays cast [1-9][0-9]*.*Wrote")
 add_test(NAME Examples.Cxx.RenderVolumeAnalytic
   COMMAND HybridVolumeRender "${CMAKE_BINARY_DIR}/no-such-volume.vti" --size 64 --frames 1
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_analytic.png")

@@ -1,9 +1,15 @@
 // Renders a volume with vtkHybridVolumeMapper, in a window or to a PNG file, and prints the
-// per-pass times of the paper's Table 1.
+// per-pass times of the paper's Table 1 for each frame.
 //
 //   HybridVolumeRender [volume.vti|.mha|.mhd|.nrrd] [--output image.png] [--size 512]
 //                      [--transfer-function steep|smooth] [--view axis|oblique|close]
-//                      [--parallel] [--no-shade] [--frames 3] [--window]
+//                      [--parallel] [--no-shade] [--frames 3] [--turn 0.5] [--window]
+//
+// The camera turns by --turn degrees about the view up between frames and reaches the chosen
+// view at the last frame (the one written to the file), so that every frame casts its rays: a
+// frame whose inputs are all unchanged shows the last image again (ReuseUnchangedFrames), and
+// the table labels such frames "reused" (--turn 0 shows it). The summary line is that of the
+// last frame that cast rays.
 //
 // Without a volume it renders aneurism.vti from the data folder (HYBRIDVOLUME_DATA, else the
 // folder configured at build time); where no file is found it says so and renders a built-in
@@ -30,6 +36,8 @@
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -98,6 +106,7 @@ int main(int argc, char* argv[])
   std::string view = "oblique";
   int size = 512;
   int frames = 3;
+  double turn = 0.5;
   bool shade = true;
   bool parallel = false;
   bool window = false;
@@ -123,6 +132,8 @@ int main(int argc, char* argv[])
       view = next();
     else if (arg == "--frames")
       frames = std::max(1, std::atoi(next().c_str()));
+    else if (arg == "--turn")
+      turn = std::atof(next().c_str());
     else if (arg == "--no-shade")
       shade = false;
     else if (arg == "--parallel")
@@ -134,7 +145,10 @@ int main(int argc, char* argv[])
       std::cout << "usage: " << argv[0]
                 << " [volume.vti|.mha|.mhd|.nrrd] [--output image.png] [--size N]"
                    " [--transfer-function steep|smooth] [--view axis|oblique|close]"
-                   " [--parallel] [--no-shade] [--frames N] [--window]\n";
+                   " [--parallel] [--no-shade] [--frames N] [--turn DEGREES] [--window]\n"
+                   "  --turn: the camera turns this much about the view up between frames and\n"
+                   "  reaches the view at the last frame (default 0.5; 0: a fixed camera, whose\n"
+                   "  frames after the first reuse the first image)\n";
       return 0;
     }
     else if (!arg.empty() && arg[0] == '-')
@@ -223,19 +237,71 @@ int main(int argc, char* argv[])
     camera->OrthogonalizeViewUp();
     camera->Dolly(2.2);
   }
+  // Start (frames - 1) turns before the view, so that the last frame is at the view itself.
+  camera->Azimuth((frames - 1) * turn);
   renderer->ResetCameraClippingRange();
 
-  std::cout << "frame  #Smp  TexRnd  ZbOps  RayCast  Display  Total  (seconds, " << size << "x"
-            << size << ")\n";
+  std::cout << "frame  kind      render s  #Smp  TexRnd  ZbOps  RayCast  Display  Total  (seconds, "
+            << size << "x" << size << ", camera turning " << turn << " degrees a frame)\n";
+  struct RayCastFrame
+  {
+    int index = -1;
+    vtkIdType rays = 0;
+    vtkIdType samples = 0;
+    double samplesPerRay = 0.0;
+    double oracleSamplesPerRay = 0.0;
+  } lastRayCast;
+  int reusedFrames = 0;
   for (int f = 0; f < frames; ++f)
   {
+    if (f > 0 && turn != 0.0)
+    {
+      camera->Azimuth(-turn);
+      renderer->ResetCameraClippingRange();
+    }
+    const auto start = std::chrono::steady_clock::now();
     renWin->Render();
-    std::printf("%5d %5.1f %7.3f %6.3f %8.3f %8.3f %6.3f\n", f, mapper->GetLastSamplesPerRay(),
+    const double renderSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (mapper->GetLastFrameReused())
+    {
+      // Nothing was cast: the pass figures would be zeros, not this view's cost.
+      ++reusedFrames;
+      std::printf("%5d  %-8s %9.3f %5s %7s %6s %8s %8s %6s\n", f, "reused", renderSeconds, "-", "-",
+        "-", "-", "-", "-");
+      continue;
+    }
+    const bool preview = mapper->GetLastFrameWasPreview();
+    std::printf("%5d  %-8s %9.3f %5.1f %7.3f %6.3f %8.3f %8.3f %6.3f\n", f,
+      preview ? "preview" : "ray cast", renderSeconds, mapper->GetLastSamplesPerRay(),
       mapper->GetLastPassOneTime(), mapper->GetLastReadBackTime(), mapper->GetLastRayCastTime(),
       mapper->GetLastDisplayTime(), mapper->GetLastTotalTime());
+    if (!preview)
+    {
+      lastRayCast.index = f;
+      lastRayCast.rays = mapper->GetLastRaysCast();
+      lastRayCast.samples = mapper->GetLastSamples();
+      lastRayCast.samplesPerRay = mapper->GetLastSamplesPerRay();
+      lastRayCast.oracleSamplesPerRay = mapper->GetLastOracleSamplesPerRay();
+    }
   }
-  std::cout << "rays cast " << mapper->GetLastRaysCast() << ", samples " << mapper->GetLastSamples()
-            << "\n";
+  if (reusedFrames > 0)
+  {
+    std::cout << reusedFrames << " frame(s) reused the image before them (inputs unchanged; "
+              << "--turn moves the camera between frames)\n";
+  }
+  if (lastRayCast.index >= 0)
+  {
+    std::printf("last ray-cast frame (%d): rays cast %lld, samples %lld (%.1f per ray; an ideal "
+                "skipper would take %.1f)\n",
+      lastRayCast.index, static_cast<long long>(lastRayCast.rays),
+      static_cast<long long>(lastRayCast.samples), lastRayCast.samplesPerRay,
+      lastRayCast.oracleSamplesPerRay);
+  }
+  else
+  {
+    std::cout << "no frame cast rays\n";
+  }
 
   if (!output.empty())
   {

@@ -3,14 +3,18 @@
 
     /usr/bin/python3 render_volume.py [volume.vti|.mha|.mhd|.nrrd] [--output image.png]
         [--size 512] [--transfer-function steep|smooth] [--parallel] [--no-shade]
-        [--frames 3] [--window]
+        [--frames 3] [--turn 0.5] [--window]
 
 Needs the project's Python package on PYTHONPATH (build/lib/python3.11/site-packages, or the
-install tree's). Prints the per-pass times of the paper's Table 1 for each frame.
+install tree's). Prints the per-pass times of the paper's Table 1 for each frame. The camera
+turns by --turn degrees between frames and reaches the view at the last frame (the one written),
+so that every frame casts its rays; a frame whose inputs are all unchanged reuses the last image
+and is labelled "reused" (--turn 0 shows it). The summary is that of the last ray-cast frame.
 """
 import argparse
 import os
 import sys
+import time
 
 import vtk  # noqa: F401
 from vtkmodules.vtkIOImage import vtkMetaImageReader, vtkNrrdReader, vtkPNGWriter
@@ -52,6 +56,8 @@ def main():
     parser.add_argument("--parallel", action="store_true")
     parser.add_argument("--no-shade", action="store_true")
     parser.add_argument("--frames", type=int, default=3)
+    parser.add_argument("--turn", type=float, default=0.5,
+                        help="degrees the camera turns between frames (0: a fixed camera)")
     parser.add_argument("--window", action="store_true")
     args = parser.parse_args()
     if not args.window and not args.output:
@@ -96,15 +102,42 @@ def main():
     camera.OrthogonalizeViewUp()
     renderer.ResetCameraClippingRange()
 
-    print("frame  #Smp  TexRnd  ZbOps  RayCast  Display  Total  (seconds, %dx%d)"
-          % (args.size, args.size))
-    for frame in range(max(1, args.frames)):
+    frames = max(1, args.frames)
+    camera.Azimuth((frames - 1) * args.turn)  # the last frame is at the view itself
+    renderer.ResetCameraClippingRange()
+
+    print("frame  kind      render s  #Smp  TexRnd  ZbOps  RayCast  Display  Total  (seconds, "
+          "%dx%d, camera turning %g degrees a frame)" % (args.size, args.size, args.turn))
+    last_ray_cast, reused = None, 0
+    for frame in range(frames):
+        if frame > 0 and args.turn:
+            camera.Azimuth(-args.turn)
+            renderer.ResetCameraClippingRange()
+        start = time.perf_counter()
         window.Render()
-        print("%5d %5.1f %7.3f %6.3f %8.3f %8.3f %6.3f" % (
-            frame, mapper.GetLastSamplesPerRay(), mapper.GetLastPassOneTime(),
-            mapper.GetLastReadBackTime(), mapper.GetLastRayCastTime(),
-            mapper.GetLastDisplayTime(), mapper.GetLastTotalTime()))
-    print("rays cast %d, samples %d" % (mapper.GetLastRaysCast(), mapper.GetLastSamples()))
+        seconds = time.perf_counter() - start
+        if mapper.GetLastFrameReused():
+            # Nothing was cast: the pass figures would be zeros, not this view's cost.
+            reused += 1
+            print("%5d  %-8s %9.3f %5s %7s %6s %8s %8s %6s" % ((frame, "reused", seconds) +
+                                                              ("-",) * 6))
+            continue
+        preview = mapper.GetLastFrameWasPreview()
+        print("%5d  %-8s %9.3f %5.1f %7.3f %6.3f %8.3f %8.3f %6.3f" % (
+            frame, "preview" if preview else "ray cast", seconds, mapper.GetLastSamplesPerRay(),
+            mapper.GetLastPassOneTime(), mapper.GetLastReadBackTime(),
+            mapper.GetLastRayCastTime(), mapper.GetLastDisplayTime(), mapper.GetLastTotalTime()))
+        if not preview:
+            last_ray_cast = (frame, mapper.GetLastRaysCast(), mapper.GetLastSamples(),
+                             mapper.GetLastSamplesPerRay(), mapper.GetLastOracleSamplesPerRay())
+    if reused:
+        print("%d frame(s) reused the image before them (inputs unchanged; --turn moves the "
+              "camera between frames)" % reused)
+    if last_ray_cast:
+        print("last ray-cast frame (%d): rays cast %d, samples %d (%.1f per ray; an ideal "
+              "skipper would take %.1f)" % last_ray_cast)
+    else:
+        print("no frame cast rays")
 
     if args.output:
         grab = vtkWindowToImageFilter()
