@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs everything, builds, and runs the benchmark: the quick run by default (under 3 minutes,
-# results in Testing/Benchmarks/results-quick/), or the full run with --full (about an hour,
-# results in Testing/Benchmarks/results/). Further options go to benchmark.py (see its --help).
+# Installs everything, builds, and runs the benchmark: the quick run by default (about 5 minutes,
+# results in Testing/Benchmarks/results-quick/), or the full run with --full (about 2.5 hours,
+# results in Testing/Benchmarks/results/). The first run also creates the virtual environment of
+# the optimised peers (pip vtk==9.7.2 and numpy, in ~/.cache/hybridvolume/ unless --peer-venv
+# says otherwise). Further options go to benchmark.py (see its --help).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/Scripts/install-dependencies.sh"

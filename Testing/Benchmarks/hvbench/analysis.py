@@ -203,14 +203,19 @@ def pass_shares(run):
 
 
 def thread_scaling(report):
-    """Per case: our mapper's still frame with 1 thread over the one with 2."""
+    """Per case: our mapper's still frame with 1 thread over the one with 2, and the same for
+    its ray casting alone (NumberOfThreads sets pass 2's threads; pass 1 runs in OpenGL, on
+    llvmpipe's own threads here)."""
     voxels, rows = table1_distance(report), []
     for case_id in case_ids(report):
         one, two = (run_at(report["runs"], case_id, name, voxels) for name in THREAD_SCALING)
         if one and two:
+            ray_cast = [(run.get("passes") or {}).get("raycast_s") for run in (one, two)]
             rows.append({"case": case_id, "one_thread_s": one["still_median_s"],
                          "two_threads_s": two["still_median_s"],
-                         "speed_up": one["still_median_s"] / two["still_median_s"]})
+                         "speed_up": one["still_median_s"] / two["still_median_s"],
+                         "ray_cast_speed_up": ray_cast[0] / ray_cast[1]
+                         if all(ray_cast) else None})
     return rows
 
 
@@ -275,7 +280,9 @@ def headline(report):
     figures["pass_one_share"] = spread([share["texrnd_s"] for share in shares if share])
     figures["read_back_share"] = spread([share["zbops_s"] for share in shares if share])
     figures["ray_cast_share"] = spread([share["raycast_s"] for share in shares if share])
-    figures["thread_speed_up"] = spread([row["speed_up"] for row in thread_scaling(report)])
+    scaling = thread_scaling(report)
+    figures["thread_speed_up"] = spread([row["speed_up"] for row in scaling])
+    figures["ray_cast_thread_speed_up"] = spread([row["ray_cast_speed_up"] for row in scaling])
     memory = fresh_memory(report)
     figures["memory_ours_mib"] = spread([row["ours_mib"] for row in memory])
     figures["memory_peer_mib"] = spread([row["peer_mib"] for row in memory])
@@ -364,16 +371,21 @@ def headline_lines(report):
                          100 * figures["ray_cast_share"]["median"]))
     if figures["thread_speed_up"]:
         found = figures["thread_speed_up"]
+        ray_cast = figures["ray_cast_thread_speed_up"]
         lines.append("2-thread speed-up of our mapper (1-thread still frame / 2-thread) at %g "
-                     "voxel: %.2fx (geometric mean over %d cases, range %.2f-%.2fx)." % (
-                         voxels, found["geomean"], found["n"], found["min"], found["max"]))
+                     "voxel: %.2fx (geometric mean over %d cases, range %.2f-%.2fx); of its ray "
+                     "casting alone (RayCast): %s." % (
+                         voxels, found["geomean"], found["n"], found["min"], found["max"],
+                         "%.2fx (range %.2f-%.2fx)" % (ray_cast["geomean"], ray_cast["min"],
+                                                       ray_cast["max"]) if ray_cast else "-"))
     else:
         lines.append("2-thread speed-up: not measured in this run.")
     if figures["memory_ours_mib"] or figures["memory_peer_mib"]:
         ours, peer, ratio = (figures["memory_ours_mib"], figures["memory_peer_mib"],
                              figures["memory_ratio"])
         lines.append("Peak added memory, each alone in a fresh process, at %g voxel: ours %s "
-                     "MiB, pip fixed-point %s MiB (medians over the cases); ours / fixed-point "
+                     "MiB, pip fixed-point %s MiB (medians over the data sets); ours / "
+                     "fixed-point "
                      "%s." % (voxels, "%.0f" % ours["median"] if ours else "-",
                               "%.0f" % peer["median"] if peer else "-",
                               "%.2fx (range %s)" % (ratio["median"], _range(ratio, format_ratio))

@@ -12,6 +12,7 @@ results.md and the plots. --remake rebuilds results.md and the plots from a resu
 import argparse
 import datetime
 import os
+import shutil
 import sys
 import tempfile
 import time
@@ -31,7 +32,7 @@ MODES = {
         "transfer_functions": scenes.ALL_TRANSFER_FUNCTIONS,
         "sample_distances": [2.0, 1.0, 0.5, 0.25],
         "size": 512,
-        "frames": 5,
+        "frames": 3,
         "rounds": 2,
         "renderers": renderers.DEFAULT_RENDERERS,
         "output_dir": os.path.join(BENCHMARK_DIR, "results"),
@@ -42,7 +43,7 @@ MODES = {
         "transfer_functions": scenes.ALL_TRANSFER_FUNCTIONS,
         "sample_distances": [2.0, 1.0, 0.5],
         "size": 256,
-        "frames": 3,
+        "frames": 2,
         "rounds": 2,
         # Debian's GPU mapper (the slowest renderer here, and not a headline peer) is left out.
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
@@ -134,6 +135,11 @@ class RunSettings:
         return sum(len(scenes.views_for(dataset, self.views)) for dataset in self.datasets) * len(
             self.transfer_functions)
 
+    def frames_for(self, renderer):
+        """Still frames per round: every run gets frames x rounds of them in all, those of the
+        renderers that run in the first round only all in that round."""
+        return self.frames if renderer.rounds == "all" else self.frames * self.rounds
+
     def distances_for(self, renderer):
         return (self.sample_distances if renderer.distances == "all"
                 else [self.table1_distance])
@@ -209,8 +215,11 @@ class Case:
         self.errors = {}
 
     def add_round(self, context, name, voxels, record, pixels):
+        """Adds one round's record of a run; `pixels` (its last still frame, or a function that
+        reads it) gives the run's error where it has none yet."""
         key = (name, voxels)
         if key not in self.errors:
+            pixels = pixels() if callable(pixels) else pixels
             self.errors[key] = (references.compare_images(context.comparator_class, pixels,
                                                           self.reference_image)
                                 if self.reference_image is not None else None)
@@ -234,12 +243,12 @@ def own_round(context, case, round_index):
     """This process's runs of one round: our mapper (and, in the first round, the extras)."""
     settings = context.settings
     for renderer, voxels in settings.plan("own", round_index, case.iso_surface):
-        extra = (preview_frames(settings.frames)
+        extra = (preview_frames(settings.frames_for(renderer))
                  if renderer.name == renderers.HEADLINE_RENDERER and round_index == 0 and
                  voxels == settings.table1_distance and not case.iso_surface else None)
         record, pixels = measurement.measure_run(
             context.stage, case.scene, case.image, case.prop, renderer, vtk, hybridvolume,
-            voxels, settings.frames, extra)
+            voxels, settings.frames_for(renderer), extra)
         case.add_round(context, renderer.name, voxels, record, pixels)
 
 
@@ -252,19 +261,24 @@ def peer_round(context, case, round_index):
     planned = context.settings.plan("pip", round_index, case.iso_surface)
     if not planned or context.peer_python is None:
         return
-    job = {"scene": case.scene, "frames": context.settings.frames,
-           "runs": [{"renderer": renderer.name, "sample_distance_voxels": voxels}
+    job = {"scene": case.scene,
+           "runs": [{"renderer": renderer.name, "sample_distance_voxels": voxels,
+                     "frames": context.settings.frames_for(renderer)}
                     for renderer, voxels in planned]}
-    result = peers.run_job(context.peer_python, job, context.work_dir, PEER_TIMEOUT_S)
-    context.note_peer_process(result)
-    for message in result["errors"]:
-        context.problem("%s, peer process: %s" % (case.id, message))
-    for record in result["runs"]:
-        case.add_round(context, record["renderer"], record["sample_distance_voxels"], record,
-                       peer_image(record["image_file"]))
-        if record.get("camera_drift", 0.0) > 1e-9:
-            context.problem("%s, %s: the peer process's camera moved by %g while rendering" % (
-                case.id, record["renderer"], record["camera_drift"]))
+
+
+    def read(result):
+        context.note_peer_process(result)
+        for message in result["errors"]:
+            context.problem("%s, peer process: %s" % (case.id, message))
+        for record in result["runs"]:
+            case.add_round(context, record["renderer"], record["sample_distance_voxels"],
+                           record, lambda path=record["image_file"]: peer_image(path))
+            if record.get("camera_drift", 0.0) > 1e-9:
+                context.problem("%s, %s: the peer process's camera moved by %g while "
+                                "rendering" % (case.id, record["renderer"],
+                                               record["camera_drift"]))
+    peers.run_job(context.peer_python, job, context.work_dir, PEER_TIMEOUT_S, read)
 
 
 def fresh_process_memory(context, case):
@@ -278,12 +292,13 @@ def fresh_process_memory(context, case):
             not case.iso_surface:
         jobs.append(("pip-fixed-point", context.peer_python, False))
     for name, python, own in jobs:
-        job = {"scene": case.scene, "frames": context.settings.frames,
-               "runs": [{"renderer": name, "sample_distance_voxels": voxels}],
+        job = {"scene": case.scene,
+               "runs": [{"renderer": name, "sample_distance_voxels": voxels,
+                         "frames": context.settings.frames}],
                "build_dir": context.settings.build_dir if own else None}
         try:
             result = peers.run_job(python, job, context.work_dir, PEER_TIMEOUT_S,
-                                   keep_pythonpath=own)
+                                   lambda found: found, keep_pythonpath=own)
         except BenchmarkError as error:
             context.problem("%s, fresh-process memory of %s: %s" % (case.id, name, error))
             continue
@@ -348,7 +363,8 @@ def benchmark_case(context, image, data_info, transfer_function, view):
     memory = case.record.get("fresh_process_memory") or {}
     if memory:
         progress("  fresh-process peak added memory: " + ", ".join(
-            "%s %+.0f MiB" % (name, figures["memory"]["peak_growth_mib"] or float("nan"))
+            "%s %s MiB" % (name, "?" if figures["memory"]["peak_growth_mib"] is None
+                           else "%+.0f" % figures["memory"]["peak_growth_mib"])
             for name, figures in memory.items()))
 
 
@@ -531,6 +547,7 @@ def run_benchmark(settings, arguments):
                 write_json(report, settings.output_dir)  # what a long run has so far
         del image
 
+    shutil.rmtree(context.work_dir, ignore_errors=True)
     report["benchmark"]["partial"] = False
     report["benchmark"]["finished"] = datetime.datetime.now().isoformat(timespec="seconds")
     report["benchmark"]["wall_s"] = time.perf_counter() - wall_start
@@ -587,8 +604,9 @@ def parse_arguments(argv):
         description="Time against error: vtkHybridVolumeMapper next to VTK's own volume "
                     "mappers (the pip wheel's, in a peer process, and Debian's -O0 build).",
         epilog="Modes: the full run (default) renders %s x %s TFs x %s views at sample distances "
-               "%s voxel, %dx%d, %d rounds of %d still frames; --quick renders %s x %s x %s at "
-               "%s voxel, %dx%d, %d rounds of %d still frames (about 5 minutes here). Every "
+               "%s voxel, %dx%d, %d rounds of %d still frames (about 2.5 hours here); --quick "
+               "renders %s x %s x %s at %s voxel, %dx%d, %d rounds of %d still frames (about 5 "
+               "minutes here). Every "
                "option above overrides the mode's choice. Outputs: results.json, results.md, "
                "pareto_<data>.png, passes.png, ratios.png, scenes/<case>.json." % (
                    ", ".join(full["datasets"]), len(full["transfer_functions"]),
@@ -625,7 +643,9 @@ def parse_arguments(argv):
                             " ".join(renderers.DEFAULT_RENDERERS)))
     parser.add_argument("--sample-distances", nargs="+", type=float, metavar="VOXELS",
                         help="sample distances in voxels (times the smallest spacing)")
-    parser.add_argument("--frames", type=int, help="still frames per run and round (full: 5)")
+    parser.add_argument("--frames", type=int,
+                        help="still frames per run and round (full: 3, quick: 2); a renderer "
+                             "that runs in the first round only takes frames x rounds there")
     parser.add_argument("--rounds", type=int,
                         help="interleaved rounds per case (peer batch, ours, peer batch, ours, "
                              "...; default 2)")

@@ -9,8 +9,8 @@ pure-Python modules (scenes, renderers, measurement, machine), never the project
 module: the project is built against Debian's VTK 9.2 and cannot be loaded beside the wheel's.
 
 JOB.json holds the scene description ("scene", see hvbench.scenes), the runs ("runs": renderer
-name and sample distance in voxels, in order), the number of still frames ("frames"), where the
-images go ("image_dir") and where the result goes ("result_file"). Each run is measured exactly
+name, sample distance in voxels and number of still frames, in order), where the images go
+("image_dir") and where the result goes ("result_file"). Each run is measured exactly
 as the benchmark measures its own renderers (hvbench.measurement.measure_run) in one offscreen
 window of the scene's size; the last still frame's RGB pixels are saved as .npy (unsigned char,
 bottom-up rows, as vtkWindowToImageFilter reads them) so that the benchmark computes the error
@@ -79,7 +79,7 @@ def run_job(job):
             if renderer.family == "hybrid" and hybridvolume is None:
                 raise BenchmarkError("%s needs the project's package (build_dir)" % name)
             record, pixels = measurement.measure_run(stage, scene, image, prop, renderer, vtk,
-                                                     hybridvolume, voxels, job["frames"])
+                                                     hybridvolume, voxels, item["frames"])
             record["camera_drift"] = camera_drift(stage, scene["camera"])
             image_file = os.path.join(job["image_dir"], "%s-%g.npy" % (name, voxels))
             numpy.save(image_file, pixels_to_numpy(numpy, numpy_support, pixels))

@@ -10,6 +10,7 @@ ensure_environment() creates the virtual environment where it is missing (Debian
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -102,15 +103,23 @@ def check_interpreter(python):
     return python, versions
 
 
-def run_job(python, job, work_dir, timeout_s, keep_pythonpath=False):
-    """Runs peer.py with `python` on one job (see peer.py) and returns its result. The job's
-    image folder and result file are put under work_dir."""
+def run_job(python, job, work_dir, timeout_s, read, keep_pythonpath=False):
+    """Runs peer.py with `python` on one job (see peer.py) and returns read(result), where
+    result is what peer.py wrote. The job's files (its images included) live in a folder under
+    work_dir until read() has returned."""
     os.makedirs(work_dir, exist_ok=True)
     folder = tempfile.mkdtemp(prefix="job-", dir=work_dir)
     job = dict(job, image_dir=os.path.join(folder, "images"),
                result_file=os.path.join(folder, "result.json"))
     job_file = os.path.join(folder, "job.json")
-    scenes.save_json(job, job_file)
+    try:
+        scenes.save_json(job, job_file)
+        return read(_run_job_file(python, job, job_file, timeout_s, keep_pythonpath))
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+def _run_job_file(python, job, job_file, timeout_s, keep_pythonpath):
     environment = dict(os.environ) if keep_pythonpath else peer_environment(python)
     environment["VTK_SMP_BACKEND_IN_USE"] = "STDThread"
     try:

@@ -25,8 +25,9 @@ READING_GUIDE = """\
   rounds' still frames; ratios are ratios of those medians.
 - **Times** are wall-clock seconds around `vtkRenderWindow::Render()`, one offscreen window of
   `{size}x{size}` pixels per process, one renderer at a time. *first*: the first frame of a
-  fresh mapper (its set-up included; median over the rounds); *median* and *min*: {frames}
-  still frames per round, between which the camera turns by {jitter:g} degree and back (so that
+  fresh mapper (its set-up included; median over the rounds); *median* and *min*: over
+  {frames} still frames per round ({all_frames} in the one round of a first-round-only
+  renderer), between which the camera turns by {jitter:g} degree and back (so that
   no renderer can show its last image again; the last one, whose pixels are kept, is at the
   exact camera); *TF edit*: the frame right after one node of the scalar opacity function is
   lowered by 2%. On these shared machines times drift: compare ratios within one run.
@@ -219,12 +220,17 @@ def thread_section(report):
     if not rows:
         return ""
     return ("## Thread scaling of our mapper (%g voxel)\n\nSetNumberOfThreads(1) against "
-            "SetNumberOfThreads(2), interleaved in every round; this machine has %s cores.\n\n"
+            "SetNumberOfThreads(2), interleaved in every round; this machine has %s cores, "
+            "shared with whatever else runs on it. The setting is pass 2's: pass 1 runs in "
+            "OpenGL (on llvmpipe's own threads here), so the frame's speed-up is bounded by "
+            "the ray-casting share.\n\n"
             % (analysis.table1_distance(report),
                report["machine"].get("cores_available_to_process", "?")) +
-            markdown_table(["case", "1 thread s", "2 threads s", "speed-up"], [
+            markdown_table(["case", "1 thread s", "2 threads s", "speed-up",
+                            "RayCast speed-up"], [
                 [row["case"], format_seconds(row["one_thread_s"]),
-                 format_seconds(row["two_threads_s"]), "%.2fx" % row["speed_up"]]
+                 format_seconds(row["two_threads_s"]), "%.2fx" % row["speed_up"],
+                 "-" if row["ray_cast_speed_up"] is None else "%.2fx" % row["ray_cast_speed_up"]]
                 for row in rows]))
 
 
@@ -324,6 +330,7 @@ def markdown_report(report):
            machine_section(report), "\n",
            READING_GUIDE.format(
                headline=HEADLINE_RENDERER, size=settings["size"], frames=settings["frames"],
+               all_frames=settings["frames"] * settings["rounds"],
                rounds=settings["rounds"], step_fraction=settings["step_fraction"],
                table1=analysis.table1_distance(report),
                jitter=measurement.JITTER_DEGREES,
