@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what HybridVolume builds, tests and renders with on Debian 12: ParaView 5.11's VTK
 # (C++ headers, CMake package, Python), GLM, GLEW and MPI headers (needed by that CMake package),
-# Xvfb for rendering without a display, and the compilers and tools.
+# Xvfb for rendering without a display, the compilers and tools, and Python's venv module (the
+# benchmark puts the optimised pip-wheel VTK peers in a virtual environment of their own).
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build git
@@ -10,7 +11,7 @@ packages=(
   qtxmlpatterns5-dev-tools
   libglm-dev libglew-dev libopenmpi-dev
   xvfb xauth
-  python3-numpy python3-matplotlib
+  python3-numpy python3-matplotlib python3-venv
 )
 missing=()
 for p in "${packages[@]}"; do

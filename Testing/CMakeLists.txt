@@ -53,6 +53,29 @@ add_test(NAME Examples.Cxx.RenderVolumeFixedCamera
 set_tests_properties(Examples.Cxx.RenderVolumeFixedCamera PROPERTIES
   LABELS "HybridVolume;examples"
   PASS_REGULAR_EXPRESSION "1  reused.*last ray-cast frame \\(0\\): rays cast [1-9][0-9]*.*Wrote")
+# The benchmark (Testing/Benchmarks), a test of its code paths, never of its figures: a tiny run
+# with every step (scene description, reference, interleaved rounds, thread scaling, the peer
+# process, fresh-process memory, report, plots) where the "peer" interpreter is Debian's own
+# Python, so that no pip wheel is needed; and --remake of the committed results.
+add_test(NAME Benchmarks.Smoke
+  COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/benchmark.py" --build-dir "${CMAKE_BINARY_DIR}"
+    --datasets engine --transfer-functions steep --views oblique --sample-distances 2 1
+    --size 48 --frames 1 --rounds 2
+    --renderers hybrid-s1 hybrid-t1 hybrid-t2 pip-fixed-point pip-gpu pip-smart fixed-point
+    --peer-python "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    --cache-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-cache"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-smoke")
+set_tests_properties(Benchmarks.Smoke PROPERTIES LABELS "HybridVolume;benchmark" TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
+  FAIL_REGULAR_EXPRESSION "PROBLEM")
+add_test(NAME Benchmarks.Remake
+  COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/benchmark.py"
+    --remake "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/results/results.json"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-remake")
+set_tests_properties(Benchmarks.Remake PROPERTIES LABELS "HybridVolume;benchmark"
+  PASS_REGULAR_EXPRESSION "Remade from .*HEADLINE")
 add_test(NAME Examples.Cxx.RenderVolumeAnalytic
   COMMAND HybridVolumeRender "${CMAKE_BINARY_DIR}/no-such-volume.vti" --size 64 --frames 1
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_analytic.png")
