@@ -36,7 +36,7 @@ def default_environment_dir():
     return os.path.join(cache, "hybridvolume", "peer-venv-vtk-" + PINNED_VTK_VERSION)
 
 
-def peer_environment(python):
+def peer_environment():
     """The environment of a peer process: no PYTHONPATH (Debian's VTK or the project's package
     must not shadow the wheel), vtkSMPTools on STDThread."""
     environment = dict(os.environ)
@@ -52,7 +52,7 @@ def probe(python):
         return None
     try:
         found = subprocess.run([python, "-c", _PROBE], capture_output=True, text=True,
-                               timeout=300, env=peer_environment(python))
+                               timeout=300, env=peer_environment())
     except (OSError, subprocess.TimeoutExpired):
         return None
     if found.returncode != 0:
@@ -83,7 +83,7 @@ def ensure_environment(folder, progress, base_python=None):
                                                             folder))
     installed = subprocess.run([python, "-m", "pip", "install", "--disable-pip-version-check",
                                 "--quiet"] + PEER_REQUIREMENTS, capture_output=True, text=True,
-                               env=peer_environment(python))
+                               env=peer_environment())
     if installed.returncode != 0:
         raise BenchmarkError("pip install %s into %s failed: %s" % (
             " ".join(PEER_REQUIREMENTS), folder, installed.stderr.strip()[-2000:]))
@@ -120,7 +120,7 @@ def run_job(python, job, work_dir, timeout_s, read, keep_pythonpath=False):
 
 
 def _run_job_file(python, job, job_file, timeout_s, keep_pythonpath):
-    environment = dict(os.environ) if keep_pythonpath else peer_environment(python)
+    environment = dict(os.environ) if keep_pythonpath else peer_environment()
     environment["VTK_SMP_BACKEND_IN_USE"] = "STDThread"
     try:
         finished = subprocess.run([python, PEER_SCRIPT, job_file], capture_output=True,
