@@ -9,8 +9,8 @@ import matplotlib.pyplot as pyplot  # noqa: E402
 from . import analysis, renderers  # noqa: E402
 
 RENDERER_STYLES = {  # colour, marker
-    "hybrid-s1": ("tab:red", "o"), "hybrid-s2": ("tab:pink", "v"),
-    "hybrid-s4": ("tab:orange", "s"), "hybrid-nobounds": ("tab:brown", "^"),
+    "hybrid-s1": ("tab:red", "o"), "hybrid-b4": ("tab:pink", "v"),
+    "hybrid-b16": ("tab:orange", "s"), "hybrid-nobounds": ("tab:brown", "^"),
     "hybrid-slices": ("tab:purple", "X"), "hybrid-t1": ("lightcoral", "1"),
     "hybrid-t2": ("indianred", "2"),
     "pip-fixed-point": ("tab:blue", "D"), "pip-gpu": ("tab:green", "P"),

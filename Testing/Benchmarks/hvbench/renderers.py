@@ -39,13 +39,18 @@ def all_cores():
 # ------------------------------------------------------------------------------------------------
 # This project's mapper
 # ------------------------------------------------------------------------------------------------
-def hybrid_factory(slice_distance=1, use_pass_one_bounds=True, scalar_slices=False, threads=0):
+def hybrid_factory(brick_size=None, skipping=True, scalar_slices=False, threads=0):
+    """The mapper at its defaults but for the named settings; skipping=False turns every skip off
+    (pass-1 bounds and empty-space leaping): the same ray caster, entry to exit."""
     def create(vtk, hybridvolume, image, world_sample_distance):
         mapper = hybridvolume.vtkHybridVolumeMapper()
         mapper.SetInputData(image)
         mapper.SetSampleDistance(world_sample_distance)
-        mapper.SetSliceDistance(slice_distance)
-        mapper.SetUsePassOneBounds(use_pass_one_bounds)
+        if brick_size is not None:
+            mapper.SetBrickSize(brick_size)
+        mapper.SetUsePassOneBounds(skipping)
+        if hasattr(mapper, "SetUseEmptySpaceLeaping"):
+            mapper.SetUseEmptySpaceLeaping(skipping)
         if scalar_slices:
             mapper.SetPassOneModeToScalarSlices()  # the paper's pass 1, view-independent slices
         mapper.SetNumberOfThreads(threads)
@@ -152,16 +157,16 @@ def smart_statistics(mapper):
 
 
 RENDERERS = collections.OrderedDict((renderer.name, renderer) for renderer in [
-    Renderer("hybrid-s1", "HybridVolume, slice distance 1", "hybrid", hybrid_factory(1),
-             "all", "all", hybrid_statistics),
-    Renderer("hybrid-s2", "HybridVolume, slice distance 2", "hybrid", hybrid_factory(2),
+    Renderer("hybrid-s1", "HybridVolume, defaults (brick faces, leaping)", "hybrid",
+             hybrid_factory(), "all", "all", hybrid_statistics),
+    Renderer("hybrid-b4", "HybridVolume, bricks of 4 cells", "hybrid", hybrid_factory(4),
              "first", "all", hybrid_statistics),
-    Renderer("hybrid-s4", "HybridVolume, slice distance 4", "hybrid", hybrid_factory(4),
+    Renderer("hybrid-b16", "HybridVolume, bricks of 16 cells", "hybrid", hybrid_factory(16),
              "first", "all", hybrid_statistics),
     Renderer("hybrid-slices", "HybridVolume, pass 1 = the paper's scalar slices", "hybrid",
              hybrid_factory(scalar_slices=True), "first", "all", hybrid_statistics),
-    Renderer("hybrid-nobounds", "HybridVolume, pass-1 bounds off", "hybrid",
-             hybrid_factory(use_pass_one_bounds=False), "first", "all", hybrid_statistics),
+    Renderer("hybrid-nobounds", "HybridVolume, every skip off (no pass-1 bounds, no leaping)",
+             "hybrid", hybrid_factory(skipping=False), "first", "all", hybrid_statistics),
     Renderer("hybrid-t1", "HybridVolume, 1 thread", "hybrid", hybrid_factory(threads=1),
              "all", "table1", hybrid_statistics),
     Renderer("hybrid-t2", "HybridVolume, 2 threads", "hybrid", hybrid_factory(threads=2),
@@ -184,14 +189,15 @@ RENDERERS = collections.OrderedDict((renderer.name, renderer) for renderer in [
 # The renderer whose figures stand for "this project" in the headline: the mapper's defaults.
 HEADLINE_RENDERER = "hybrid-s1"
 HEADLINE_PEERS = ["pip-fixed-point", "pip-gpu", "pip-smart"]
-# Each pass-1 mode of the mapper (brick ranges, the default; the paper's scalar slices), the same
-# ray caster without pass-1 bounds, thread scaling, the pip peers and Debian's.
+# Each pass-1 mode of the mapper (brick faces, the default; the paper's scalar slices), the same
+# ray caster with every skip off, thread scaling, the pip peers and Debian's.
 DEFAULT_RENDERERS = ["hybrid-s1", "hybrid-slices", "hybrid-nobounds", "hybrid-t1", "hybrid-t2",
                      "pip-fixed-point", "pip-gpu", "pip-smart", "fixed-point", "gpu"]
 # The fixed-point mapper has no iso-surface mode.
 NO_ISO_SURFACE = {"fixed-point", "pip-fixed-point"}
 
-MAPPER_SETTINGS = ["SampleDistance", "SliceDistance", "UsePassOneBounds", "AlphaTestThreshold",
+MAPPER_SETTINGS = ["SampleDistance", "SliceDistance", "BrickSize", "UsePassOneBounds",
+                   "UseEmptySpaceLeaping", "AlphaTestThreshold",
                    "EarlyRayTerminationOpacity", "RefinementThreshold", "ReuseUnchangedFrames",
                    "NumberOfThreads", "AutoAdjustSampleDistances", "ImageSampleDistance",
                    "LockSampleDistanceToInputSpacing", "UseJittering", "RequestedRenderMode",

@@ -6,7 +6,7 @@ from .analysis import (format_distance, format_psnr, format_ratio, format_second
 READING_GUIDE = """\
 ## How to read this
 
-- **Renderers.** `{headline}` is this project's mapper at its defaults (brick-range pass 1);
+- **Renderers.** `{headline}` is this project's mapper at its defaults (brick-face pass 1, empty-space leaping);
   the other `hybrid-*` rows are its other pass-1 modes and thread counts. `pip-*` are VTK's
   mappers from the optimised pip wheel ({pip_vtk}), each rendered by a separate peer process
   (`hvbench/peer.py`) from the same scene description (`scenes/<case>.json`: data file, scalar
