@@ -47,6 +47,10 @@ find_package(VTK 9.1 REQUIRED
 find_package(glm REQUIRED)
 message(STATUS "HybridVolume: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
+option(HYBRIDVOLUME_KERNEL_BENCHMARK
+  "Build the pass-2 kernels' microbenchmark (hvKernelBenchmark) where Google Benchmark is found"
+  ON)
+
 set(hybridvolume_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/HybridVolume")
 
 add_subdirectory(Rendering/Core)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what HybridVolume builds, tests and renders with on Debian 12: ParaView 5.11's VTK
 # (C++ headers, CMake package, Python), GLM, GLEW and MPI headers (needed by that CMake package),
-# Xvfb for rendering without a display, and the compilers and tools.
+# Xvfb for rendering without a display, Google Benchmark (the optional kernel microbenchmark),
+# and the compilers and tools.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build git
@@ -10,6 +11,7 @@ packages=(
   qtxmlpatterns5-dev-tools
   libglm-dev libglew-dev libopenmpi-dev
   xvfb xauth
+  libbenchmark-dev
   python3-numpy python3-matplotlib
 )
 missing=()
