@@ -9,9 +9,100 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+// SSE2 (every x86-64 CPU) for the ray caster's float sampling and gradients; HV_VOLUME_SCALAR=1
+// selects the portable code that other CPUs run (the tests build both).
+#if !defined(HV_VOLUME_SCALAR) && (defined(__SSE2__) || defined(_M_X64))
+#define HV_VOLUME_SSE2 1
+#include <emmintrin.h>
+#else
+#define HV_VOLUME_SSE2 0
+#endif
 
 namespace hv
 {
+#if HV_VOLUME_SSE2
+namespace simd
+{
+/// Four voxels (p[0], p[1], q[0], q[1]) as floats: the conversion is exact for every type, as
+/// static_cast<float> is.
+inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
+{
+  std::uint16_t a;
+  std::uint16_t b;
+  std::memcpy(&a, p, 2);
+  std::memcpy(&b, q, 2);
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i v = _mm_cvtsi32_si128(static_cast<int>(a | (static_cast<std::uint32_t>(b) << 16)));
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
+}
+inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
+{
+  std::int32_t a;
+  std::int32_t b;
+  std::memcpy(&a, p, 4);
+  std::memcpy(&b, q, 4);
+  const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
+  return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
+}
+inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
+{
+  std::int32_t a;
+  std::int32_t b;
+  std::memcpy(&a, p, 4);
+  std::memcpy(&b, q, 4);
+  const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
+}
+inline __m128 pairs(const float* p, const float* q)
+{
+  double a;
+  double b;
+  std::memcpy(&a, p, 8);
+  std::memcpy(&b, q, 8);
+  return _mm_castpd_ps(_mm_unpacklo_pd(_mm_set_sd(a), _mm_set_sd(b)));
+}
+
+/// Four consecutive voxels p[0..3] as floats.
+inline __m128 row(const std::uint8_t* p)
+{
+  std::int32_t a;
+  std::memcpy(&a, p, 4);
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i v = _mm_cvtsi32_si128(a);
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
+}
+inline __m128 row(const std::int16_t* p)
+{
+  const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+  return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
+}
+inline __m128 row(const std::uint16_t* p)
+{
+  const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
+}
+inline __m128 row(const float* p)
+{
+  return _mm_loadu_ps(p);
+}
+
+template <int Lane>
+__m128 broadcast(__m128 v)
+{
+  return _mm_shuffle_ps(v, v, _MM_SHUFFLE(Lane, Lane, Lane, Lane));
+}
+
+/// a + t (b - a), lane by lane: the scalar lerp's operations in the same order (same bits).
+inline __m128 lerp(__m128 a, __m128 b, __m128 t)
+{
+  return _mm_add_ps(a, _mm_mul_ps(t, _mm_sub_ps(b, a)));
+}
+}
+#endif
+
 /// Scalar types the ray caster reads directly, without a converted copy.
 enum class ScalarType
 {
@@ -45,6 +136,11 @@ public:
     , StrideY(static_cast<std::ptrdiff_t>(view.dims.x))
     , StrideZ(static_cast<std::ptrdiff_t>(view.dims.x) * view.dims.y)
   {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      this->LastF[axis] = static_cast<float>(view.dims[axis] - 1);
+      this->LastCellF[axis] = static_cast<float>(view.dims[axis] - 2);
+    }
   }
 
   const glm::ivec3& dims() const { return this->Dims; }
@@ -59,6 +155,12 @@ public:
   template <typename Real>
   Real sample(const glm::vec<3, Real>& p) const
   {
+#if HV_VOLUME_SSE2
+    if constexpr (std::is_same<Real, float>::value)
+    {
+      return this->sampleSse2(p);
+    }
+#endif
     int cell[3];
     Real w[3];
     this->locate(p, cell, w);
@@ -73,27 +175,27 @@ public:
   }
 
   /// Index-space gradient (scalar units per voxel) at p: central differences at the grid points,
-  /// interpolated trilinearly (paper section 3.2).
+  /// interpolated trilinearly (paper section 3.2). Equal to interpolatedGridGradient(p) within
+  /// float rounding: in a cell whose 4x4x4 neighbourhood lies inside the grid, it reads the 32
+  /// distinct voxels of the eight central differences once (instead of 48 reads and 24 divisions)
+  /// and interpolates them axis by axis; at the border it is interpolatedGridGradient itself.
   glm::vec3 gradient(const glm::vec3& p) const
+  {
+#if HV_VOLUME_SSE2
+    return this->gradientSse2(p);
+#else
+    return this->gradientScalar(p);
+#endif
+  }
+
+  /// The definition of gradient(p): the eight grid points' central differences (gridGradient),
+  /// weighted trilinearly. Used at the border, and by the tests as the reference of gradient().
+  glm::vec3 interpolatedGridGradient(const glm::vec3& p) const
   {
     int cell[3];
     float w[3];
     this->locate(p, cell, w);
-    glm::vec3 result(0.0f);
-    for (int c = 0; c < 2; ++c)
-    {
-      const float wz = c ? w[2] : 1.0f - w[2];
-      for (int b = 0; b < 2; ++b)
-      {
-        const float wy = b ? w[1] : 1.0f - w[1];
-        for (int a = 0; a < 2; ++a)
-        {
-          const float weight = (a ? w[0] : 1.0f - w[0]) * wy * wz;
-          result += weight * this->gridGradient(cell[0] + a, cell[1] + b, cell[2] + c);
-        }
-      }
-    }
-    return result;
+    return this->interpolatedGridGradient(cell, w);
   }
 
   /// Index-space gradient of the trilinear field by central differences of one voxel at p itself
@@ -130,6 +232,82 @@ public:
   }
 
 private:
+  /// True where the cell's 4x4x4 neighbourhood (the voxels of its corners' central differences)
+  /// lies inside the grid.
+  bool interior(const int cell[3]) const
+  {
+    return cell[0] >= 1 && cell[0] + 2 < this->Dims[0] && cell[1] >= 1 &&
+      cell[1] + 2 < this->Dims[1] && cell[2] >= 1 && cell[2] + 2 < this->Dims[2];
+  }
+
+  /// gradient() without SIMD: the 32 voxels read once each, interpolated axis by axis.
+  glm::vec3 gradientScalar(const glm::vec3& p) const
+  {
+    int cell[3];
+    float w[3];
+    this->locate(p, cell, w);
+    if (!this->interior(cell))
+    {
+      return this->interpolatedGridGradient(cell, w);
+    }
+    const std::ptrdiff_t sy = this->StrideY;
+    const std::ptrdiff_t sz = this->StrideZ;
+    const T* c = this->Values + cell[0] + cell[1] * sy + cell[2] * sz;
+    // The cell's corners v[a][b][c] (offsets a + b sy + c sz), read once.
+    const float v000 = static_cast<float>(c[0]);
+    const float v100 = static_cast<float>(c[1]);
+    const float v010 = static_cast<float>(c[sy]);
+    const float v110 = static_cast<float>(c[sy + 1]);
+    const float v001 = static_cast<float>(c[sz]);
+    const float v101 = static_cast<float>(c[sz + 1]);
+    const float v011 = static_cast<float>(c[sy + sz]);
+    const float v111 = static_cast<float>(c[sy + sz + 1]);
+    // Along one axis, a line of four voxels lo, v0, v1, hi: the central differences (times 2)
+    // at its two corners, weighted by 1 - t and t. Weighted sums rather than a + t (b - a): no
+    // difference of two differences, which could overflow where the differences do not.
+    auto line = [](float lo, float v0, float v1, float hi, float u, float t)
+    { return u * (v1 - lo) + t * (hi - v0); };
+    auto bilerp = [](float f00, float f10, float f01, float f11, float us, float s, float ut,
+                    float t) { return ut * (us * f00 + s * f10) + t * (us * f01 + s * f11); };
+    const float u[3] = { 1.0f - w[0], 1.0f - w[1], 1.0f - w[2] };
+    auto at = [c](std::ptrdiff_t offset) { return static_cast<float>(c[offset]); };
+    // x: the four lines (b, c), interpolated in y and z.
+    const float gx = bilerp(line(at(-1), v000, v100, at(2), u[0], w[0]),
+      line(at(sy - 1), v010, v110, at(sy + 2), u[0], w[0]),
+      line(at(sz - 1), v001, v101, at(sz + 2), u[0], w[0]),
+      line(at(sy + sz - 1), v011, v111, at(sy + sz + 2), u[0], w[0]), u[1], w[1], u[2], w[2]);
+    // y: the four lines (a, c), interpolated in x and z.
+    const float gy = bilerp(line(at(-sy), v000, v010, at(2 * sy), u[1], w[1]),
+      line(at(1 - sy), v100, v110, at(1 + 2 * sy), u[1], w[1]),
+      line(at(sz - sy), v001, v011, at(sz + 2 * sy), u[1], w[1]),
+      line(at(1 + sz - sy), v101, v111, at(1 + sz + 2 * sy), u[1], w[1]), u[0], w[0], u[2], w[2]);
+    // z: the four lines (a, b), interpolated in x and y.
+    const float gz = bilerp(line(at(-sz), v000, v001, at(2 * sz), u[2], w[2]),
+      line(at(1 - sz), v100, v101, at(1 + 2 * sz), u[2], w[2]),
+      line(at(sy - sz), v010, v011, at(sy + 2 * sz), u[2], w[2]),
+      line(at(1 + sy - sz), v110, v111, at(1 + sy + 2 * sz), u[2], w[2]), u[0], w[0], u[1], w[1]);
+    return 0.5f * glm::vec3(gx, gy, gz);
+  }
+
+  glm::vec3 interpolatedGridGradient(const int cell[3], const float w[3]) const
+  {
+    glm::vec3 result(0.0f);
+    for (int c = 0; c < 2; ++c)
+    {
+      const float wz = c ? w[2] : 1.0f - w[2];
+      for (int b = 0; b < 2; ++b)
+      {
+        const float wy = b ? w[1] : 1.0f - w[1];
+        for (int a = 0; a < 2; ++a)
+        {
+          const float weight = (a ? w[0] : 1.0f - w[0]) * wy * wz;
+          result += weight * this->gridGradient(cell[0] + a, cell[1] + b, cell[2] + c);
+        }
+      }
+    }
+    return result;
+  }
+
   template <typename Real>
   static Real lerp(Real a, Real b, Real t)
   {
@@ -148,10 +326,112 @@ private:
     }
   }
 
+#if HV_VOLUME_SSE2
+  /// locate() for float, three axes at once, with the same results: x = min(max(p, 0), last),
+  /// cell = min(int(x), dims - 2) (as int(min(x, dims - 2)), equal for x >= 0), w = x - cell.
+  /// Returns the cell's first voxel; cell and w are written, w as (w0, w1, w2, 0).
+  const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
+  {
+    const __m128 last = _mm_loadu_ps(this->LastF);
+    const __m128 lastCell = _mm_loadu_ps(this->LastCellF);
+    // _mm_max_ps(a, b) is (a > b ? a : b) and _mm_min_ps(a, b) (a < b ? a : b): with these
+    // operand orders, std::max(p, 0) and std::min(x, last) exactly.
+    const __m128 x =
+      _mm_min_ps(last, _mm_max_ps(_mm_setzero_ps(), _mm_set_ps(0.0f, p.z, p.y, p.x)));
+    const __m128i c = _mm_cvttps_epi32(_mm_min_ps(lastCell, x));
+    w = _mm_sub_ps(x, _mm_cvtepi32_ps(c));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(cell), c);
+    return this->Values + cell[0] + cell[1] * this->StrideY + cell[2] * this->StrideZ;
+  }
+
+  /// sample<float> with SSE2: the same operations in the same order, so the same bits.
+  float sampleSse2(const glm::vec3& p) const
+  {
+    int cell[4];
+    __m128 w;
+    const T* c = this->locateSse2(p, cell, w);
+    const std::ptrdiff_t sy = this->StrideY;
+    const std::ptrdiff_t sz = this->StrideZ;
+    const __m128 z0 = simd::pairs(c, c + sy);           // c000 c100 c010 c110 (x fastest)
+    const __m128 z1 = simd::pairs(c + sz, c + sy + sz); // c001 c101 c011 c111
+    // Along x: lanes (y, z) = 00 10 01 11, i.e. x00 x10 x01 x11 of the scalar code.
+    const __m128 x = simd::lerp(_mm_shuffle_ps(z0, z1, _MM_SHUFFLE(2, 0, 2, 0)),
+      _mm_shuffle_ps(z0, z1, _MM_SHUFFLE(3, 1, 3, 1)), simd::broadcast<0>(w));
+    // Along y: lerp(x00, x10), lerp(x01, x11) in lanes 0, 1.
+    const __m128 y = simd::lerp(_mm_shuffle_ps(x, x, _MM_SHUFFLE(2, 0, 2, 0)),
+      _mm_shuffle_ps(x, x, _MM_SHUFFLE(3, 1, 3, 1)), simd::broadcast<1>(w));
+    // Along z.
+    return _mm_cvtss_f32(simd::lerp(y, simd::broadcast<1>(y), simd::broadcast<2>(w)));
+  }
+
+  /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
+  /// for y and z), the twelve lines of four interpolated four at a time, within float rounding
+  /// of interpolatedGridGradient.
+  glm::vec3 gradientSse2(const glm::vec3& p) const
+  {
+    int cell[4];
+    __m128 w;
+    const T* c = this->locateSse2(p, cell, w);
+    if (!this->interior(cell))
+    {
+      float wf[4];
+      _mm_storeu_ps(wf, w);
+      return this->interpolatedGridGradient(cell, wf);
+    }
+    const std::ptrdiff_t sy = this->StrideY;
+    const std::ptrdiff_t sz = this->StrideZ;
+    const __m128 u = _mm_sub_ps(_mm_set1_ps(1.0f), w);
+    // x: rows (y, z) = 00 10 01 11 of voxels x = -1..2, transposed so that X[k] holds x = k - 1
+    // of the four rows.
+    __m128 x0 = simd::row(c - 1);
+    __m128 x1 = simd::row(c + sy - 1);
+    __m128 x2 = simd::row(c + sz - 1);
+    __m128 x3 = simd::row(c + sy + sz - 1);
+    _MM_TRANSPOSE4_PS(x0, x1, x2, x3);
+    // The cell's corners: x1 = c000 c010 c001 c011, x2 = c100 c110 c101 c111.
+    const __m128 lo = _mm_unpacklo_ps(x1, x2); // c000 c100 c010 c110: lanes (x, y) at z = 0
+    const __m128 hi = _mm_unpackhi_ps(x1, x2); // c001 c101 c011 c111: lanes (x, y) at z = 1
+    // Central differences (times 2) at a line's two corners, weighted by 1 - t and t.
+    auto lines = [](__m128 before, __m128 v0, __m128 v1, __m128 after, __m128 ut, __m128 t)
+    {
+      return _mm_add_ps(
+        _mm_mul_ps(ut, _mm_sub_ps(v1, before)), _mm_mul_ps(t, _mm_sub_ps(after, v0)));
+    };
+    const __m128 gx =
+      lines(x0, x1, x2, x3, simd::broadcast<0>(u), simd::broadcast<0>(w)); // lanes (y, z)
+    // y: lanes (x, z) = 00 10 01 11; y = 0 and y = 1 from the corners, y = -1 and y = 2 read.
+    const __m128 gy = lines(simd::pairs(c - sy, c - sy + sz), _mm_movelh_ps(lo, hi),
+      _mm_movehl_ps(hi, lo), simd::pairs(c + 2 * sy, c + 2 * sy + sz), simd::broadcast<1>(u),
+      simd::broadcast<1>(w));
+    // z: lanes (x, y) = 00 10 01 11.
+    const __m128 gz = lines(simd::pairs(c - sz, c - sz + sy), lo, hi,
+      simd::pairs(c + 2 * sz, c + 2 * sz + sy), simd::broadcast<2>(u), simd::broadcast<2>(w));
+    // Bilinear weights of the lanes: (1-a)(1-b), a(1-b), (1-a)b, ab for the two other axes.
+    const __m128 uw = _mm_unpacklo_ps(u, w);                            // u0 w0 u1 w1
+    const __m128 xPair = _mm_shuffle_ps(uw, uw, _MM_SHUFFLE(1, 0, 1, 0)); // u0 w0 u0 w0
+    const __m128 yPair = _mm_shuffle_ps(uw, uw, _MM_SHUFFLE(3, 2, 3, 2)); // u1 w1 u1 w1
+    const __m128 ySpread = _mm_shuffle_ps(u, w, _MM_SHUFFLE(1, 1, 1, 1)); // u1 u1 w1 w1
+    const __m128 zSpread = _mm_shuffle_ps(u, w, _MM_SHUFFLE(2, 2, 2, 2)); // u2 u2 w2 w2
+    const __m128 a = _mm_mul_ps(gx, _mm_mul_ps(yPair, zSpread));
+    const __m128 b = _mm_mul_ps(gy, _mm_mul_ps(xPair, zSpread));
+    const __m128 d = _mm_mul_ps(gz, _mm_mul_ps(xPair, ySpread));
+    // Horizontal sums of a, b, d into lanes 0, 1, 2.
+    const __m128 ab = _mm_add_ps(_mm_unpacklo_ps(a, b), _mm_unpackhi_ps(a, b));
+    const __m128 dz = _mm_add_ps(_mm_unpacklo_ps(d, _mm_setzero_ps()),
+      _mm_unpackhi_ps(d, _mm_setzero_ps()));
+    float g[4];
+    _mm_storeu_ps(g,
+      _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(_mm_movelh_ps(ab, dz), _mm_movehl_ps(dz, ab))));
+    return glm::vec3(g[0], g[1], g[2]);
+  }
+#endif
+
   const T* Values;
   glm::ivec3 Dims;
   std::ptrdiff_t StrideY;
   std::ptrdiff_t StrideZ;
+  float LastF[4] = { 0.0f, 0.0f, 0.0f, 0.0f };     ///< dims - 1 per axis, as float
+  float LastCellF[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; ///< dims - 2 per axis, as float
 };
 
 /// Calls f(Field<T>) with the field type matching view.type.

@@ -20,3 +20,13 @@ foreach (test IN LISTS core_tests)
   add_test(NAME "Core.${test}" COMMAND hvCoreTests "${test}")
   set_tests_properties("Core.${test}" PROPERTIES LABELS "HybridVolume;core")
 endforeach ()
+
+# The sampling test again with the portable code that CPUs without SSE2 run (HV_VOLUME_SCALAR):
+# its own executable, so that no translation unit mixes the two definitions of Field.
+create_test_sourcelist(core_scalar_sources hvCoreScalarTests.cxx TestTrilinearSampling.cxx)
+add_executable(hvCoreScalarTests ${core_scalar_sources})
+target_link_libraries(hvCoreScalarTests PRIVATE HybridVolume::RenderingCore)
+target_include_directories(hvCoreScalarTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(hvCoreScalarTests PRIVATE HV_VOLUME_SCALAR=1)
+add_test(NAME Core.TestTrilinearSamplingScalar COMMAND hvCoreScalarTests TestTrilinearSampling)
+set_tests_properties(Core.TestTrilinearSamplingScalar PROPERTIES LABELS "HybridVolume;core")

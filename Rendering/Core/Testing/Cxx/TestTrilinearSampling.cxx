@@ -2,8 +2,89 @@
 #include "hvTestCheck.h"
 #include "hvVolume.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <random>
+#include <type_traits>
 #include <vector>
+
+namespace
+{
+template <typename T>
+hv::ScalarType scalarTypeOf()
+{
+  if (std::is_same<T, std::int16_t>::value)
+  {
+    return hv::ScalarType::Int16;
+  }
+  if (std::is_same<T, std::uint16_t>::value)
+  {
+    return hv::ScalarType::UInt16;
+  }
+  return std::is_same<T, float>::value ? hv::ScalarType::Float32 : hv::ScalarType::UInt8;
+}
+
+/// gradient() (32 reads in the interior) against its definition, interpolatedGridGradient()
+/// (the eight grid points' central differences, weighted), at random points of a random volume of
+/// type T whose cells are interior, at the border and outside: equal within float rounding.
+template <typename T>
+int checkFastGradient(double scale)
+{
+  int failures = 0;
+  const glm::ivec3 dims(7, 5, 6);
+  std::vector<T> voxels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> value(0.0, scale);
+  for (T& v : voxels)
+  {
+    v = static_cast<T>(value(random));
+  }
+  const hv::VolumeView view{ voxels.data(), scalarTypeOf<T>(), dims };
+  const hv::Field<T> field(view);
+  std::uniform_real_distribution<float> x(-0.5f, dims.x - 0.5f);
+  std::uniform_real_distribution<float> y(-0.5f, dims.y - 0.5f);
+  std::uniform_real_distribution<float> z(-0.5f, dims.z - 0.5f);
+  for (int n = 0; n < 2000; ++n)
+  {
+    // Every fourth point on a grid plane, where a weight is exactly 0 or 1.
+    glm::vec3 p(x(random), y(random), z(random));
+    if (n % 4 == 0)
+    {
+      p[n % 3] = std::floor(p[n % 3]);
+    }
+    // sample<float> (SSE2 where the CPU has it) gives the bits of the portable formula.
+    float cell[3];
+    float w[3];
+    int index[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+      index[axis] = std::min(static_cast<int>(x), dims[axis] - 2);
+      cell[axis] = static_cast<float>(index[axis]);
+      w[axis] = x - cell[axis];
+    }
+    auto at = [&](int a, int b, int c)
+    { return field.value(index[0] + a, index[1] + b, index[2] + c); };
+    auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
+    const float expected = lerp(lerp(lerp(at(0, 0, 0), at(1, 0, 0), w[0]),
+                                  lerp(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]),
+      lerp(lerp(at(0, 0, 1), at(1, 0, 1), w[0]), lerp(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]),
+      w[2]);
+    const float sampled = field.sample(p);
+    HV_CHECK(std::memcmp(&sampled, &expected, sizeof(float)) == 0);
+
+    const glm::vec3 fast = field.gradient(p);
+    const glm::vec3 definition = field.interpolatedGridGradient(p);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      HV_CHECK_NEAR(fast[axis], definition[axis], 1e-6 * scale);
+    }
+  }
+  return failures;
+}
+}
 
 int TestTrilinearSampling(int, char*[])
 {
@@ -67,5 +148,10 @@ int TestTrilinearSampling(int, char*[])
       return f.sample(glm::vec3{ 0.5f, 0.5f, 0.5f });
     });
   HV_CHECK_NEAR(wideValue, 60000.0, 1e-2);
+
+  failures += checkFastGradient<std::uint8_t>(255.0);
+  failures += checkFastGradient<std::int16_t>(32767.0);
+  failures += checkFastGradient<std::uint16_t>(65535.0);
+  failures += checkFastGradient<float>(1e30);
   return failures == 0 ? 0 : 1;
 }
