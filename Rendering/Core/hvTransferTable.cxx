@@ -29,9 +29,9 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
   const int given = size;
   size = std::max(size, 2);
   this->Entries.resize(size);
-  this->Extinction.resize(size);
-  this->ExtinctionSum.resize(size);
-  this->EmissionSum.resize(size);
+  std::vector<double> extinction(size);
+  this->ExtinctionNodes.assign(size, ExtinctionNode());
+  this->EmissionNodes.assign(size, EmissionNode());
   auto finiteOrZero = [](float v) { return std::isfinite(v) ? v : 0.0f; };
   for (int i = 0; i < size; ++i)
   {
@@ -43,20 +43,28 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
                                          finiteOrZero(rgb[3 * j + 1]), finiteOrZero(rgb[3 * j + 2])),
       0.0f, 1.0f);
     this->Entries[i] = glm::vec4(color, static_cast<float>(correctOpacity(a, step, unitDistance)));
-    this->Extinction[i] = -std::log(1.0 - a) / unitDistance;
+    extinction[i] = -std::log(1.0 - a) / unitDistance;
   }
   // Running integrals over the table coordinate, exact for the extinction (and its product with
-  // the colour) varying linearly between entries.
-  this->ExtinctionSum[0] = 0.0;
-  this->EmissionSum[0] = glm::dvec3(0.0);
-  for (int i = 1; i < size; ++i)
+  // the colour) varying linearly between entries; each entry also keeps its values and their
+  // change to the next entry, which the lookups interpolate.
+  for (int i = 0; i < size; ++i)
   {
-    const double s0 = this->Extinction[i - 1];
-    const double s1 = this->Extinction[i];
-    this->ExtinctionSum[i] = this->ExtinctionSum[i - 1] + 0.5 * (s0 + s1);
-    this->EmissionSum[i] = this->EmissionSum[i - 1] +
-      0.5 * (s0 * glm::dvec3(glm::vec3(this->Entries[i - 1])) +
-              s1 * glm::dvec3(glm::vec3(this->Entries[i])));
+    ExtinctionNode& e = this->ExtinctionNodes[i];
+    EmissionNode& q = this->EmissionNodes[i];
+    e.sigma = extinction[i];
+    q.q = extinction[i] * glm::dvec3(glm::vec3(this->Entries[i]));
+    if (i > 0)
+    {
+      const ExtinctionNode& previous = this->ExtinctionNodes[i - 1];
+      const EmissionNode& previousEmission = this->EmissionNodes[i - 1];
+      e.sum = previous.sum + 0.5 * (previous.sigma + e.sigma);
+      q.sum = previousEmission.sum +
+        0.5 * (previous.sigma * glm::dvec3(glm::vec3(this->Entries[i - 1])) +
+                e.sigma * glm::dvec3(glm::vec3(this->Entries[i])));
+      this->ExtinctionNodes[i - 1].dSigma = e.sigma - previous.sigma;
+      this->EmissionNodes[i - 1].dq = q.q - previousEmission.q;
+    }
   }
   this->Low = low;
   this->High = high;
@@ -76,7 +84,8 @@ glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, dou
     const float xm = 0.5f * (x0 + x1);
     const int i = std::min(static_cast<int>(xm), this->LastCell);
     const double w = static_cast<double>(xm) - i;
-    const double sigma = this->Extinction[i] + w * (this->Extinction[i + 1] - this->Extinction[i]);
+    const ExtinctionNode& n = this->ExtinctionNodes[i];
+    const double sigma = n.sigma + w * n.dSigma;
     if (!(sigma > 0.0))
     {
       return glm::vec4(0.0f);
@@ -90,15 +99,8 @@ glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, dou
   {
     return glm::vec4(0.0f);
   }
-  auto emission = [this](float x)
-  {
-    const int i = std::min(static_cast<int>(x), this->LastCell);
-    const double w = static_cast<double>(x) - i;
-    const glm::dvec3 q0 = this->Extinction[i] * glm::dvec3(glm::vec3(this->Entries[i]));
-    const glm::dvec3 q1 = this->Extinction[i + 1] * glm::dvec3(glm::vec3(this->Entries[i + 1]));
-    return this->EmissionSum[i] + w * (q0 + 0.5 * w * (q1 - q0));
-  };
-  const glm::dvec3 color = glm::clamp((emission(x1) - emission(x0)) / extinction, 0.0, 1.0);
+  const glm::dvec3 color =
+    glm::clamp((this->emissionIntegral(x1) - this->emissionIntegral(x0)) / extinction, 0.0, 1.0);
   const float alpha = static_cast<float>(-std::expm1(-opticalDepth));
   return glm::vec4(glm::vec3(color), alpha);
 }

@@ -73,8 +73,8 @@ public:
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const double w = static_cast<double>(x) - i;
-    const double s0 = this->Extinction[i];
-    return this->ExtinctionSum[i] + w * (s0 + 0.5 * w * (this->Extinction[i + 1] - s0));
+    const ExtinctionNode& n = this->ExtinctionNodes[i];
+    return n.sum + w * (n.sigma + 0.5 * w * n.dSigma);
   }
 
   /**
@@ -86,10 +86,35 @@ public:
   glm::vec4 integrate(float x0, float x1, double e0, double e1, double length) const;
 
 private:
+  /// What the extinction integral reads at entry i, in one place: the running integral up to i,
+  /// the extinction at i and its change to entry i + 1 (zero at the last entry).
+  struct alignas(32) ExtinctionNode // 32 bytes, aligned: a node never straddles two cache lines
+  {
+    double sum = 0.0;
+    double sigma = 0.0; ///< per world unit
+    double dSigma = 0.0;
+  };
+  /// What integrate() reads of the emission (extinction times colour) at entry i: its running
+  /// integral up to i, its value at i and its change to entry i + 1.
+  struct EmissionNode
+  {
+    glm::dvec3 sum{ 0.0 };
+    glm::dvec3 q{ 0.0 };
+    glm::dvec3 dq{ 0.0 };
+  };
+
+  /// Integral of the emission from entry 0 to table coordinate x >= 0.
+  glm::dvec3 emissionIntegral(float x) const
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const double w = static_cast<double>(x) - i;
+    const EmissionNode& n = this->EmissionNodes[i];
+    return n.sum + w * (n.q + 0.5 * w * n.dq);
+  }
+
   std::vector<glm::vec4> Entries;
-  std::vector<double> Extinction;      ///< per world unit, at each entry
-  std::vector<double> ExtinctionSum;   ///< integral of Extinction from entry 0 to entry i
-  std::vector<glm::dvec3> EmissionSum; ///< integral of Extinction * colour likewise
+  std::vector<ExtinctionNode> ExtinctionNodes;
+  std::vector<EmissionNode> EmissionNodes;
   double Low = 0.0;
   double High = 1.0;
   double Step = 1.0;
