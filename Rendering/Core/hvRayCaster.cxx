@@ -71,7 +71,9 @@ public:
     , WorldToIndex(glm::inverse(frame.indexToWorld))
     , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
     , BoxMax(glm::dvec3(frame.volume.dims - 1))
+    , Shading(frame.shading)
   {
+    this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
   }
 
   /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
@@ -223,7 +225,7 @@ public:
     const glm::vec3& worldDirection) const
   {
     const glm::vec3 color(classified);
-    const ShadingParameters& shading = this->Frame.shading;
+    const ShadingParameters& shading = this->Shading;
     if (!shading.enabled)
     {
       return color;
@@ -553,6 +555,7 @@ private:
   glm::dmat4 WorldToIndex;
   glm::mat3 GradientToWorld;
   glm::dvec3 BoxMax;
+  ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
 };
 }
 

@@ -140,7 +140,38 @@ struct BasicShading
   Real diffuse = Real(0.7);
   Real specular = Real(0.2);
   Real specularPower = Real(10);
+  /// Where specularPower is a whole number in [0, 64], it (set by the ray caster: see
+  /// integerSpecularPower); -1 otherwise. shadeHeadlight then raises to it by repeated squaring,
+  /// within a few float roundings of std::pow and several times as fast.
+  int integerPower = -1;
 };
+
+/// specularPower as a whole number in [0, 64], or -1.
+template <typename Real>
+int integerSpecularPower(Real specularPower)
+{
+  return specularPower >= Real(0) && specularPower <= Real(64) &&
+      std::floor(specularPower) == specularPower
+    ? static_cast<int>(specularPower)
+    : -1;
+}
+
+/// x^n for a whole n >= 0 by repeated squaring.
+template <typename Real>
+Real integerPow(Real x, int n)
+{
+  Real result = Real(1);
+  while (n > 0)
+  {
+    if (n & 1)
+    {
+      result *= x;
+    }
+    x *= x;
+    n >>= 1;
+  }
+  return result;
+}
 using ShadingParameters = BasicShading<float>;
 
 /**
@@ -151,8 +182,10 @@ template <typename Real>
 glm::vec<3, Real> shadeHeadlight(
   const glm::vec<3, Real>& color, Real nDotL, const BasicShading<Real>& s)
 {
-  const Real specular =
-    s.specular > Real(0) ? s.specular * std::pow(nDotL, s.specularPower) : Real(0);
+  const Real specular = s.specular > Real(0)
+    ? s.specular *
+      (s.integerPower >= 0 ? integerPow(nDotL, s.integerPower) : std::pow(nDotL, s.specularPower))
+    : Real(0);
   return glm::clamp(
     color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular), Real(0), Real(1));
 }
