@@ -30,11 +30,13 @@ MODES = {
         "datasets": scenes.ALL_DATA_SETS,
         "views": scenes.ALL_VIEWS,
         "transfer_functions": scenes.ALL_TRANSFER_FUNCTIONS,
-        "sample_distances": [2.0, 1.0, 0.5, 0.25],
+        # About an hour on 2 cores: three steps (each renderer's fastest setting at matched error
+        # lies among them), the GPU mappers at 0.5 voxel only, Debian's -O0 GPU mapper left out.
+        "sample_distances": [2.0, 1.0, 0.5],
         "size": 512,
         "frames": 3,
         "rounds": 2,
-        "renderers": renderers.DEFAULT_RENDERERS,
+        "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results"),
     },
     "quick": {

@@ -164,7 +164,7 @@ RENDERERS = collections.OrderedDict((renderer.name, renderer) for renderer in [
     Renderer("hybrid-b16", "HybridVolume, bricks of 16 cells", "hybrid", hybrid_factory(16),
              "first", "all", hybrid_statistics),
     Renderer("hybrid-slices", "HybridVolume, pass 1 = the paper's scalar slices", "hybrid",
-             hybrid_factory(scalar_slices=True), "first", "all", hybrid_statistics),
+             hybrid_factory(scalar_slices=True), "first", "table1", hybrid_statistics),
     Renderer("hybrid-nobounds", "HybridVolume, every skip off (no pass-1 bounds, no leaping)",
              "hybrid", hybrid_factory(skipping=False), "first", "all", hybrid_statistics),
     Renderer("hybrid-t1", "HybridVolume, 1 thread", "hybrid", hybrid_factory(threads=1),
@@ -173,8 +173,10 @@ RENDERERS = collections.OrderedDict((renderer.name, renderer) for renderer in [
              "all", "table1", hybrid_statistics),
     Renderer("pip-fixed-point", "vtkFixedPointVolumeRayCastMapper (pip vtk)", "pip",
              create_fixed_point, "all", "all", None),
+    # At the Table-1 distance only: on llvmpipe it takes 10-30x as long as the ray casters (a
+    # GPU mapper on a CPU), so its curve would cost most of the full run's time.
     Renderer("pip-gpu", "vtkGPUVolumeRayCastMapper (pip vtk)", "pip", create_gpu,
-             "all", "all", None),
+             "all", "table1", None),
     # At one distance only: its mappers sample at a step of their own (see create_smart).
     Renderer("pip-smart", "vtkSmartVolumeMapper (pip vtk)", "pip", create_smart,
              "all", "table1", smart_statistics),
