@@ -444,15 +444,21 @@ RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)
   const int tilesX = (frame.width + TileSize - 1) / TileSize;
   const int tilesY = (frame.height + TileSize - 1) / TileSize;
   const int threads = frame.threads > 0 ? frame.threads : hardwareThreads();
-  std::vector<RayCastStatistics> perThread(threads);
+  // A cache line per thread: the counts change with every ray.
+  struct alignas(64) ThreadStatistics
+  {
+    RayCastStatistics counts;
+  };
+  std::vector<ThreadStatistics> perThread(threads);
   dispatchField(frame.volume,
     [&](const auto& field)
     {
       parallelFor(tilesX * tilesY, threads,
-        [&](int tile, int thread) { caster.castTile(field, tile, rgba, perThread[thread]); });
+        [&](int tile, int thread) { caster.castTile(field, tile, rgba, perThread[thread].counts); });
     });
-  for (const RayCastStatistics& s : perThread)
+  for (const ThreadStatistics& t : perThread)
   {
+    const RayCastStatistics& s = t.counts;
     total.raysCast += s.raysCast;
     total.samples += s.samples;
     total.oracleSamples += s.oracleSamples;

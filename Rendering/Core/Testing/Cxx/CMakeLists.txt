@@ -7,7 +7,8 @@ set(core_tests
   TestFirstSampleAlignment
   TestBrickRanges
   TestReferenceClosedForm
-  TestIsoSurface)
+  TestIsoSurface
+  TestParallelFor)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
