@@ -56,7 +56,12 @@ int TestHybridVolumeInteraction(int argc, char* argv[])
   int result = vtkTesting::PASSED;
   if (comparePreview)
   {
+    // The comparison renders the window again; that frame must be the preview too, whichever
+    // of the preview and the ray-cast frame was measured the faster.
+    mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_ALWAYS_PREVIEW);
     result = vtkRegressionTestImage(window);
+    mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_AUTO);
+    expect(mapper->GetLastFrameWasPreview(), "the compared frame is the preview");
   }
 
   const double previewSeconds = mapper->GetLastTotalTime();
