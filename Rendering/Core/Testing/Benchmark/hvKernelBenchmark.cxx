@@ -1,6 +1,7 @@
 // Microbenchmark of the CPU pass-2 kernels (Google Benchmark): samples per second on one core of
 //   - trilinear sampling + classification (table coordinate and extinction integral),
-//   - gradient + headlight shading (Field::gradient, as the ray caster shades a step),
+//   - gradient + headlight shading (Field::gradient, as the ray caster shades a step), and the
+//     gradient alone,
 //   - pre-integration + compositing (TransferTable::integrate + Accumulator::add),
 //   - parallelFor's own cost per call (an empty loop: thread start-up and hand-out),
 // on a synthetic volume, and a whole hv::castRays frame on a real data set (the engine by
@@ -12,7 +13,7 @@
 // Writes a table to stdout and every figure as JSON to hvKernelBenchmark.json (or wherever
 // --benchmark_out says). samples_per_s is per thread of the benchmark: per core for the kernels
 // (one thread); for castRays it is the frame's throughput, samples_per_s_per_thread its share per
-// worker.
+// worker, and cpu_per_wall tells whether the cores were free (about `threads` when they were).
 #include "hvParallel.h"
 #include "hvRayCaster.h"
 #include "hvRayGeometry.h"
@@ -24,11 +25,13 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <random>
@@ -478,11 +481,20 @@ void BM_CastRays(benchmark::State& state)
   frame.threads = static_cast<int>(state.range(1));
   std::vector<float> rgba(4 * static_cast<std::size_t>(frame.width) * frame.height);
   hv::RayCastStatistics stats;
+  // The process's CPU time (all threads) over wall time: about `threads` when nothing else
+  // competed for the cores during the repetition, less when something did (the machine is shared:
+  // a 2-thread time is only meaningful where this is close to 2).
+  const std::clock_t cpuStart = std::clock();
+  const auto wallStart = std::chrono::steady_clock::now();
   for (auto _ : state)
   {
     stats = hv::castRays(frame, rgba.data());
     benchmark::DoNotOptimize(rgba.data());
   }
+  const double cpu = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  const double wall =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+  state.counters["cpu_per_wall"] = wall > 0.0 ? cpu / wall : 0.0;
   const double samples = static_cast<double>(stats.samples);
   state.counters["samples_per_s"] =
     benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
