@@ -56,11 +56,6 @@ constexpr double FaceMargin = 0.25;
 /// Entries of the pass-2 classification table over the scalar range.
 constexpr int TransferTableSize = 4096;
 
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// Everything a frame's image depends on, to recognise a frame that would repeat the last one.
 struct FrameKey
@@ -553,14 +548,14 @@ bool vtkHybridVolumeMapper::RenderPreview(
   vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  const Clock::time_point start = Clock::now();
+  const hvvtk::Clock::time_point start = hvvtk::Clock::now();
   const StackChoice stack = chooseStack(ren, vol, in.Data);
   if (reportProblem(
         this, in.SlicePass->RenderPreview(renWin, ren, vol, in.Data, stack.axis, stack.view)))
   {
     return false;
   }
-  this->LastPassOneTime = secondsSince(start);
+  this->LastPassOneTime = hvvtk::secondsSince(start);
   return true;
 }
 
@@ -610,7 +605,7 @@ bool vtkHybridVolumeMapper::RenderPassOne(
 //------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  const Clock::time_point frameStart = Clock::now();
+  const hvvtk::Clock::time_point frameStart = hvvtk::Clock::now();
   this->LastPassOneTime = this->LastReadBackTime = this->LastRayCastTime = 0.0;
   this->LastDisplayTime = this->LastTotalTime = 0.0;
   this->LastRaysCast = this->LastSamples = this->LastOracleSamples = 0;
@@ -654,7 +649,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     {
       this->LastFrameWasPreview = 1;
     }
-    this->LastTotalTime = secondsSince(frameStart);
+    this->LastTotalTime = hvvtk::secondsSince(frameStart);
     this->LastPreviewSeconds = this->LastTotalTime;
     return;
   }
@@ -707,7 +702,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
 
   // Depth of the opaque geometry already in the window: rays end there.
-  Clock::time_point start = Clock::now();
+  hvvtk::Clock::time_point start = hvvtk::Clock::now();
   try
   {
     in.SceneDepth.resize(pixels);
@@ -725,7 +720,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->ReadSceneDepth(renWin, originX, originY, width, height);
   frame.sceneDepth = in.SceneDepth.data();
-  this->LastReadBackTime += secondsSince(start);
+  this->LastReadBackTime += hvvtk::secondsSince(start);
 
   FrameKey key;
   key.mapperTime = this->GetMTime();
@@ -763,9 +758,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.bounds.stackAxis = this->PassOneMode == SCALAR_SLICES ? this->LastStackAxis : -1;
     }
 
-    start = Clock::now();
+    start = hvvtk::Clock::now();
     const hv::RayCastStatistics stats = hv::castRays(frame, in.Image.data());
-    this->LastRayCastTime = secondsSince(start);
+    this->LastRayCastTime = hvvtk::secondsSince(start);
     this->LastRaysCast = static_cast<vtkIdType>(stats.raysCast);
     this->LastSamples = static_cast<vtkIdType>(stats.samples);
     this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
@@ -774,10 +769,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     in.LastImageValid = true;
   }
 
-  start = Clock::now();
+  start = hvvtk::Clock::now();
   reportProblem(this, in.ImageDisplay->Display(renWin, width, height, in.Image.data()));
-  this->LastDisplayTime = secondsSince(start);
-  this->LastTotalTime = secondsSince(frameStart);
+  this->LastDisplayTime = hvvtk::secondsSince(start);
+  this->LastTotalTime = hvvtk::secondsSince(frameStart);
   if (!this->LastFrameReused)
   {
     this->LastRayCastSeconds = this->LastTotalTime;

@@ -3,6 +3,7 @@
 #include "vtkHybridVolumeBrickFacesFS.h"
 #include "vtkHybridVolumeBrickFacesVS.h"
 #include "vtkHybridVolumeGL.h"
+#include "vtkHybridVolumeScene.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -22,13 +23,6 @@ vtkStandardNewMacro(vtkHybridVolumePassOne);
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 /// Nothing hit: the clear value of the target (GL_MIN blending keeps anything smaller).
 constexpr float NoHit = 3.0e38f;
 }
@@ -50,7 +44,7 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
   const std::function<bool()>& draw, std::vector<float>& first, std::vector<float>& last,
   double& drawSeconds, double& readSeconds, std::string& error)
 {
-  const Clock::time_point start = Clock::now();
+  const hvvtk::Clock::time_point start = hvvtk::Clock::now();
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
   this->Framebuffer->SetContext(window);
@@ -108,7 +102,7 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
     state->vtkglBlendEquation(GL_FUNC_ADD);
     glFinish(); // so that the drawing and the read-back are measured apart
   }
-  drawSeconds = secondsSince(start);
+  drawSeconds = hvvtk::secondsSince(start);
   if (!drawn)
   {
     state->PopFramebufferBindings();
@@ -116,7 +110,7 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
     return false;
   }
 
-  const Clock::time_point readStart = Clock::now();
+  const hvvtk::Clock::time_point readStart = hvvtk::Clock::now();
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
   this->ReadBack.resize(2 * pixels);
   state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -130,7 +124,7 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
     first[p] = hit ? this->ReadBack[2 * p] : std::numeric_limits<float>::infinity();
     last[p] = hit ? -this->ReadBack[2 * p + 1] : -std::numeric_limits<float>::infinity();
   }
-  readSeconds = secondsSince(readStart);
+  readSeconds = hvvtk::secondsSince(readStart);
   return true;
 }
 

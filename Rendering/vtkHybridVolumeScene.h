@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <chrono>
 #include <string>
 
 class vtkDataArray;
@@ -79,6 +80,13 @@ vtkMTimeType colorTime(vtkVolumeProperty* property);
 
 /// Half the smallest voxel edge in world space: the default sample distance.
 double halfSmallestSpacing(const glm::dmat4& indexToWorld);
+
+/// The mapper's frame clock, and the seconds since a time point of it.
+using Clock = std::chrono::steady_clock;
+inline double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 }
 
 #endif
