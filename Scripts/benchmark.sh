@@ -14,5 +14,5 @@ if [ "${1:-}" = "--full" ]; then
   mode=()
   shift
 fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 \
   "$root/Testing/Benchmarks/benchmark.py" --build-dir "$build" "${mode[@]}" "$@"

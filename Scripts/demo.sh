@@ -13,4 +13,4 @@ build="${HYBRIDVOLUME_BUILD_DIR:-$root/build}"
 if [ $# -eq 0 ]; then
   set -- --output hybridvolume.png
 fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" "$build/bin/HybridVolumeRender" "$@"
+exec xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$build/bin/HybridVolumeRender" "$@"

@@ -5,7 +5,7 @@ The command line of the benchmark package `hvbench` (beside this file; see READM
 hvbench/__init__.py). Run it from the repository root under an X server with Debian's Python
 (the one that has VTK and the project's build):
 
-    xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 Testing/Benchmarks/benchmark.py --quick
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" /usr/bin/python3 Testing/Benchmarks/benchmark.py --quick
 
 It creates, where missing, the virtual environment of the optimised peers (pip vtk==9.7.2 and
 numpy) and runs them in a process of their own. `--remake` rebuilds results.md and the plots
