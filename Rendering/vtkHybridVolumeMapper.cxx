@@ -68,7 +68,19 @@ struct FrameKey
   int width = 0;
   int height = 0;
   hv::ShadingParameters shading;
+  hv::Lighting lighting;
   std::vector<float> sceneDepth;
+
+  static bool sameLights(const hv::Lighting& a, const hv::Lighting& b)
+  {
+    return std::equal(a.lights.begin(), a.lights.end(), b.lights.begin(), b.lights.end(),
+      [](const hv::Light& x, const hv::Light& y)
+      {
+        return x.kind == y.kind && x.toLight == y.toLight && x.position == y.position &&
+          x.axis == y.axis && x.diffuse == y.diffuse && x.specular == y.specular &&
+          x.attenuation == y.attenuation && x.coneCos == y.coneCos && x.exponent == y.exponent;
+      });
+  }
 
   bool operator==(const FrameKey& o) const
   {
@@ -77,7 +89,8 @@ struct FrameKey
       this->worldToNdc == o.worldToNdc && this->width == o.width && this->height == o.height &&
       this->shading.enabled == o.shading.enabled && this->shading.ambient == o.shading.ambient &&
       this->shading.diffuse == o.shading.diffuse && this->shading.specular == o.shading.specular &&
-      this->shading.specularPower == o.shading.specularPower && this->sceneDepth == o.sceneDepth;
+      this->shading.specularPower == o.shading.specularPower &&
+      sameLights(this->lighting, o.lighting) && this->sceneDepth == o.sceneDepth;
   }
 };
 }
@@ -109,6 +122,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
+  hv::SampledFunction GradientOpacity; // empty: none, or a constant folded into the table
   vtkMTimeType TableBuildTime = 0;
   double TableSampleDistance = -1.0;
 
@@ -253,33 +267,6 @@ std::string findContextProblem(vtkRenderWindow* window)
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-/// Warns (once per configuration) when the renderer's lights are not the single white headlight
-/// that pass 2 shades with.
-bool lightsAreOneHeadlight(vtkRenderer* ren)
-{
-  vtkLightCollection* lights = ren->GetLights();
-  int switchedOn = 0;
-  bool headlight = false;
-  vtkCollectionSimpleIterator it;
-  lights->InitTraversal(it);
-  while (vtkLight* light = lights->GetNextLight(it))
-  {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
-    ++switchedOn;
-    const double* color = light->GetDiffuseColor();
-    headlight = light->LightTypeIsHeadlight() && light->GetIntensity() == 1.0 && color[0] == 1.0 &&
-      color[1] == 1.0 && color[2] == 1.0;
-  }
-  return switchedOn == 1 && headlight;
-}
-}
-
-//------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scalars)
 {
   vtkInternals& in = *this->Internals;
@@ -370,8 +357,10 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   const bool isoSurface = this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
   vtkContourValues* isoValues = property->GetIsoSurfaceValues();
   vtkPiecewiseFunction* culling = this->CullingFunction ? this->CullingFunction : opacity;
+  vtkPiecewiseFunction* gradientOpacity = hvvtk::gradientOpacityOf(property);
   const vtkMTimeType tableTime = std::max({ property->GetMTime(), hvvtk::colorTime(property),
-    opacity->GetMTime(), culling->GetMTime(), isoValues->GetMTime(), this->GetMTime() });
+    opacity->GetMTime(), culling->GetMTime(), isoValues->GetMTime(), this->GetMTime(),
+    gradientOpacity ? gradientOpacity->GetMTime() : vtkMTimeType(0) });
   if (tableTime <= in.TableBuildTime && step == in.TableSampleDistance)
   {
     return false;
@@ -382,6 +371,32 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   std::vector<double> alpha(TransferTableSize);
   hvvtk::sampleColor(property, low, high, TransferTableSize, rgb.data());
   opacity->GetTable(low, high, TransferTableSize, alpha.data());
+  // Gradient opacity: a constant (the identity included) scales the opacity table and costs
+  // nothing per sample; any other function is sampled over its nodes, and pass 2 takes the
+  // gradient of every visible step to look it up (composite mode).
+  in.GradientOpacity = hv::SampledFunction();
+  double constantFactor = 1.0;
+  if (gradientOpacity && !hvvtk::isConstantFunction(gradientOpacity, constantFactor))
+  {
+    constexpr int size = 1024;
+    const double* range = gradientOpacity->GetRange();
+    std::vector<double> values(size);
+    gradientOpacity->GetTable(range[0], range[1], size, values.data());
+    auto unit = [](double v) { return static_cast<float>(std::min(std::max(v, 0.0), 1.0)); };
+    for (double v : values)
+    {
+      in.GradientOpacity.values.push_back(unit(v));
+    }
+    in.GradientOpacity.low = static_cast<float>(range[0]);
+    in.GradientOpacity.high = static_cast<float>(range[1]);
+    const bool clamp = gradientOpacity->GetClamping() != 0;
+    in.GradientOpacity.below = clamp ? in.GradientOpacity.values.front() : 0.0f;
+    in.GradientOpacity.above = clamp ? in.GradientOpacity.values.back() : 0.0f;
+  }
+  for (double& a : alpha)
+  {
+    a *= constantFactor;
+  }
   const std::vector<float> rgbFloat(rgb.begin(), rgb.end());
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
@@ -440,18 +455,6 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   in.TableBuildTime = tableTime;
   in.TableSampleDistance = step;
   return edited;
-}
-
-//------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::CheckLights(vtkRenderer* ren)
-{
-  const bool ok = lightsAreOneHeadlight(ren);
-  if (!ok && !this->WarnedAboutLights)
-  {
-    vtkWarningMacro(<< "Shading uses one white headlight of intensity 1; the renderer's lights "
-                       "differ and are not used.");
-  }
-  this->WarnedAboutLights = !ok;
 }
 
 //------------------------------------------------------------------------------
@@ -696,10 +699,27 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
   }
-  if (frame.shading.enabled)
+  // Every switched-on light of the renderer (one white headlight: the fast headlight shading).
+  const hv::BasicLighting<double> lights = hvvtk::lightsOf(ren);
+  hv::Lighting lighting;
+  lighting.lights.clear();
+  for (const hv::BasicLight<double>& l : lights.lights)
   {
-    this->CheckLights(ren);
+    hv::Light f;
+    f.kind = static_cast<hv::Light::Kind>(l.kind);
+    f.toLight = glm::vec3(l.toLight);
+    f.position = glm::vec3(l.position);
+    f.axis = glm::vec3(l.axis);
+    f.diffuse = glm::vec3(l.diffuse);
+    f.specular = glm::vec3(l.specular);
+    f.attenuation = glm::vec3(l.attenuation);
+    f.coneCos = static_cast<float>(l.coneCos);
+    f.exponent = static_cast<float>(l.exponent);
+    lighting.lights.push_back(f);
   }
+  frame.lighting = &lighting;
+  frame.gradientOpacity = in.GradientOpacity.empty() ? nullptr : &in.GradientOpacity;
+  frame.unitDistance = property->GetScalarOpacityUnitDistance(0);
 
   // Depth of the opaque geometry already in the window: rays end there.
   hvvtk::Clock::time_point start = hvvtk::Clock::now();
@@ -731,6 +751,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.width = width;
   key.height = height;
   key.shading = frame.shading;
+  key.lighting = lighting;
   key.sceneDepth = in.SceneDepth;
   if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey)
   {

@@ -18,8 +18,16 @@
  *    between those depths (and the depth of opaque geometry already drawn), leaping over the
  *    invisible bricks between them (UseEmptySpaceLeaping), with trilinear
  *    interpolation, post-classification, opacity correction for the step, on-the-fly
- *    central-difference gradients, Phong shading under the headlight, opacity-weighted
- *    front-to-back compositing and early ray termination (section 3.2).
+ *    central-difference gradients, Phong shading, opacity-weighted front-to-back compositing
+ *    and early ray termination (section 3.2). Shading uses every switched-on light of the
+ *    renderer (headlights, camera and scene lights, directional or positional with cone and
+ *    attenuation, their colours and intensities: a vtkLightKit is its lights), two-sided, with
+ *    the ambient term once; with the one white headlight VTK creates by default, a faster
+ *    two-vector form of the same formula. The property's gradient opacity (where set and not
+ *    disabled) multiplies the opacity by its value at |grad f| (scalar units per world unit):
+ *    a constant function (the identity included) only scales the opacity table and costs
+ *    nothing; any other makes pass 2 take the gradient of every visible step. It can only lower
+ *    opacities, so the skipping stays lossless. The interaction preview ignores it.
  * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
  *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
  *
@@ -395,7 +403,6 @@ private:
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void UpdateBrickVisibility();
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
-  void CheckLights(vtkRenderer* ren);
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
   bool RenderPassOne(
     vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height);
@@ -403,7 +410,6 @@ private:
   int LastStackAxis = 2;
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
   double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
-  bool WarnedAboutLights = false;
   double WarnedSampleDistance = 0.0; // the requested distance last warned about (capped)
 
   struct vtkInternals;

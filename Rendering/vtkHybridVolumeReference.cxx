@@ -134,6 +134,25 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.red = rgb[0];
   frame.green = rgb[1];
   frame.blue = rgb[2];
+  if (vtkPiecewiseFunction* gradientOpacity = hvvtk::gradientOpacityOf(property))
+  {
+    double constant = 1.0;
+    if (hvvtk::isConstantFunction(gradientOpacity, constant))
+    {
+      // Midpoints and sharpness cannot bend a constant function.
+      frame.gradientOpacity.x = { 0.0 };
+      frame.gradientOpacity.y = { constant };
+      frame.gradientOpacity.clamp = true;
+    }
+    else if (!nodesOf(gradientOpacity, frame.gradientOpacity))
+    {
+      vtkErrorMacro(<< "Cannot compute the reference: the gradient-opacity function must be "
+                       "piecewise linear (midpoint 0.5, sharpness 0 at every node).");
+      return false;
+    }
+    frame.useGradientOpacity = true;
+  }
+  frame.lighting = hvvtk::lightsOf(renderer);
 
   const hvvtk::VolumeData data = hvvtk::describeVolume(image, scalars);
   int width = 0;

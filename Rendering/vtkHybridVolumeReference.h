@@ -6,8 +6,9 @@
  * viewport size and background, one vtkVolume with its property and its mapper's vtkImageData
  * input), the image that every renderer should converge to, as defined in the project's
  * optical model (Documentation/optical-model.md): emission-absorption along one ray per pixel
- * centre, post-classified with the property's exact piecewise-linear transfer functions, shaded
- * under a white headlight (two-sided Blinn-Phong with central-difference gradients), step
+ * centre, post-classified with the property's exact piecewise-linear transfer functions (the
+ * gradient opacity, where one applies, multiplying the opacity at |grad f|), shaded under the
+ * renderer's switched-on lights (two-sided Blinn-Phong with central-difference gradients), step
  * StepFraction times the smallest world spacing, double precision, no early termination, no
  * skipping. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
  * included), so that every renderer's error is measured against the same image.

@@ -7,7 +7,10 @@
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
@@ -241,10 +244,6 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
   }
-  if (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
-  {
-    return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
-  }
   if (!(property->GetScalarOpacityUnitDistance(0) > 0.0) ||
     !std::isfinite(property->GetScalarOpacityUnitDistance(0)))
   {
@@ -370,6 +369,100 @@ vtkMTimeType colorTime(vtkVolumeProperty* property)
 {
   return property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0)->GetMTime()
                                             : property->GetGrayTransferFunction(0)->GetMTime();
+}
+
+hv::BasicLighting<double> lightsOf(vtkRenderer* renderer)
+{
+  using Light = hv::BasicLight<double>;
+  hv::BasicLighting<double> lighting;
+  lighting.lights.clear();
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    Light l;
+    const double intensity = light->GetIntensity();
+    const double* diffuse = light->GetDiffuseColor();
+    const double* specular = light->GetSpecularColor();
+    l.diffuse = intensity * glm::dvec3(diffuse[0], diffuse[1], diffuse[2]);
+    l.specular = intensity * glm::dvec3(specular[0], specular[1], specular[2]);
+    double position[3];
+    double focal[3];
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    const glm::dvec3 p(position[0], position[1], position[2]);
+    const glm::dvec3 f(focal[0], focal[1], focal[2]);
+    const glm::dvec3 towards = p - f;
+    if (light->LightTypeIsHeadlight())
+    {
+      l.kind = Light::Kind::Headlight;
+    }
+    else if (!light->GetPositional())
+    {
+      // At infinity in the direction of its position from its focal point.
+      if (!(glm::length(towards) > 0.0) || !std::isfinite(glm::length(towards)))
+      {
+        continue; // no direction: VTK lights nothing with it either
+      }
+      l.kind = Light::Kind::Directional;
+      l.toLight = glm::normalize(towards);
+    }
+    else
+    {
+      l.kind = Light::Kind::Positional;
+      l.position = p;
+      l.axis = glm::length(towards) > 0.0 ? -glm::normalize(towards) : glm::dvec3(0.0, 0.0, -1.0);
+      const double* attenuation = light->GetAttenuationValues();
+      l.attenuation = glm::dvec3(attenuation[0], attenuation[1], attenuation[2]);
+      // vtkLight: a cone angle of 90 degrees or more is no spot light, just a positional light.
+      const double cone = light->GetConeAngle();
+      l.coneCos = cone < 90.0 ? std::cos(vtkMath::RadiansFromDegrees(cone)) : -1.0;
+      l.exponent = light->GetExponent();
+    }
+    lighting.lights.push_back(l);
+  }
+  return lighting;
+}
+
+vtkPiecewiseFunction* gradientOpacityOf(vtkVolumeProperty* property, int component)
+{
+  // GetGradientOpacity() would create a default function (and make HasGradientOpacity true).
+  return property->HasGradientOpacity(component) && !property->GetDisableGradientOpacity(component)
+    ? property->GetStoredGradientOpacity(component)
+    : nullptr;
+}
+
+bool isConstantFunction(vtkPiecewiseFunction* f, double& value)
+{
+  const int size = f->GetSize();
+  if (size == 0)
+  {
+    value = 0.0; // vtkPiecewiseFunction::GetValue of an empty function
+    return true;
+  }
+  double first[4];
+  f->GetNodeValue(0, first);
+  for (int i = 1; i < size; ++i)
+  {
+    double node[4];
+    f->GetNodeValue(i, node);
+    if (node[1] != first[1])
+    {
+      return false;
+    }
+  }
+  // Without clamping the function is 0 outside its nodes.
+  if (!f->GetClamping() && first[1] != 0.0)
+  {
+    return false;
+  }
+  value = std::min(std::max(first[1], 0.0), 1.0);
+  return true;
 }
 
 double halfSmallestSpacing(const glm::dmat4& indexToWorld)

@@ -3,6 +3,7 @@
 #ifndef vtkHybridVolumeScene_h
 #define vtkHybridVolumeScene_h
 
+#include "hvLighting.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
@@ -13,6 +14,7 @@
 class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkPiecewiseFunction;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeMapper;
@@ -34,7 +36,7 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
  * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
  * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
- * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
+ * clipping planes, 1D transfer functions (RGB or gray colour).
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);
@@ -77,6 +79,24 @@ void colorAt(vtkVolumeProperty* property, double value, double rgb[3]);
 
 /// Modification time of the property's colour function (RGB or gray).
 vtkMTimeType colorTime(vtkVolumeProperty* property);
+
+/**
+ * The renderer's switched-on lights in world space (optical model, "Lights"): headlights, camera
+ * lights (moved with the camera) and scene lights, directional or positional, with their colours
+ * times their intensities; positional ones with attenuation, cone and exponent. None switched on:
+ * an empty list (only the ambient term remains).
+ */
+hv::BasicLighting<double> lightsOf(vtkRenderer* renderer);
+
+/// The gradient-opacity function that applies to `component` of the property (set and not
+/// disabled), or nullptr.
+vtkPiecewiseFunction* gradientOpacityOf(vtkVolumeProperty* property, int component = 0);
+
+/**
+ * Whether the gradient-opacity function `f` is the same value everywhere (clamped into [0, 1],
+ * returned in `value`): then it only scales the scalar opacity, and no gradient need be taken.
+ */
+bool isConstantFunction(vtkPiecewiseFunction* f, double& value);
 
 /// Half the smallest voxel edge in world space: the default sample distance.
 double halfSmallestSpacing(const glm::dmat4& indexToWorld);

@@ -1,6 +1,7 @@
 # Tests across modules.
 add_subdirectory(Accuracy)
 add_subdirectory(Stability)
+add_subdirectory(DropIn)
 
 # The installed CMake package and Python package work for a downstream project.
 add_test(NAME Package.Downstream

@@ -72,8 +72,17 @@ public:
     , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
     , BoxMax(glm::dvec3(frame.volume.dims - 1))
     , Shading(frame.shading)
+    , Lights(frame.lighting && !frame.lighting->oneWhiteHeadlight() ? frame.lighting : nullptr)
+    , IndexToWorld(frame.indexToWorld)
+    , GradientOpacity(
+        frame.gradientOpacity && !frame.gradientOpacity->empty() ? frame.gradientOpacity : nullptr)
   {
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
+    // |grad f| in scalar units per world unit from the normalised gradient's length.
+    const double spacing = smallestSpacing(frame.indexToWorld);
+    const double range = frame.table->high() - frame.table->low();
+    this->GradientMagnitudeScale =
+      static_cast<float>(range > 0.0 && spacing > 0.0 ? range / spacing : 1.0);
   }
 
   /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
@@ -219,10 +228,27 @@ public:
     }
   }
 
-  /// Colour of a classified sample at p, shaded when shading is on.
+  /// The world-space gradient at index-space p, normalised: the scalar range per smallest voxel
+  /// spacing has length 1 (see normalizedGradientToWorld).
+  template <typename T>
+  glm::vec3 normalizedGradient(const Field<T>& field, const glm::vec3& p) const
+  {
+    return this->GradientToWorld * field.gradient(p);
+  }
+
+  /// World position of index-space p, where a positional light needs it.
+  glm::vec3 worldPosition(const glm::vec3& p) const
+  {
+    return this->Lights && this->Lights->needsPosition()
+      ? glm::vec3(this->IndexToWorld * glm::dvec4(glm::dvec3(p), 1.0))
+      : glm::vec3(0.0f);
+  }
+
+  /// Colour of a classified sample at p, shaded when shading is on (with `gradient`, the
+  /// normalised gradient at p, where the caller has it already).
   template <typename T>
   glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p, const glm::vec4& classified,
-    const glm::vec3& worldDirection) const
+    const glm::vec3& worldDirection, const glm::vec3* gradient = nullptr) const
   {
     const glm::vec3 color(classified);
     const ShadingParameters& shading = this->Shading;
@@ -230,12 +256,19 @@ public:
     {
       return color;
     }
-    const glm::vec3 g = this->GradientToWorld * field.gradient(p);
+    const glm::vec3 g = gradient ? *gradient : this->normalizedGradient(field, p);
     const float magnitude = glm::length(g);
     // A gradient that is not finite (next to a non-finite voxel) counts as zero (optical model).
-    return std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient
-      ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
-      : shadeFlat(color, shading);
+    const bool shaded = std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient;
+    if (!this->Lights)
+    {
+      return shaded
+        ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
+        : shadeFlat(color, shading);
+    }
+    return shaded ? shadeLights(color, g / magnitude, -worldDirection, this->worldPosition(p),
+                      shading, *this->Lights)
+                  : shadeFlatLights(color, this->worldPosition(p), shading, *this->Lights);
   }
 
   /// Iso-surface mode: cell traversal from the segment's start to the first crossing.
@@ -391,7 +424,8 @@ public:
       else if (a.x >= 0.0f || b.x >= 0.0f)
       {
         const Point& finite = a.x >= 0.0f ? a : b;
-        classified = table.integrate(finite.x, finite.x, finite.e, finite.e, 0.5 * length);
+        length *= 0.5;
+        classified = table.integrate(finite.x, finite.x, finite.e, finite.e, length);
       }
       else
       {
@@ -401,7 +435,29 @@ public:
       {
         return;
       }
-      acc.add(this->sampleColor(field, position(middle), classified, worldDirection), classified.a);
+      const glm::vec3 p = position(middle);
+      if (this->GradientOpacity)
+      {
+        // The material's opacity times the gradient opacity at |grad f| (a gradient that is not
+        // finite counts as zero); it only lowers opacities, so every skip stays lossless.
+        const glm::vec3 g = this->normalizedGradient(field, p);
+        const float magnitude = glm::length(g);
+        const float factor = std::min(std::max((*this->GradientOpacity)(std::isfinite(magnitude)
+                                                   ? magnitude * this->GradientMagnitudeScale
+                                                   : 0.0f),
+                                        0.0f),
+          1.0f);
+        classified.a = scaleStepOpacity(classified.a, factor, length, this->Frame.unitDistance);
+        if (!(classified.a > 0.0f))
+        {
+          return;
+        }
+        acc.add(this->sampleColor(field, p, classified, worldDirection, &g), classified.a);
+      }
+      else
+      {
+        acc.add(this->sampleColor(field, p, classified, worldDirection), classified.a);
+      }
       firstVisible = firstVisible < 0 ? m : firstVisible;
       stepVisible = true;
     };
@@ -556,6 +612,10 @@ private:
   glm::mat3 GradientToWorld;
   glm::dvec3 BoxMax;
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
+  const Lighting* Lights;    ///< nullptr: one white headlight (shadeHeadlight)
+  glm::dmat4 IndexToWorld;
+  const SampledFunction* GradientOpacity; ///< nullptr: none
+  float GradientMagnitudeScale = 1.0f;    ///< normalised gradient length to scalar per world unit
 };
 }
 

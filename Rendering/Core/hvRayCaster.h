@@ -3,6 +3,7 @@
 #define hvRayCaster_h
 
 #include "hvCulling.h"
+#include "hvLighting.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -46,6 +47,12 @@ struct RayCastFrame
   int height = 0;
   const TransferTable* table = nullptr; ///< built for sampleDistance
   ShadingParameters shading;
+  /// The lights shading uses (world space); nullptr: one white headlight of intensity 1.
+  const Lighting* lighting = nullptr;
+  /// Gradient opacity: a function of |grad f| (scalar units per world unit) in [0, 1] that
+  /// multiplies the material's opacity per unitDistance; nullptr or empty: none. Composite mode.
+  const SampledFunction* gradientOpacity = nullptr;
+  double unitDistance = 1.0; ///< the property's ScalarOpacityUnitDistance (world units)
   double sampleDistance = 0.5; ///< world units
   float earlyTerminationOpacity = 1.0f - 0.5f / 255.0f; ///< what is left: < half an 8-bit step
   /// A segment between two samples whose opacities differ by more than this is integrated with

@@ -61,20 +61,36 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         {
           continue; // a non-finite scalar adds nothing (optical model)
         }
-        const double a = frame.opacity(v);
+        double a = frame.opacity(v);
         if (a <= 0.0)
         {
           continue;
+        }
+        glm::dvec3 g(0.0);
+        double magnitude = 0.0;
+        if (frame.shading.enabled || frame.useGradientOpacity)
+        {
+          g = gradientToWorld * field.centralDifference(p);
+          magnitude = glm::length(g);
+        }
+        if (frame.useGradientOpacity)
+        {
+          // A gradient that is not finite counts as zero.
+          a *= std::min(
+            std::max(frame.gradientOpacity(std::isfinite(magnitude) ? magnitude : 0.0), 0.0), 1.0);
+          if (!(a > 0.0))
+          {
+            continue;
+          }
         }
         const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
         glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
         if (frame.shading.enabled)
         {
-          const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
-          const double magnitude = glm::length(g);
-          c = std::isfinite(magnitude) && magnitude > minimumGradient
-            ? shadeHeadlight(c, std::abs(glm::dot(g, ray.direction)) / magnitude, frame.shading)
-            : shadeFlat(c, frame.shading);
+          const glm::dvec3 x = ray.origin + t * ray.direction;
+          const bool shaded = std::isfinite(magnitude) && magnitude > minimumGradient;
+          c = shaded ? shadeLights(c, g / magnitude, -ray.direction, x, frame.shading, frame.lighting)
+                     : shadeFlatLights(c, x, frame.shading, frame.lighting);
         }
         acc.add(c, alpha);
       }

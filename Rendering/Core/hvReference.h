@@ -4,6 +4,7 @@
 #define hvReference_h
 
 #include "hvRenderingCoreModule.h"
+#include "hvLighting.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
 
@@ -37,6 +38,11 @@ struct ReferenceFrame
   PiecewiseLinear opacity;              ///< scalar opacity per unitDistance
   double unitDistance = 1.0;            ///< ScalarOpacityUnitDistance, world units
   BasicShading<double> shading;         ///< the property's Shade, Ambient, Diffuse, Specular, power
+  BasicLighting<double> lighting;       ///< the renderer's lights (default: a white headlight)
+  /// Gradient opacity over |grad f| (scalar units per world unit), clamped to [0, 1], multiplies
+  /// the opacity where useGradientOpacity is set.
+  PiecewiseLinear gradientOpacity;
+  bool useGradientOpacity = false;
   double scalarRange[2] = { 0.0, 1.0 }; ///< for the flat-shading threshold on |grad f|
   glm::dvec3 background{ 0.0 };
   double stepFraction = 1.0 / 16.0; ///< step = smallest world spacing * stepFraction
@@ -49,8 +55,8 @@ struct ReferenceFrame
  * through its centre from the near to the far plane; samples at t0 + (m + 1/2) d from the entry t0
  * into the bounds, d = stepFraction * smallest spacing (the last, partial step sampled at its own
  * midpoint and weighted by its length); double precision; exact transfer-function evaluation;
- * sample opacity 1 - (1 - a)^(length / u); headlight Blinn-Phong, two-sided, with central
- * differences of one voxel; front-to-back compositing with no early termination and no skipping;
+ * sample opacity 1 - (1 - a g)^(length / u), g the gradient opacity (1 without); Blinn-Phong
+ * under the frame's lights, two-sided, with central differences of one voxel; front-to-back compositing with no early termination and no skipping;
  * C + (1 - A) background. Returns the step used.
  */
 HVRENDERINGCORE_EXPORT double renderReference(const ReferenceFrame& frame, float* rgb);

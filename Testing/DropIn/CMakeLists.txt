@@ -1,0 +1,15 @@
+# Drop-in tests (issue 9): features of vtkVolumeMapper that VTK programs rely on, each rendered by
+# this mapper and checked against the reference integrator and against VTK's own mapper. Python
+# scripts with the build tree's package and the stability suite's scene helpers.
+function (hybridvolume_dropin_test name)
+  add_test(NAME "DropIn.${name}"
+    COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py"
+      -D "${HYBRIDVOLUME_DATA_DIR}" ${ARGN})
+  set_tests_properties("DropIn.${name}" PROPERTIES
+    LABELS "HybridVolume;dropin"
+    ENVIRONMENT
+      "PYTHONPATH=${HYBRIDVOLUME_PYTHON_BUILD_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/../Stability"
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
+endfunction ()
+
+hybridvolume_dropin_test(TestDropInShading)
