@@ -1,5 +1,6 @@
 // Front-to-back compositing of a known sample sequence, opacity correction and shading.
 #include "hvTestCheck.h"
+#include "hvLighting.h"
 #include "hvTransferTable.h"
 
 #include <vector>
@@ -59,5 +60,74 @@ int TestCompositing(int, char*[])
   s.specular = 2.0f;
   HV_CHECK_NEAR(hv::shadeHeadlight({ 1, 1, 1 }, 1.0f, s).r, 1.0, 1e-6);
   HV_CHECK_NEAR(hv::shadeFlat({ 0.5f, 0.5f, 0.5f }, s).r, 0.5 * 0.7, 1e-6);
+
+  // Several lights: a headlight in the general form equals shadeHeadlight.
+  s.specular = 0.3f;
+  hv::BasicShading<double> sd;
+  sd.ambient = 0.1;
+  sd.diffuse = 0.6;
+  sd.specular = 0.3;
+  sd.specularPower = 2.0;
+  hv::BasicLighting<double> lighting;
+  const glm::dvec3 n = glm::normalize(glm::dvec3(0.0, 1.0, 1.0));
+  const glm::dvec3 e(0.0, 0.0, 1.0);
+  const glm::dvec3 color(0.5, 1.0, 0.25);
+  const glm::dvec3 head = hv::shadeLights(color, n, e, glm::dvec3(0.0), sd, lighting);
+  const glm::dvec3 fast = hv::shadeHeadlight(color, std::abs(glm::dot(n, e)), sd);
+  HV_CHECK_NEAR(head.r, fast.r, 1e-12);
+  HV_CHECK_NEAR(head.g, fast.g, 1e-12);
+  HV_CHECK_NEAR(head.b, fast.b, 1e-12);
+  // A red directional light along the normal: ka c + kd c (1, 0, 0) + ks |n.h|^p (1, 0, 0).
+  using DLight = hv::BasicLight<double>;
+  DLight red;
+  red.kind = DLight::Kind::Directional;
+  red.toLight = n;
+  red.diffuse = red.specular = glm::dvec3(1.0, 0.0, 0.0);
+  lighting.lights = { red };
+  const glm::dvec3 h = glm::normalize(n + e);
+  const glm::dvec3 lit = hv::shadeLights(color, n, e, glm::dvec3(0.0), sd, lighting);
+  HV_CHECK_NEAR(lit.r, 0.5 * (0.1 + 0.6) + 0.3 * std::pow(glm::dot(n, h), 2.0), 1e-12);
+  HV_CHECK_NEAR(lit.g, 1.0 * 0.1, 1e-12);
+  HV_CHECK_NEAR(lit.b, 0.25 * 0.1, 1e-12);
+  // Two-sided: the light behind the surface lights it the same.
+  lighting.lights[0].toLight = -n;
+  const glm::dvec3 behind = hv::shadeLights(color, n, -e, glm::dvec3(0.0), sd, lighting);
+  HV_CHECK_NEAR(behind.r, lit.r, 1e-12);
+  // A positional light at distance 2 with attenuation 1 + d: a third; outside its cone: nothing.
+  DLight spot;
+  spot.kind = DLight::Kind::Positional;
+  spot.position = 2.0 * n;
+  spot.axis = -n;
+  spot.attenuation = glm::dvec3(1.0, 1.0, 0.0);
+  spot.coneCos = std::cos(0.1);
+  spot.exponent = 1.0;
+  sd.specular = 0.0;
+  lighting.lights = { spot };
+  const glm::dvec3 near = hv::shadeLights(color, n, e, glm::dvec3(0.0), sd, lighting);
+  HV_CHECK_NEAR(near.g, 1.0 * (0.1 + 0.6 / 3.0), 1e-12);
+  lighting.lights[0].axis = glm::normalize(glm::dvec3(1.0, 0.0, 0.0));
+  const glm::dvec3 outside = hv::shadeLights(color, n, e, glm::dvec3(0.0), sd, lighting);
+  HV_CHECK_NEAR(outside.g, 0.1, 1e-12);
+  // No light: the ambient term alone.
+  lighting.lights.clear();
+  HV_CHECK_NEAR(hv::shadeLights(color, n, e, glm::dvec3(0.0), sd, lighting).g, 0.1, 1e-12);
+
+  // Gradient opacity scales a step's opacity as if the unit opacity were scaled: exact for a
+  // constant scalar, whatever the step.
+  const double unit = 2.0;
+  const double length = 0.5;
+  const float alpha = static_cast<float>(hv::correctOpacity(0.6, length, unit));
+  HV_CHECK_NEAR(hv::scaleStepOpacity(alpha, 0.25f, length, unit),
+    hv::correctOpacity(0.6 * 0.25, length, unit), 1e-6);
+  HV_CHECK(hv::scaleStepOpacity(alpha, 1.0f, length, unit) == alpha);
+  HV_CHECK(hv::scaleStepOpacity(alpha, 0.0f, length, unit) == 0.0f);
+  hv::SampledFunction f;
+  f.values = { 0.0f, 1.0f };
+  f.low = 10.0f;
+  f.high = 20.0f;
+  f.below = 0.0f;
+  f.above = 1.0f;
+  HV_CHECK_NEAR(f(15.0f), 0.5, 1e-6);
+  HV_CHECK(f(5.0f) == 0.0f && f(25.0f) == 1.0f && f(std::nanf("")) == 0.0f);
   return failures == 0 ? 0 : 1;
 }
