@@ -738,6 +738,11 @@ struct Case
   bool reference = false;
   hv::ReferenceFrame referenceFrame;
 
+  hv::Lighting lighting;               ///< used where useLights
+  bool useLights = false;
+  hv::SampledFunction gradientOpacity; ///< used where not empty
+  hv::PiecewiseLinear gradientOpacityNodes;
+
   int brickSize = 1;
   int brickThreads = 1;
   int fineBricks = 1; ///< coarse bricks of brickSize * fineBricks cells
@@ -985,6 +990,49 @@ void makeSettings(Random& r, Case& c, std::ostream& log)
   c.frame.minimumGradient =
     gradient < 2 ? 0.0f : (gradient < 6 ? 1e-6f : static_cast<float>(1e-6 * range));
   c.frame.threads = r.integer(1, 4);
+  // The renderer's lights (0 to 3 of every kind, any colour, hostile cones and attenuations) in a
+  // third of the shaded cases; gradient opacity (a random ramp, sometimes a constant) in a third
+  // of all.
+  c.useLights = c.frame.shading.enabled && r.chance(0.35);
+  if (c.useLights)
+  {
+    c.lighting.lights.clear();
+    const int count = r.integer(0, 3);
+    for (int i = 0; i < count; ++i)
+    {
+      hv::Light light;
+      light.kind = static_cast<hv::Light::Kind>(r.integer(0, 2));
+      light.toLight = glm::vec3(r.direction());
+      light.position = glm::vec3(c.box.diagonal * r.uniform(-2.0, 2.0) * r.direction());
+      light.axis = glm::vec3(r.direction());
+      light.diffuse = glm::vec3(r.uniform(), r.uniform(), r.uniform()) * float(r.uniform(0.0, 2.0));
+      light.specular = r.chance(0.5) ? light.diffuse : glm::vec3(r.uniform());
+      light.attenuation = r.chance(0.5)
+        ? glm::vec3(1.0f, 0.0f, 0.0f)
+        : glm::vec3(r.uniform(), r.uniform() / c.box.diagonal, r.chance(0.5) ? 0.0 : r.uniform());
+      light.coneCos = r.chance(0.5) ? -1.0f : static_cast<float>(std::cos(r.uniform(0.0, 1.6)));
+      light.exponent = static_cast<float>(r.uniform(0.0, 8.0));
+      c.lighting.lights.push_back(light);
+    }
+  }
+  c.gradientOpacity = hv::SampledFunction();
+  if (r.chance(0.33))
+  {
+    const double range = std::max(c.volume.finiteHigh - c.volume.finiteLow, 1e-30);
+    const double scale = range / c.box.minSpacing; // |grad f| of the order of the range per voxel
+    const float a = static_cast<float>(scale * r.logUniform(1e-3, 1.0));
+    const float b = static_cast<float>(a * r.uniform(1.0, 4.0));
+    const float lo = static_cast<float>(r.uniform());
+    const float hi = static_cast<float>(r.uniform());
+    c.gradientOpacity.low = a;
+    c.gradientOpacity.high = b;
+    c.gradientOpacity.values = { lo, hi };
+    c.gradientOpacity.below = lo;
+    c.gradientOpacity.above = r.chance(0.8) ? hi : 0.0f;
+  }
+  log << ", " << (c.useLights ? static_cast<int>(c.lighting.lights.size()) : -1)
+      << " lights (-1: headlight), gradient opacity "
+      << (c.gradientOpacity.empty() ? "none" : "ramp");
   log << "\n  shading " << (c.frame.shading.enabled ? "on" : "off") << ", termination "
       << c.frame.earlyTerminationOpacity << ", refinement " << c.frame.refinementThreshold
       << ", minimum gradient " << c.frame.minimumGradient << ", threads " << c.frame.threads;
@@ -1079,6 +1127,32 @@ void makeReference(Random& r, Case& c, std::ostream& log)
   f.shading.diffuse = c.frame.shading.diffuse;
   f.shading.specular = c.frame.shading.specular;
   f.shading.specularPower = c.frame.shading.specularPower;
+  if (c.useLights)
+  {
+    f.lighting.lights.clear();
+    for (const hv::Light& l : c.lighting.lights)
+    {
+      hv::BasicLight<double> d;
+      d.kind = static_cast<hv::BasicLight<double>::Kind>(l.kind);
+      d.toLight = glm::dvec3(l.toLight);
+      d.position = glm::dvec3(l.position);
+      d.axis = glm::dvec3(l.axis);
+      d.diffuse = glm::dvec3(l.diffuse);
+      d.specular = glm::dvec3(l.specular);
+      d.attenuation = glm::dvec3(l.attenuation);
+      d.coneCos = l.coneCos;
+      d.exponent = l.exponent;
+      f.lighting.lights.push_back(d);
+    }
+  }
+  if (!c.gradientOpacity.empty())
+  {
+    const hv::SampledFunction& g = c.gradientOpacity;
+    f.useGradientOpacity = true;
+    f.gradientOpacity.x = { g.low, g.high };
+    f.gradientOpacity.y = { g.values.front(), g.values.back() };
+    f.gradientOpacity.clamp = g.above == g.values.back();
+  }
   f.scalarRange[0] = c.low;
   f.scalarRange[1] = c.high;
   f.background = glm::dvec3(r.uniform(), r.uniform(), r.uniform());
@@ -1274,6 +1348,9 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   c.table.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
     c.frame.sampleDistance, c.unitDistance);
   seconds = std::max(seconds, watchdog.end());
+  c.frame.unitDistance = c.unitDistance;
+  c.frame.lighting = c.useLights ? &c.lighting : nullptr;
+  c.frame.gradientOpacity = c.gradientOpacity.empty() ? nullptr : &c.gradientOpacity;
   // Empty-space leaping over a brick grid classified by this table, in most cases.
   hv::BrickGrid grid;
   std::vector<std::uint8_t> visible;
