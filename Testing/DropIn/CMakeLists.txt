@@ -13,3 +13,15 @@ function (hybridvolume_dropin_test name)
 endfunction ()
 
 hybridvolume_dropin_test(TestDropInShading)
+
+# Complete VTK programs (Programs/), run unedited but for the mapper's import line, against their
+# baselines (Baseline/), the reference and VTK's GPU mapper.
+foreach (program IN ITEMS medical_ct_preset two_volumes)
+  add_test(NAME "DropIn.Program.${program}"
+    COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDropInPrograms.py"
+      -D "${HYBRIDVOLUME_DATA_DIR}" --program ${program})
+  set_tests_properties("DropIn.Program.${program}" PROPERTIES
+    LABELS "HybridVolume;dropin"
+    ENVIRONMENT "PYTHONPATH=${HYBRIDVOLUME_PYTHON_BUILD_DIR}"
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback")
+endforeach ()
