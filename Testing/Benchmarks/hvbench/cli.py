@@ -51,7 +51,23 @@ MODES = {
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results-quick"),
     },
+    # The features of a drop-in mapper (issue 9): maximum-intensity projection and cropping of
+    # two data sets, and two-component data, against the same peers.
+    "features": {
+        "datasets": ["aneurism", "engine", "engine-2c"],
+        "views": ["oblique"],
+        "transfer_functions": ["mip", "crop", "smooth"],
+        "sample_distances": [1.0, 0.5],
+        "size": 256,
+        "frames": 2,
+        "rounds": 2,
+        "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
+        "output_dir": os.path.join(BENCHMARK_DIR, "results-features"),
+    },
 }
+# In the features mode: the transfer functions each data set gets (the derived data set is there
+# for its components; the others for their blend mode and cropping).
+FEATURE_CASES = {"engine-2c": ["smooth"], "aneurism": ["mip", "crop"], "engine": ["mip", "crop"]}
 PEER_TIMEOUT_S = 3600
 
 # Filled by import_libraries() once the command line is parsed (so that --help and --remake
@@ -133,9 +149,14 @@ class RunSettings:
     def as_dict(self):
         return dict(vars(self))
 
+    def transfer_functions_for(self, dataset):
+        if self.mode == "features":
+            return [tf for tf in self.transfer_functions if tf in FEATURE_CASES.get(dataset, [])]
+        return self.transfer_functions
+
     def number_of_cases(self):
-        return sum(len(scenes.views_for(dataset, self.views)) for dataset in self.datasets) * len(
-            self.transfer_functions)
+        return sum(len(scenes.views_for(dataset, self.views)) *
+                   len(self.transfer_functions_for(dataset)) for dataset in self.datasets)
 
     def frames_for(self, renderer):
         """Still frames per round: every run gets frames x rounds of them in all, those of the
@@ -189,8 +210,7 @@ class Case:
         self.prop = scenes.property_from_scene(vtk, self.scene)
         scene_volume.SetProperty(self.prop)
         self.iso_surface = self.scene["blend_mode"] == "iso-surface"
-        if self.iso_surface:
-            scene_volume.GetMapper().SetBlendModeToIsoSurface()
+        scenes.apply_scene_to_mapper(scene_volume.GetMapper(), self.scene)
         folder = os.path.join(settings.output_dir, "scenes")
         os.makedirs(folder, exist_ok=True)
         self.scene_file = os.path.join(folder, self.id.replace("/", "-") + ".json")
@@ -527,11 +547,11 @@ def run_benchmark(settings, arguments):
         try:
             image, data_info = scenes.read_data_set(vtk, settings.data_dir, dataset)
         except BenchmarkError as error:
-            case_number += len(settings.transfer_functions) * len(case_views)
+            case_number += len(settings.transfer_functions_for(dataset)) * len(case_views)
             context.problem("%s: %s" % (dataset, error))
             continue
         report["datasets"].append(data_info)
-        for transfer_function in settings.transfer_functions:
+        for transfer_function in settings.transfer_functions_for(dataset):
             for view in case_views:
                 case_number += 1
                 progress("[case %d/%d, %.0f s] %s: %s, %s" % (
@@ -623,6 +643,11 @@ def parse_arguments(argv):
     parser.add_argument("--quick", action="store_true",
                         help="a small subset (see the end); output to Testing/Benchmarks/"
                              "results-quick/")
+    parser.add_argument("--features", action="store_true",
+                        help="the features of a drop-in mapper: maximum-intensity projection "
+                             "and cropping of the aneurism and the engine, two-component data "
+                             "(engine-2c), at 256x256; output to Testing/Benchmarks/"
+                             "results-features/")
     parser.add_argument("--remake", metavar="RESULTS", nargs="?", const="",
                         help="render nothing: rebuild results.md and the plots from RESULTS "
                              "(a results.json or its folder; default: the mode's output folder) "
@@ -633,8 +658,8 @@ def parse_arguments(argv):
         "HYBRIDVOLUME_DATA", os.path.join(REPOSITORY_ROOT, "..", "shared", "data")),
         help="folder of the .vti data sets (default: $HYBRIDVOLUME_DATA or ../shared/data "
              "beside the repository)")
-    parser.add_argument("--datasets", nargs="+", choices=scenes.ALL_DATA_SETS, metavar="NAME",
-                        help="data sets (%s)" % ", ".join(scenes.ALL_DATA_SETS))
+    parser.add_argument("--datasets", nargs="+", choices=scenes.DATA_SET_CHOICES, metavar="NAME",
+                        help="data sets (%s)" % ", ".join(scenes.DATA_SET_CHOICES))
     parser.add_argument("--views", nargs="+", choices=scenes.ALL_VIEWS, help="views")
     parser.add_argument("--transfer-functions", nargs="+",
                         choices=scenes.TRANSFER_FUNCTION_CHOICES,
@@ -695,7 +720,7 @@ def parse_arguments(argv):
 
 def main(argv=None):
     arguments = parse_arguments(sys.argv[1:] if argv is None else argv)
-    mode = "quick" if arguments.quick else "full"
+    mode = "quick" if arguments.quick else "features" if arguments.features else "full"
     try:
         if arguments.remake is not None:
             if not arguments.remake:

@@ -119,8 +119,7 @@ def measure_run(stage, scene, image, prop, renderer, vtk, hybridvolume, voxel_di
     camera = scene["camera"]
     memory = machine.MemoryProbe()
     mapper = renderer.create(vtk, hybridvolume, image, world_distance)
-    if scene["blend_mode"] == "iso-surface":
-        mapper.SetBlendModeToIsoSurface()
+    scenes.apply_scene_to_mapper(mapper, scene)
     log = MessageLog(vtk, mapper)
     volume = vtk.vtkVolume()
     volume.SetMapper(mapper)

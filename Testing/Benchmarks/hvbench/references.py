@@ -92,7 +92,7 @@ class ReferenceCache:
         """The cache key of a scene description's reference (the same keys as before scene
         descriptions existed, so that cached references stay valid)."""
         data = scene["data"]
-        return {
+        key = {
             "format": REFERENCE_CACHE_FORMAT,
             "data": {"file": os.path.basename(data["path"]), "file_bytes": data["file_bytes"],
                      "file_mtime_ns": data["file_mtime_ns"]},
@@ -104,6 +104,15 @@ class ReferenceCache:
             "step_fraction": self.step_fraction,
             "integrator_source": self.integrator_digest,
         }
+        # What only the feature cases have (absent elsewhere, so the other keys stay as before).
+        for name in ("derivation", "components"):
+            if name in data:
+                key[name] = data[name]
+        if scene.get("blend_mode", "composite") != "composite":
+            key["blend_mode"] = scene["blend_mode"]
+        if scene.get("cropping"):
+            key["cropping"] = scene["cropping"]
+        return key
 
     def get(self, scene, stage, volume):
         """(reference image, how it was obtained, seconds spent, cache file stem) of the scene

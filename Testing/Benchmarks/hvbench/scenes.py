@@ -21,12 +21,24 @@ from . import BenchmarkError
 SCENE_FORMAT = 1
 
 ALL_DATA_SETS = ["aneurism", "engine", "cthead8", "cranium", "stent", "bunny"]
+# Data sets made from another one, the same way in every process: (base data set, derivation).
+# "engine-2c": two independent components, the engine and the engine mirrored along x, with the
+# same transfer functions on both (the benchmark's two-component case, issue 9).
+DERIVED_DATA_SETS = {"engine-2c": ("engine", "second component mirrored along x")}
+DATA_SET_CHOICES = ALL_DATA_SETS + list(DERIVED_DATA_SETS)
 ALL_VIEWS = ["axis", "oblique", "closeup"]
 ALL_TRANSFER_FUNCTIONS = ["steep", "smooth"]
 # "iso": iso-surface blending at the data set's threshold + 1% of its range (the paper's Figure 7,
 # left column). No reference image exists for it (the optical model defines composite images), and
 # vtkFixedPointVolumeRayCastMapper has no iso-surface mode: times only, our mapper and the GPU's.
-TRANSFER_FUNCTION_CHOICES = ALL_TRANSFER_FUNCTIONS + ["iso"]
+# The features of a drop-in mapper (issue 9), each with the smooth preset's functions:
+# "mip": maximum-intensity blending; "crop": composite, cropped to the sub-volume x < centre
+# (CroppingRegionFlags SubVolume, planes in data coordinates).
+FEATURE_TRANSFER_FUNCTIONS = ["mip", "crop"]
+TRANSFER_FUNCTION_CHOICES = ALL_TRANSFER_FUNCTIONS + ["iso"] + FEATURE_TRANSFER_FUNCTIONS
+BLEND_MODES = {"iso": "iso-surface", "mip": "maximum-intensity"}
+# vtkVolumeMapper's SubVolume flags: the centre region of the 27 only.
+SUB_VOLUME_FLAGS = 0x0002000
 # The large data set is rendered from one view only, so that the full run fits in about an hour.
 DATASET_VIEWS = {"bunny": ["oblique"]}
 
@@ -60,6 +72,7 @@ def describe_image(image):
         "spacing": list(image.GetSpacing()),
         "origin": list(image.GetOrigin()),
         "scalar_type": scalars.GetDataTypeAsString(),
+        "components": scalars.GetNumberOfComponents(),
         "scalar_range": list(scalars.GetRange()),
         "smallest_spacing": min(image.GetSpacing()),
     }
@@ -81,14 +94,37 @@ def read_image(vtk, path, reader_class="vtkXMLImageDataReader"):
     return image
 
 
+def derive_image(vtk, image, derivation):
+    """The derived data set's image (see DERIVED_DATA_SETS), with VTK API both VTK versions
+    have: exact copies of the voxels, so every process builds the same volume."""
+    if derivation != DERIVED_DATA_SETS["engine-2c"][1]:
+        raise BenchmarkError("unknown derivation %s" % derivation)
+    flip = vtk.vtkImageFlip()
+    flip.SetInputData(image)
+    flip.SetFilteredAxis(0)
+    both = vtk.vtkImageAppendComponents()
+    both.AddInputData(image)
+    both.AddInputConnection(flip.GetOutputPort())
+    both.Update()
+    out = vtk.vtkImageData()
+    out.DeepCopy(both.GetOutput())
+    out.GetPointData().GetScalars().SetName("scalars")
+    return out
+
+
 def read_data_set(vtk, data_dir, name):
-    """(image, data info) of one of the benchmark's data sets: data_dir/<name>.vti."""
-    path = os.path.abspath(os.path.join(data_dir, name + ".vti"))
+    """(image, data info) of one of the benchmark's data sets: data_dir/<name>.vti, or a data set
+    derived from one (DERIVED_DATA_SETS)."""
+    base, derivation = DERIVED_DATA_SETS.get(name, (name, None))
+    path = os.path.abspath(os.path.join(data_dir, base + ".vti"))
     if not os.path.isfile(path):
-        raise BenchmarkError("data set %s not found at %s (use --data-dir)" % (name, path))
+        raise BenchmarkError("data set %s not found at %s (use --data-dir)" % (base, path))
     image = read_image(vtk, path)
+    if derivation:
+        image = derive_image(vtk, image, derivation)
     stat = os.stat(path)
-    info = {"name": name, "file": os.path.basename(path), "path": path,
+    info = {"name": name, "preset": base, "derivation": derivation,
+            "file": os.path.basename(path), "path": path,
             "reader": "vtkXMLImageDataReader", "file_bytes": stat.st_size,
             "file_mtime_ns": stat.st_mtime_ns}
     info.update(describe_image(image))
@@ -99,6 +135,8 @@ def read_scene_volume(vtk, scene):
     """The image a scene description names, checked against what the description says it is."""
     data = scene["data"]
     image = read_image(vtk, data["path"], data["reader"])
+    if data.get("derivation"):
+        image = derive_image(vtk, image, data["derivation"])
     found = describe_image(image)
     for key in ("dimensions", "spacing", "scalar_type", "scalar_range"):
         if found[key] != data[key]:
@@ -160,11 +198,13 @@ def make_preset_property(vtk, presets, data_info, transfer_function):
     prop = vtk.vtkVolumeProperty()
     low, high = data_info["scalar_range"]
     iso = transfer_function == "iso"
+    name = data_info.get("preset", data_info["name"])
     if iso:
-        threshold = presets.GetThreshold(data_info["name"], low, high)
+        threshold = presets.GetThreshold(name, low, high)
         prop.GetIsoSurfaceValues().SetValue(0, threshold + 0.01 * (high - low))
-    if not presets.ApplyTransferFunction(prop, data_info["name"], low, high,
-                                         "steep" if iso else transfer_function):
+    kind = ("steep" if iso else "smooth" if transfer_function in FEATURE_TRANSFER_FUNCTIONS
+            else transfer_function)
+    if not presets.ApplyTransferFunction(prop, name, low, high, kind):
         raise BenchmarkError("no %s transfer function for %s" % (transfer_function,
                                                                  data_info["name"]))
     presets.ApplyShading(prop)
@@ -198,6 +238,21 @@ def property_from_scene(vtk, scene):
     getattr(prop, "SetInterpolationTypeTo" + described["interpolation"].capitalize())()
     for index, value in enumerate(details["iso_values"]):
         prop.GetIsoSurfaceValues().SetValue(index, value)
+    # Further components (independent): the same functions and shading as component 0.
+    for component in range(1, scene["data"].get("components", 1)):
+        more_opacity = vtk.vtkPiecewiseFunction()
+        more_opacity.DeepCopy(opacity)
+        more_colour = vtk.vtkColorTransferFunction()
+        more_colour.DeepCopy(colour)
+        prop.SetScalarOpacity(component, more_opacity)
+        prop.SetColor(component, more_colour)
+        prop.SetScalarOpacityUnitDistance(component, described["scalar_opacity_unit_distance"])
+        prop.SetShade(component, described["shade"])
+        prop.SetAmbient(component, described["ambient"])
+        prop.SetDiffuse(component, described["diffuse"])
+        prop.SetSpecular(component, described["specular"])
+        prop.SetSpecularPower(component, described["specular_power"])
+        prop.SetDisableGradientOpacity(component, details.get("disable_gradient_opacity", 1))
     if describe_property(prop) != described:
         raise BenchmarkError("the property built from the scene description differs from it: "
                              "%s against %s" % (describe_property(prop), described))
@@ -271,22 +326,34 @@ def apply_camera_parameters(camera, parameters, azimuth_degrees=0.0):
 # ------------------------------------------------------------------------------------------------
 # The scene description
 # ------------------------------------------------------------------------------------------------
+def data_description(data_info):
+    """The scene's "data": the file and what it holds; a derivation and the number of components
+    only where there is one or more than one (so that the descriptions of the other cases, part
+    of the reference cache's key, stay as they were)."""
+    data = {key: data_info[key] for key in (
+        "path", "reader", "file_bytes", "file_mtime_ns", "dimensions", "spacing", "origin",
+        "scalar_type", "scalar_range", "smallest_spacing")}
+    if data_info.get("derivation"):
+        data["derivation"] = data_info["derivation"]
+    if data_info.get("components", 1) != 1:
+        data["components"] = data_info["components"]
+    return data
+
+
 def make_scene(data_info, transfer_function, view, prop, camera, window_size, background,
                sample_distances_voxels):
     """The scene description of one case (see the module's docstring)."""
-    return {
+    scene = {
         "format": SCENE_FORMAT,
         "id": case_id_of(data_info["name"], transfer_function, view),
         "dataset": data_info["name"],
         "transfer_function": transfer_function,
         "view": view,
-        "data": {key: data_info[key] for key in (
-            "path", "reader", "file_bytes", "file_mtime_ns", "dimensions", "spacing", "origin",
-            "scalar_type", "scalar_range", "smallest_spacing")},
+        "data": data_description(data_info),
         "scalar_range": list(data_info["scalar_range"]),
         "property": describe_property(prop),
         "property_details": describe_property_details(prop),
-        "blend_mode": "iso-surface" if transfer_function == "iso" else "composite",
+        "blend_mode": BLEND_MODES.get(transfer_function, "composite"),
         # The renderer's default light: VTK creates one headlight (white, no ambient colour) at
         # the first Render of a renderer without lights, in both VTK versions used here.
         "lighting": "vtkRenderer automatic headlight",
@@ -299,6 +366,36 @@ def make_scene(data_info, transfer_function, view, prop, camera, window_size, ba
         "sample_distances_voxels": list(sample_distances_voxels),
         "sample_distance_unit_world": data_info["smallest_spacing"],
     }
+    if transfer_function == "crop":
+        scene["cropping"] = cropping_of(data_info)
+    return scene
+
+
+def cropping_of(data_info):
+    """The crop case's cropping: the sub-volume of the data's bounds with x below the centre."""
+    dims, spacing, origin = data_info["dimensions"], data_info["spacing"], data_info["origin"]
+    planes = []
+    for axis in range(3):
+        low = origin[axis]
+        high = origin[axis] + (dims[axis] - 1) * spacing[axis]
+        planes += [low, 0.5 * (low + high) if axis == 0 else high]
+    return {"planes": planes, "flags": SUB_VOLUME_FLAGS}
+
+
+def apply_scene_to_mapper(mapper, scene):
+    """The scene's blend mode and cropping, on any vtkVolumeMapper."""
+    blend = scene.get("blend_mode", "composite")
+    if blend == "iso-surface":
+        mapper.SetBlendModeToIsoSurface()
+    elif blend == "maximum-intensity":
+        mapper.SetBlendModeToMaximumIntensity()
+    elif blend != "composite":
+        raise BenchmarkError("unknown blend mode %s" % blend)
+    cropping = scene.get("cropping")
+    if cropping:
+        mapper.SetCroppingRegionPlanes(*cropping["planes"])
+        mapper.SetCroppingRegionFlags(cropping["flags"])
+        mapper.CroppingOn()
 
 
 def world_sample_distance(scene, voxels):
