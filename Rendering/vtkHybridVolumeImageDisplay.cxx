@@ -22,11 +22,12 @@ vtkHybridVolumeImageDisplay::vtkHybridVolumeImageDisplay() = default;
 vtkHybridVolumeImageDisplay::~vtkHybridVolumeImageDisplay() = default;
 
 //------------------------------------------------------------------------------
-std::string vtkHybridVolumeImageDisplay::Display(
-  vtkOpenGLRenderWindow* window, int width, int height, const float* rgba)
+std::string vtkHybridVolumeImageDisplay::Display(vtkOpenGLRenderWindow* window, int width,
+  int height, const float* rgba, bool scaled, float colorScale, float colorBias)
 {
-  if (!hvgl::createTexture2D(
-        this->ImageTexture, window, vtkTextureObject::Nearest, width, height, 4, VTK_FLOAT, rgba))
+  if (!hvgl::createTexture2D(this->ImageTexture, window,
+        scaled ? vtkTextureObject::Linear : vtkTextureObject::Nearest, width, height, 4, VTK_FLOAT,
+        rgba))
   {
     std::ostringstream s;
     s << "Cannot display the ray-cast image: OpenGL could not allocate its " << width << " x "
@@ -49,6 +50,11 @@ std::string vtkHybridVolumeImageDisplay::Display(
   const hvgl::PremultipliedBlending blending(window->GetState(), false);
   this->ImageTexture->Activate();
   this->Quad->Program->SetUniformi("image", this->ImageTexture->GetTextureUnit());
+  this->Quad->Program->SetUniformi("scaled", scaled ? 1 : 0);
+  const bool windowLevel = colorScale != 1.0f || colorBias != 0.0f;
+  this->Quad->Program->SetUniformi("windowLevel", windowLevel ? 1 : 0);
+  this->Quad->Program->SetUniformf("colorScale", colorScale);
+  this->Quad->Program->SetUniformf("colorBias", colorBias);
   this->Quad->Render();
   this->ImageTexture->Deactivate();
   return std::string();

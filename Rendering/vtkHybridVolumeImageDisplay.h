@@ -3,7 +3,8 @@
  * @brief   Hands vtkHybridVolumeMapper's ray-cast image back to the render window.
  *
  * Draws a premultiplied RGBA float image over the renderer's viewport, one texel per pixel (a
- * texelFetch at the pixel centre: no resampling, no stretch), with (ONE, ONE_MINUS_SRC_ALPHA)
+ * texelFetch at the pixel centre: no resampling, no stretch) or, for a ray image of another
+ * size (ImageSampleDistance), stretched with bilinear filtering, with (ONE, ONE_MINUS_SRC_ALPHA)
  * blending so that it composites over the opaque geometry already drawn. There is no depth test
  * and no depth write: the rays already stopped at that geometry's depth. The OpenGL state the
  * draw changes is restored afterwards.
@@ -39,10 +40,15 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Draws `rgba` (width x height pixels, 4 premultiplied floats each, bottom-up) over the current
-   * viewport, which must be width x height pixels. Returns why it could not, or an empty string.
+   * Draws `rgba` (width x height texels, 4 premultiplied floats each, bottom-up) over the current
+   * viewport. Unscaled, the viewport must be width x height pixels and each pixel shows its texel;
+   * scaled (a ray image coarser or finer than the viewport: ImageSampleDistance), the image is
+   * stretched over the viewport with bilinear filtering. Each colour becomes
+   * rgb * colorScale + colorBias * alpha (the final colour window / level; 1 and 0 leave it as
+   * it is). Returns why it could not, or an empty string.
    */
-  std::string Display(vtkOpenGLRenderWindow* window, int width, int height, const float* rgba);
+  std::string Display(vtkOpenGLRenderWindow* window, int width, int height, const float* rgba,
+    bool scaled = false, float colorScale = 1.0f, float colorBias = 0.0f);
 
   /// Frees the texture and the quad; the next Display makes them again.
   void ReleaseGraphicsResources(vtkWindow* window);

@@ -28,7 +28,9 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
@@ -42,6 +44,7 @@
 #include <cmath>
 #include <limits>
 #include <new>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -67,6 +70,9 @@ struct FrameKey
   glm::dmat4 worldToNdc{ 0.0 };
   int width = 0;
   int height = 0;
+  int rayWidth = 0; // the ray image (ImageSampleDistance)
+  int rayHeight = 0;
+  double sampleDistance = 0.0;
   hv::ShadingParameters shading;
   std::vector<float> sceneDepth;
 
@@ -75,6 +81,8 @@ struct FrameKey
     return this->mapperTime == o.mapperTime && this->volumeTime == o.volumeTime &&
       this->tableTime == o.tableTime && this->indexToWorld == o.indexToWorld &&
       this->worldToNdc == o.worldToNdc && this->width == o.width && this->height == o.height &&
+      this->rayWidth == o.rayWidth && this->rayHeight == o.rayHeight &&
+      this->sampleDistance == o.sampleDistance &&
       this->shading.enabled == o.shading.enabled && this->shading.ambient == o.shading.ambient &&
       this->shading.diffuse == o.shading.diffuse && this->shading.specular == o.shading.specular &&
       this->shading.specularPower == o.shading.specularPower && this->sceneDepth == o.sceneDepth;
@@ -124,11 +132,20 @@ struct vtkHybridVolumeMapper::vtkInternals
   FrameKey LastKey;
   bool LastImageValid = false;
 
-  // Per-frame buffers.
+  // Per-frame buffers: the scene's depth at full resolution (only where the ray image is
+  // coarser or finer than the viewport) and at the rays' resolution.
+  std::vector<float> ViewportDepth;
   std::vector<float> SceneDepth;
   std::vector<float> FirstHit;
   std::vector<float> LastHit;
   std::vector<float> Image;
+  int ImageWidth = 0; // the size of Image
+  int ImageHeight = 0;
+
+  // The settings that have no effect, warned about once each; the shader property warned about.
+  std::set<std::string> WarnedSettings;
+  vtkWeakPointer<vtkShaderProperty> WarnedShaderProperty;
+  vtkNew<vtkContourValues> DepthPassContourValues;
 
   void ReleaseGraphicsResources(vtkWindow* window)
   {
@@ -344,13 +361,34 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
 }
 
 //------------------------------------------------------------------------------
-bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume* vol)
+bool vtkHybridVolumeMapper::UpdateTables(
+  vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep)
 {
   vtkInternals& in = *this->Internals;
   // Default step: half the smallest voxel edge in world space (volume matrix included).
   const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
-  const double requested =
+  double still =
     this->SampleDistance > 0.0 ? this->SampleDistance : hvvtk::halfSmallestSpacing(indexToWorld);
+  if (this->LockSampleDistanceToInputSpacing)
+  {
+    // vtkVolumeMapper's rule, from the voxel edges in world space.
+    double spacing[3];
+    int extent[6];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      spacing[axis] = glm::length(glm::dvec3(indexToWorld[axis]));
+      extent[2 * axis] = 0;
+      extent[2 * axis + 1] = in.Data.view.dims[axis] - 1;
+    }
+    const double locked = this->SpacingAdjustedSampleDistance(spacing, extent);
+    still = locked > 0.0 && std::isfinite(locked) ? locked : still;
+  }
+  // Interactive frames that adjust: InteractiveSampleDistance, or twice the still distance (and
+  // always twice the locked one, as vtkFixedPointVolumeRayCastMapper does).
+  const double requested = !interactiveStep ? still
+    : (this->InteractiveSampleDistance > 0.0 && !this->LockSampleDistanceToInputSpacing)
+    ? this->InteractiveSampleDistance
+    : 2.0 * still;
   // No ray through the volume is longer than its diagonal: a step of diagonal / maximum keeps
   // every ray within MaximumSamplesPerRay.
   const double diagonal =
@@ -436,9 +474,12 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
 
   // The scalar slices' table: colour and opacity of the property, and the culling opacity.
   in.SlicePass->SetTransferFunctions(property, culling, low, high);
-  const bool edited = in.TableBuildTime != 0;
+  // An edit is a change of the property or the settings, not of the step alone (an interactive
+  // frame's step).
+  const bool edited = in.TableBuildTime != 0 && tableTime > in.TableBuildTime;
   in.TableBuildTime = tableTime;
   in.TableSampleDistance = step;
+  in.VisibilityTableTime = 0; // the step-corrected table changed: classify the bricks again
   return edited;
 }
 
@@ -456,9 +497,8 @@ void vtkHybridVolumeMapper::CheckLights(vtkRenderer* ren)
 
 //------------------------------------------------------------------------------
 void vtkHybridVolumeMapper::ReadSceneDepth(
-  vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height)
+  vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height, float* depth)
 {
-  vtkInternals& in = *this->Internals;
   vtkOpenGLState* state = renWin->GetState();
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   // Read the framebuffer being drawn into (it may be a render pass's own) where it is single-
@@ -474,18 +514,17 @@ void vtkHybridVolumeMapper::ReadSceneDepth(
     state->PushReadFramebufferBinding();
     state->vtkglBindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer);
     state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, in.SceneDepth.data());
+    glReadPixels(x, y, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, depth);
     state->PopReadFramebufferBinding();
     ok = glGetError() == GL_NO_ERROR;
   }
   else
   {
-    ok =
-      renWin->GetZbufferData(x, y, x + width - 1, y + height - 1, in.SceneDepth.data()) == VTK_OK;
+    ok = renWin->GetZbufferData(x, y, x + width - 1, y + height - 1, depth) == VTK_OK;
   }
   if (!ok)
   {
-    std::fill(in.SceneDepth.begin(), in.SceneDepth.end(), 1.0f);
+    std::fill(depth, depth + static_cast<std::size_t>(width) * height, 1.0f);
   }
 }
 
@@ -529,6 +568,67 @@ StackChoice chooseStack(vtkRenderer* ren, vtkVolume* vol, const hvvtk::VolumeDat
   return choice;
 }
 
+
+/**
+ * The pixels [first, last] of a viewport axis of `size` pixels whose colour texel `cell` of a ray
+ * image of `cells` texels along it reaches when the image is drawn over the viewport with
+ * bilinear filtering: texel centres lie at (cell + 1/2) size / cells, and a texel weighs on the
+ * pixels whose centres lie within one texel of its own.
+ */
+void texelSupport(int cell, int cells, int size, int& first, int& last)
+{
+  const double pixelsPerCell = static_cast<double>(size) / cells;
+  first = std::max(0, static_cast<int>(std::floor((cell - 0.5) * pixelsPerCell)));
+  last = std::min(size - 1, static_cast<int>(std::ceil((cell + 1.5) * pixelsPerCell)) - 1);
+  last = std::max(first, last);
+}
+
+/**
+ * The scene's depth for a ray image of rayWidth x rayHeight over a viewport of width x height
+ * (depth, window depths, bottom-up): each ray takes the nearest depth of the pixels its texel
+ * reaches when drawn (texelSupport). A ray therefore never passes behind opaque geometry that
+ * covers its centre, and no pixel of that geometry receives colour from behind it through the
+ * filtering: near the silhouette of geometry in front of the volume the coarse image holds less
+ * of the volume rather than painting it over the geometry. Separable (rows, then columns).
+ */
+void downsampleSceneDepth(const std::vector<float>& depth, int width, int height, int rayWidth,
+  int rayHeight, std::vector<float>& rows, std::vector<float>& out)
+{
+  rows.resize(static_cast<std::size_t>(rayWidth) * height);
+  out.resize(static_cast<std::size_t>(rayWidth) * rayHeight);
+  std::vector<int> first(std::max(rayWidth, rayHeight));
+  std::vector<int> last(first.size());
+  for (int i = 0; i < rayWidth; ++i)
+  {
+    texelSupport(i, rayWidth, width, first[i], last[i]);
+  }
+  for (int y = 0; y < height; ++y)
+  {
+    const float* row = depth.data() + static_cast<std::size_t>(y) * width;
+    for (int i = 0; i < rayWidth; ++i)
+    {
+      rows[static_cast<std::size_t>(y) * rayWidth + i] =
+        *std::min_element(row + first[i], row + last[i] + 1);
+    }
+  }
+  for (int j = 0; j < rayHeight; ++j)
+  {
+    texelSupport(j, rayHeight, height, first[j], last[j]);
+  }
+  for (int j = 0; j < rayHeight; ++j)
+  {
+    float* target = out.data() + static_cast<std::size_t>(j) * rayWidth;
+    std::copy_n(rows.data() + static_cast<std::size_t>(first[j]) * rayWidth, rayWidth, target);
+    for (int y = first[j] + 1; y <= last[j]; ++y)
+    {
+      const float* source = rows.data() + static_cast<std::size_t>(y) * rayWidth;
+      for (int i = 0; i < rayWidth; ++i)
+      {
+        target[i] = std::min(target[i], source[i]);
+      }
+    }
+  }
+}
 
 /// Reports `problem` (a sentence without its full stop) as the mapper's error; whether there was
 /// one. The GL helpers return their problems, so that the mapper's observers see every error.
@@ -611,6 +711,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastRaysCast = this->LastSamples = this->LastOracleSamples = 0;
   this->LastBricksLeapt = this->LastPassOneTriangles = 0;
   this->LastFrameReused = 0;
+  this->LastUsedRenderMode = UndefinedRenderMode;
+  this->TimeToDraw = 0.0;
 
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
@@ -633,7 +735,13 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
 
   this->UpdateVolume(image, scalars);
-  const bool edited = this->UpdateTables(property, vol);
+  this->CheckShaderProperty(vol);
+  // Interactive frames (InteractiveUpdateRate) that adjust their sample distances take the
+  // interactive sample distance and an image sample distance fitted to their allocated time.
+  const bool interactive = this->IsInteractiveFrame(ren, vol);
+  const bool adjust =
+    this->InteractiveAdjustSampleDistances ? interactive : this->AutoAdjustSampleDistances != 0;
+  const bool edited = this->UpdateTables(property, vol, adjust && interactive);
   this->UpdateBrickVisibility();
   in.SlicePass->SetViewIndependentSampling(this->ViewIndependentSampling != 0);
   in.SlicePass->SetSampleBound(this->PassOneSampleBound);
@@ -648,9 +756,11 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     if (this->RenderPreview(renWin, ren, vol))
     {
       this->LastFrameWasPreview = 1;
+      this->LastUsedRenderMode = GPURenderMode;
     }
     this->LastTotalTime = hvvtk::secondsSince(frameStart);
     this->LastPreviewSeconds = this->LastTotalTime;
+    this->TimeToDraw = this->LastTotalTime;
     return;
   }
 
@@ -664,19 +774,35 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   problem = findViewportProblem(width, height);
+  // The ray image: one ray per imageSampleDistance pixels each way, over the same viewport.
+  const double imageSampleDistance = this->ChooseImageSampleDistance(vol, adjust, interactive);
+  const int rayWidth = std::max(1, static_cast<int>(width / imageSampleDistance));
+  const int rayHeight = std::max(1, static_cast<int>(height / imageSampleDistance));
+  const bool scaled = rayWidth != width || rayHeight != height;
+  if (problem.empty() && (rayWidth > width || rayHeight > height))
+  {
+    problem = findViewportProblem(rayWidth, rayHeight);
+    if (!problem.empty())
+    {
+      std::ostringstream s;
+      s << "with ImageSampleDistance " << imageSampleDistance << " the ray image is " << rayWidth
+        << " x " << rayHeight << " pixels: " << problem;
+      problem = s.str();
+    }
+  }
   if (!problem.empty())
   {
     vtkErrorMacro(<< "Cannot render: " << problem << ".");
     return;
   }
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
+  const std::size_t pixels = static_cast<std::size_t>(rayWidth) * rayHeight;
 
   hv::RayCastFrame frame;
   frame.volume = in.Data.view;
   frame.indexToWorld = hvvtk::indexToWorld(vol, in.Data);
   frame.worldToNdc = hvvtk::worldToNdc(ren);
-  frame.width = width;
-  frame.height = height;
+  frame.width = rayWidth;
+  frame.height = rayHeight;
   frame.table = &in.Table;
   frame.shading.enabled = property->GetShade(0) != 0;
   frame.shading.ambient = static_cast<float>(property->GetAmbient(0));
@@ -688,6 +814,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.refinementThreshold = static_cast<float>(this->RefinementThreshold);
   frame.maxSamplesPerRay = this->MaximumSamplesPerRay;
   frame.threads = this->NumberOfThreads;
+  frame.jitter = this->UseJittering != 0;
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
@@ -703,23 +830,38 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   // Depth of the opaque geometry already in the window: rays end there.
   hvvtk::Clock::time_point start = hvvtk::Clock::now();
+  const bool intermix = this->IntermixIntersectingGeometry != 0;
   try
   {
-    in.SceneDepth.resize(pixels);
+    in.SceneDepth.resize(intermix ? pixels : 0);
+    in.ViewportDepth.resize(
+      intermix && scaled ? static_cast<std::size_t>(width) * height : 0);
     in.Image.resize(4 * pixels);
   }
   catch (const std::bad_alloc&)
   {
     in.SceneDepth.clear();
+    in.ViewportDepth.clear();
     in.Image.clear();
     in.LastImageValid = false;
-    vtkErrorMacro(<< "Cannot render: not enough memory for the " << width << " x " << height
-                  << " frame (" << (20.0 * pixels / (1024.0 * 1024.0))
+    vtkErrorMacro(<< "Cannot render: not enough memory for the " << rayWidth << " x "
+                  << rayHeight << " frame (" << (20.0 * pixels / (1024.0 * 1024.0))
                   << " MiB of float buffers): render a smaller window.");
     return;
   }
-  this->ReadSceneDepth(renWin, originX, originY, width, height);
-  frame.sceneDepth = in.SceneDepth.data();
+  if (intermix && scaled)
+  {
+    // At the rays' resolution: each ray stops at the nearest geometry its texel reaches.
+    this->ReadSceneDepth(renWin, originX, originY, width, height, in.ViewportDepth.data());
+    std::vector<float> rows;
+    downsampleSceneDepth(
+      in.ViewportDepth, width, height, rayWidth, rayHeight, rows, in.SceneDepth);
+  }
+  else if (intermix)
+  {
+    this->ReadSceneDepth(renWin, originX, originY, width, height, in.SceneDepth.data());
+  }
+  frame.sceneDepth = intermix ? in.SceneDepth.data() : nullptr;
   this->LastReadBackTime += hvvtk::secondsSince(start);
 
   FrameKey key;
@@ -730,6 +872,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.worldToNdc = frame.worldToNdc;
   key.width = width;
   key.height = height;
+  key.rayWidth = rayWidth;
+  key.rayHeight = rayHeight;
+  key.sampleDistance = frame.sampleDistance;
   key.shading = frame.shading;
   key.sceneDepth = in.SceneDepth;
   if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey)
@@ -743,9 +888,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
     if (this->UsePassOneBounds && passOneResolves(frame.worldToNdc * frame.indexToWorld,
-                                    in.Data.view.dims, std::max(width, height)))
+                                    in.Data.view.dims, std::max(rayWidth, rayHeight)))
     {
-      if (!this->RenderPassOne(renWin, ren, vol, width, height))
+      if (!this->RenderPassOne(renWin, ren, vol, rayWidth, rayHeight))
       {
         return;
       }
@@ -767,16 +912,187 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LastBricksLeapt = static_cast<vtkIdType>(stats.bricksLeapt);
     in.LastKey = std::move(key);
     in.LastImageValid = true;
+    in.ImageWidth = rayWidth;
+    in.ImageHeight = rayHeight;
   }
+  this->LastImageSampleDistance = imageSampleDistance;
+  this->LastImageSize[0] = rayWidth;
+  this->LastImageSize[1] = rayHeight;
 
   start = hvvtk::Clock::now();
-  reportProblem(this, in.ImageDisplay->Display(renWin, width, height, in.Image.data()));
+  const float window = std::abs(this->FinalColorWindow) < 1e-5f
+    ? (this->FinalColorWindow < 0.0f ? -1e-5f : 1e-5f)
+    : this->FinalColorWindow;
+  const float colorScale = 1.0f / window;
+  const float colorBias = 0.5f - this->FinalColorLevel / window;
+  reportProblem(this,
+    in.ImageDisplay->Display(
+      renWin, rayWidth, rayHeight, in.Image.data(), scaled, colorScale, colorBias));
   this->LastDisplayTime = hvvtk::secondsSince(start);
   this->LastTotalTime = hvvtk::secondsSince(frameStart);
+  this->TimeToDraw = this->LastTotalTime;
+  this->LastUsedRenderMode = RayCastRenderMode;
   if (!this->LastFrameReused)
   {
     this->LastRayCastSeconds = this->LastTotalTime;
+    this->FullResolutionSeconds[adjust && interactive ? 1 : 0] =
+      this->LastTotalTime * imageSampleDistance * imageSampleDistance;
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::IsInteractiveFrame(vtkRenderer* ren, vtkVolume* vol)
+{
+  // The window asks for interactive frames, or the volume was given less time than an
+  // interactive frame (VTK splits 1 / DesiredUpdateRate among the props; level-of-detail
+  // applications set it themselves).
+  return ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
+    (this->InteractiveUpdateRate > 0.0 &&
+      vol->GetAllocatedRenderTime() < 1.0 / this->InteractiveUpdateRate);
+}
+
+//------------------------------------------------------------------------------
+double vtkHybridVolumeMapper::ChooseImageSampleDistance(
+  vtkVolume* vol, bool adjust, bool interactive)
+{
+  if (!adjust)
+  {
+    return this->ImageSampleDistance;
+  }
+  // vtkFixedPointVolumeRayCastMapper's rule: the time scales with the number of rays, so the
+  // frame that fits its allocated time casts full-resolution time / allocated time fewer.
+  double required = this->ImageSampleDistance;
+  const double fullSeconds = this->FullResolutionSeconds[interactive ? 1 : 0] > 0.0
+    ? this->FullResolutionSeconds[interactive ? 1 : 0]
+    : this->FullResolutionSeconds[interactive ? 0 : 1];
+  const double allocated = vol->GetAllocatedRenderTime();
+  if (fullSeconds > 0.0 && allocated > 0.0 && std::isfinite(allocated))
+  {
+    required = std::max(required, std::sqrt(fullSeconds / allocated));
+  }
+  return std::min(
+    std::max(required, this->MinimumImageSampleDistance), this->MaximumImageSampleDistance);
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::CheckShaderProperty(vtkVolume* vol)
+{
+  vtkShaderProperty* shaders = vol->GetShaderProperty();
+  const bool custom = shaders &&
+    (shaders->HasVertexShaderCode() || shaders->HasFragmentShaderCode() ||
+      shaders->HasGeometryShaderCode() || shaders->GetNumberOfShaderReplacements() > 0);
+  vtkInternals& in = *this->Internals;
+  if (custom && in.WarnedShaderProperty != shaders)
+  {
+    vtkWarningMacro(<< "The volume's vtkShaderProperty holds user shader code or replacements: "
+                       "they are not used (this mapper casts its rays on the CPU, and its "
+                       "OpenGL passes take no user shaders).");
+    in.WarnedShaderProperty = shaders;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::WarnNoEffect(const char* setting, const char* why)
+{
+  if (this->Internals->WarnedSettings.insert(setting).second)
+  {
+    vtkWarningMacro(<< setting << " has no effect on vtkHybridVolumeMapper: " << why << ".");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::SetRequestedRenderMode(int mode)
+{
+  if (mode < DefaultRenderMode || mode >= UndefinedRenderMode)
+  {
+    vtkErrorMacro(<< "SetRequestedRenderMode: " << mode << " is not a render mode of "
+                  << "vtkSmartVolumeMapper (0 to 3).");
+    return;
+  }
+  if (mode != DefaultRenderMode)
+  {
+    this->WarnNoEffect("RequestedRenderMode",
+      "it has one method (pass 1 in OpenGL, rays on the CPU), which every mode uses");
+  }
+  if (this->RequestedRenderMode != mode)
+  {
+    this->RequestedRenderMode = mode;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+// The accepted settings that have no effect: stored and printed, a warning once if set to a value
+// other than the default.
+#define hvNoEffectSetter(name, type, defaultValue, why)                                           \
+  void vtkHybridVolumeMapper::Set##name(type value)                                               \
+  {                                                                                               \
+    if (value != (defaultValue))                                                                  \
+    {                                                                                             \
+      this->WarnNoEffect(#name, why);                                                             \
+    }                                                                                             \
+    if (this->name != value)                                                                      \
+    {                                                                                             \
+      this->name = value;                                                                         \
+      this->Modified();                                                                           \
+    }                                                                                             \
+  }
+hvNoEffectSetter(MaxMemoryInBytes, vtkIdType, 0,
+  "the volume stays in main memory, where the rays read it");
+hvNoEffectSetter(MaxMemoryFraction, float, 0.75f,
+  "the volume stays in main memory, where the rays read it");
+hvNoEffectSetter(UseDepthPass, vtkTypeBool, 0,
+  "pass 1 always bounds the rays, losslessly, whatever the depth-pass contour values");
+hvNoEffectSetter(GlobalIlluminationReach, float, 0.0f,
+  "its optical model is emission-absorption, without scattering");
+hvNoEffectSetter(VolumetricScatteringBlending, float, 0.0f,
+  "its optical model is emission-absorption, without scattering");
+hvNoEffectSetter(InterpolationMode, int, 2,
+  "it never resamples the volume (vtkSmartVolumeMapper's low-resolution mode)");
+hvNoEffectSetter(LowResMode, int, 0,
+  "it never resamples the volume (vtkSmartVolumeMapper's low-resolution mode)");
+#undef hvNoEffectSetter
+
+//------------------------------------------------------------------------------
+vtkContourValues* vtkHybridVolumeMapper::GetDepthPassContourValues()
+{
+  return this->Internals->DepthPassContourValues;
+}
+
+//------------------------------------------------------------------------------
+void vtkHybridVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsigned short z)
+{
+  if (x != 1 || y != 1 || z != 1)
+  {
+    this->WarnNoEffect("Partitions", "the volume is not split into textures");
+  }
+  if (this->Partitions[0] != x || this->Partitions[1] != y || this->Partitions[2] != z)
+  {
+    this->Partitions[0] = x;
+    this->Partitions[1] = y;
+    this->Partitions[2] = z;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkHybridVolumeMapper::IsRenderSupported(
+  vtkRenderWindow* window, vtkVolumeProperty* vtkNotUsed(property))
+{
+  auto* glWindow = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!glWindow)
+  {
+    return 0;
+  }
+  // A window whose context is not made yet reports OpenGL 2.1: probe it instead.
+  int major = 0;
+  int minor = 0;
+  glWindow->GetOpenGLVersion(major, minor);
+  if (major < 3)
+  {
+    return glWindow->SupportsOpenGL() ? 1 : 0;
+  }
+  return findContextProblem(window).empty() ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -790,14 +1106,8 @@ bool vtkHybridVolumeMapper::IsPreviewFrame(
     case INTERACTIVE_NEVER_PREVIEW:
       return false;
     default:
-      // Interactive: the window asks for interactive frames, or the volume was given less time
-      // than an interactive frame (VTK splits 1 / DesiredUpdateRate among the props; level-of-
-      // detail applications set it themselves).
       {
-        const bool interactive =
-          ren->GetRenderWindow()->GetDesiredUpdateRate() >= this->InteractiveUpdateRate ||
-          (this->InteractiveUpdateRate > 0.0 &&
-            vol->GetAllocatedRenderTime() < 1.0 / this->InteractiveUpdateRate);
+        const bool interactive = this->IsInteractiveFrame(ren, vol);
         // The preview is there to be faster; where it was measured slower, interaction casts
         // rays. A preview asked for after transfer-function edits is shown regardless.
         const bool previewSlower = this->LastPreviewSeconds > 0.0 &&
@@ -879,6 +1189,38 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance == 0.0 ? " (automatic)" : "") << "\n";
+  auto onOff = [](vtkTypeBool b) { return b ? "On" : "Off"; };
+  os << indent << "InteractiveSampleDistance: " << this->InteractiveSampleDistance
+     << (this->InteractiveSampleDistance == 0.0 ? " (twice the still distance)" : "") << "\n";
+  os << indent << "LockSampleDistanceToInputSpacing: "
+     << onOff(this->LockSampleDistanceToInputSpacing) << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << onOff(this->AutoAdjustSampleDistances) << "\n";
+  os << indent << "InteractiveAdjustSampleDistances: "
+     << onOff(this->InteractiveAdjustSampleDistances) << "\n";
+  os << indent << "UseJittering: " << onOff(this->UseJittering) << "\n";
+  os << indent << "IntermixIntersectingGeometry: " << onOff(this->IntermixIntersectingGeometry)
+     << "\n";
+  os << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n";
+  os << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n";
+  os << indent << "RequestedRenderMode: " << this->RequestedRenderMode << " (no effect)\n";
+  os << indent << "LastUsedRenderMode: " << this->LastUsedRenderMode << "\n";
+  os << indent << "MaxMemoryInBytes: " << this->MaxMemoryInBytes << " (no effect)\n";
+  os << indent << "MaxMemoryFraction: " << this->MaxMemoryFraction << " (no effect)\n";
+  os << indent << "UseDepthPass: " << onOff(this->UseDepthPass) << " (no effect)\n";
+  os << indent << "GlobalIlluminationReach: " << this->GlobalIlluminationReach
+     << " (no effect)\n";
+  os << indent << "VolumetricScatteringBlending: " << this->VolumetricScatteringBlending
+     << " (no effect)\n";
+  os << indent << "InterpolationMode: " << this->InterpolationMode << " (no effect)\n";
+  os << indent << "LowResMode: " << this->LowResMode << " (no effect)\n";
+  os << indent << "Partitions: " << this->Partitions[0] << " " << this->Partitions[1] << " "
+     << this->Partitions[2] << " (no effect)\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "LastImageSize: " << this->LastImageSize[0] << " x " << this->LastImageSize[1]
+     << "\n";
   os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
   os << indent << "BrickSize: " << this->BrickSize << " cells\n";
   os << indent << "UseEmptySpaceLeaping: " << (this->UseEmptySpaceLeaping ? "On" : "Off") << "\n";

@@ -45,11 +45,14 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkContourValues;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
+class vtkRenderWindow;
+class vtkShaderProperty;
 class vtkVolumeProperty;
 
 class HVRENDERING_EXPORT vtkHybridVolumeMapper : public vtkVolumeMapper
@@ -70,6 +73,215 @@ public:
 
   /// The sample distance used by the last frame (world units).
   vtkGetMacro(LastSampleDistance, double);
+
+  ///@{
+  /**
+   * The sample distance of interactive frames (world units), used where the frame adjusts its
+   * sample distances (AutoAdjustSampleDistances, InteractiveAdjustSampleDistances) and is
+   * interactive (see InteractiveUpdateRate), as vtkFixedPointVolumeRayCastMapper does. 0 (the
+   * default) is twice the still frame's distance (vtkFixedPointVolumeRayCastMapper's default is
+   * 2, twice its default SampleDistance of 1).
+   */
+  vtkSetClampMacro(InteractiveSampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The still frames' sample distance follows the input's spacing as vtkVolumeMapper's
+   * SpacingAdjustedSampleDistance defines it (half the average voxel edge, less for volumes of
+   * fewer than 100 cells along an average edge: 1/200 of the edge for 2 cells), from the voxel
+   * edges in world space (the volume's matrix included), instead of SampleDistance; interactive
+   * frames that adjust take twice that (vtkFixedPointVolumeRayCastMapper's rule). Default off.
+   * vtkGPUVolumeRayCastMapper applies it only while AutoAdjustSampleDistances is off; here it
+   * applies to every frame.
+   */
+  vtkSetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Rays are cast on a grid of one ray per ImageSampleDistance pixels along each axis of the
+   * viewport (through the centres of the cells of a floor(width / ImageSampleDistance) x
+   * floor(height / ImageSampleDistance) grid over the same viewport) and the image is drawn
+   * stretched over the viewport with bilinear filtering; pass 1 and the opaque scene's depth
+   * work at that resolution too. 1 (the default): one ray per pixel, the image drawn texel for
+   * pixel; 2: a quarter of the rays; 0.5: four rays per pixel, averaged. In [0.1, 100].
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The range of the image sample distance of frames that adjust it (AutoAdjustSampleDistances),
+   * default [1, 10] as in VTK's ray casters; each in [0.1, 100]. Where the minimum exceeds the
+   * maximum, the maximum wins.
+   */
+  vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MinimumImageSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether frames adjust their image sample distance to the render time the vtkVolume was
+   * allocated (VTK divides 1 / the window's DesiredUpdateRate among the props), as
+   * vtkFixedPointVolumeRayCastMapper does: the frame's image sample distance is
+   * sqrt(full-resolution time / allocated time), where the full-resolution time is that of the
+   * last ray-cast frame of the same kind (interactive or still) times the square of its image
+   * sample distance, and at least ImageSampleDistance, within [MinimumImageSampleDistance,
+   * MaximumImageSampleDistance]; interactive frames (see InteractiveUpdateRate) also take
+   * InteractiveSampleDistance along the rays. Default on, as in VTK. A still frame (the window's
+   * StillUpdateRate, 0.0001 frames per second: 10000 s) is cast at ImageSampleDistance and the
+   * still sample distance: today's image. Before any ray-cast frame has been timed, frames use
+   * ImageSampleDistance (within the range). vtkFixedPointVolumeRayCastMapper overwrites
+   * ImageSampleDistance with the adjusted value; this mapper keeps the setting and reports the
+   * adjusted one as LastImageSampleDistance. One timing is kept per mapper, whichever renderer
+   * or volume it draws.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * vtkSmartVolumeMapper's switch: on, frames adjust their sample distances exactly when they
+   * are interactive (the window's DesiredUpdateRate at or above InteractiveUpdateRate, or the
+   * volume's allocated time below its inverse), whatever AutoAdjustSampleDistances says; off
+   * (the default here; vtkSmartVolumeMapper's default is on), AutoAdjustSampleDistances decides.
+   */
+  vtkSetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The image sample distance of the last ray-cast frame, and the size of its ray image.
+  vtkGetMacro(LastImageSampleDistance, double);
+  vtkGetVector2Macro(LastImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * As vtkGPUVolumeRayCastMapper's: each ray's samples are offset by a fraction of the step
+   * that varies from ray to ray, so that the sample lattices of neighbouring rays do not line up
+   * and wood-grain artefacts turn into fine noise. Here sample m of a ray lies at entry + (m + o)
+   * step from its entry into the volume, with o in (0, 1] from a hash of the ray's pixel
+   * (0.5 without jittering): deterministic, the same in every frame. Every skip (pass 1's
+   * bounds, empty-space leaping) lands on the ray's own jittered lattice, so the skipping stays
+   * lossless. Iso-surface mode finds exact crossings and is unaffected. Default off.
+   */
+  vtkSetMacro(UseJittering, vtkTypeBool);
+  vtkGetMacro(UseJittering, vtkTypeBool);
+  vtkBooleanMacro(UseJittering, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * As vtkFixedPointVolumeRayCastMapper's: on (the default), rays end at the depth of the opaque
+   * geometry already drawn; off, the depth buffer is not read and the volume is drawn whole over
+   * that geometry.
+   */
+  vtkSetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkBooleanMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Window / level of the final colour, as VTK's mappers define it: with scale = 1 / window and
+   * bias = 0.5 - level / window, a premultiplied pixel (R, G, B, A) is drawn as (R scale + bias A,
+   * G scale + bias A, B scale + bias A, A). Defaults 1 and 0.5 change nothing. Applied when the
+   * ray-cast image is handed to the window (GetLastImage is before it); a window of magnitude
+   * below 1e-5 counts as +-1e-5. The interactive preview (pass 1's slices) is drawn unadjusted.
+   */
+  vtkSetMacro(FinalColorWindow, float);
+  vtkGetMacro(FinalColorWindow, float);
+  vtkSetMacro(FinalColorLevel, float);
+  vtkGetMacro(FinalColorLevel, float);
+  ///@}
+
+  /// vtkSmartVolumeMapper's render modes, for GetLastUsedRenderMode and SetRequestedRenderMode.
+  enum RenderModes
+  {
+    DefaultRenderMode = 0,
+    RayCastRenderMode = 1,
+    GPURenderMode = 2,
+    OSPRayRenderMode = 3,
+    UndefinedRenderMode = 4,
+    InvalidRenderMode = 5
+  };
+
+  ///@{
+  /**
+   * vtkSmartVolumeMapper's choice of method: accepted for the programs written for it, with no
+   * effect (this mapper has one method: pass 1 in OpenGL, rays on the CPU); a mode other than
+   * DefaultRenderMode warns once that it is not used.
+   */
+  void SetRequestedRenderMode(int mode);
+  vtkGetMacro(RequestedRenderMode, int);
+  void SetRequestedRenderModeToDefault() { this->SetRequestedRenderMode(DefaultRenderMode); }
+  void SetRequestedRenderModeToRayCast() { this->SetRequestedRenderMode(RayCastRenderMode); }
+  void SetRequestedRenderModeToGPU() { this->SetRequestedRenderMode(GPURenderMode); }
+  void SetRequestedRenderModeToOSPRay() { this->SetRequestedRenderMode(OSPRayRenderMode); }
+  ///@}
+
+  /**
+   * What the last frame drew, in vtkSmartVolumeMapper's terms: RayCastRenderMode where rays were
+   * cast (or their image reused), GPURenderMode for a preview (pass 1's slices, no rays),
+   * UndefinedRenderMode before the first frame or after a frame that drew nothing.
+   */
+  vtkGetMacro(LastUsedRenderMode, int);
+
+  /**
+   * As vtkGPUVolumeRayCastMapper's: whether `window` can run this mapper (a vtkOpenGLRenderWindow
+   * with OpenGL 3.2 or later; one whose context is not made yet is probed with SupportsOpenGL). The input
+   * and the property are checked when rendering, where an error names any problem.
+   */
+  virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+
+  ///@{
+  /**
+   * Settings of VTK's other mappers that do not apply here, accepted (and printed) so that the
+   * programs written for those mappers run; setting one to a value other than its default warns
+   * once per mapper that it has no effect, and why:
+   * - MaxMemoryInBytes, MaxMemoryFraction (vtkGPUVolumeRayCastMapper, vtkSmartVolumeMapper): the
+   *   volume stays in main memory; rays read it there.
+   * - UseDepthPass and GetDepthPassContourValues (vtkGPUVolumeRayCastMapper): pass 1 always
+   *   bounds the rays, losslessly, whatever the contour values.
+   * - GlobalIlluminationReach, VolumetricScatteringBlending (vtkGPUVolumeRayCastMapper,
+   *   vtkSmartVolumeMapper): no volumetric scattering; the optical model is emission-absorption.
+   * - InterpolationMode and LowResMode (vtkSmartVolumeMapper's resampling of large volumes for
+   *   the GPU): the volume is never resampled.
+   * - Partitions (vtkOpenGLGPUVolumeRayCastMapper's split of large volumes into textures).
+   */
+  void SetMaxMemoryInBytes(vtkIdType bytes);
+  vtkGetMacro(MaxMemoryInBytes, vtkIdType);
+  void SetMaxMemoryFraction(float fraction);
+  vtkGetMacro(MaxMemoryFraction, float);
+  void SetUseDepthPass(vtkTypeBool use);
+  vtkGetMacro(UseDepthPass, vtkTypeBool);
+  void UseDepthPassOn() { this->SetUseDepthPass(1); }
+  void UseDepthPassOff() { this->SetUseDepthPass(0); }
+  vtkContourValues* GetDepthPassContourValues();
+  void SetGlobalIlluminationReach(float reach);
+  vtkGetMacro(GlobalIlluminationReach, float);
+  void SetVolumetricScatteringBlending(float blending);
+  vtkGetMacro(VolumetricScatteringBlending, float);
+  void SetInterpolationMode(int mode);
+  vtkGetMacro(InterpolationMode, int);
+  void SetInterpolationModeToNearestNeighbor() { this->SetInterpolationMode(0); }
+  void SetInterpolationModeToLinear() { this->SetInterpolationMode(1); }
+  void SetInterpolationModeToCubic() { this->SetInterpolationMode(2); }
+  void SetLowResMode(int mode);
+  vtkGetMacro(LowResMode, int);
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+  ///@}
 
   ///@{
   /**
@@ -374,6 +586,30 @@ protected:
   vtkTypeBool ReuseUnchangedFrames = 1;
   vtkTypeBool LastFrameReused = 0;
 
+  double InteractiveSampleDistance = 0.0;
+  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
+  double ImageSampleDistance = 1.0;
+  double MinimumImageSampleDistance = 1.0;
+  double MaximumImageSampleDistance = 10.0;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  vtkTypeBool InteractiveAdjustSampleDistances = 0;
+  vtkTypeBool UseJittering = 0;
+  vtkTypeBool IntermixIntersectingGeometry = 1;
+  float FinalColorWindow = 1.0f;
+  float FinalColorLevel = 0.5f;
+  int RequestedRenderMode = DefaultRenderMode;
+  int LastUsedRenderMode = UndefinedRenderMode;
+  vtkIdType MaxMemoryInBytes = 0;
+  float MaxMemoryFraction = 0.75f;
+  vtkTypeBool UseDepthPass = 0;
+  float GlobalIlluminationReach = 0.0f;
+  float VolumetricScatteringBlending = 0.0f;
+  int InterpolationMode = 2; // VTK_RESLICE_CUBIC, vtkSmartVolumeMapper's default
+  int LowResMode = 0;
+  unsigned short Partitions[3] = { 1, 1, 1 };
+
+  double LastImageSampleDistance = 1.0;
+  int LastImageSize[2] = { 0, 0 };
   double LastSampleDistance = 0.0;
   double LastPassOneTime = 0.0;
   double LastReadBackTime = 0.0;
@@ -391,12 +627,17 @@ private:
   void operator=(const vtkHybridVolumeMapper&) = delete;
 
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
-  bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
+  bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep);
+  bool IsInteractiveFrame(vtkRenderer* ren, vtkVolume* vol);
+  double ChooseImageSampleDistance(vtkVolume* vol, bool adjust, bool interactive);
+  void WarnNoEffect(const char* setting, const char* why);
+  void CheckShaderProperty(vtkVolume* vol);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void UpdateBrickVisibility();
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
   void CheckLights(vtkRenderer* ren);
-  void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
+  void ReadSceneDepth(
+    vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height, float* depth);
   bool RenderPassOne(
     vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height);
 
@@ -404,6 +645,9 @@ private:
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
   double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
   bool WarnedAboutLights = false;
+  // The full-resolution time of the last ray-cast frame of each kind (0 still, 1 interactive):
+  // its total time times the square of its image sample distance; 0 before one was timed.
+  double FullResolutionSeconds[2] = { 0.0, 0.0 };
   double WarnedSampleDistance = 0.0; // the requested distance last warned about (capped)
 
   struct vtkInternals;

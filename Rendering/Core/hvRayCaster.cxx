@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct Segment
   double entry = 0.0; ///< where the ray enters the volume (anchor of the sample grid)
   double start = 0.0; ///< first distance that must be covered by samples
   double stop = 0.0;  ///< last distance that must be covered by samples
+  /// The lattice's phase: sample m lies at entry + (m + 1/2 + shift) step; 0 without jitter (and
+  /// then every expression below computes exactly what it computes without the term).
+  double shift = 0.0;
 };
 
 /**
@@ -35,8 +39,13 @@ bool sampleRange(const Segment& seg, double step, long maxSamples, long& firstSa
   {
     return false;
   }
-  const double startIndex = static_cast<double>(firstSampleIndex(seg.start - seg.entry, step));
-  const double endIndex = std::ceil((seg.stop - seg.entry) / step - 0.5);
+  // The first sample at or past the start less half a step (with a shifted lattice, the same rule
+  // for its own samples).
+  constexpr double largest = static_cast<double>(std::numeric_limits<long>::max() / 4);
+  const double startIndex = seg.shift == 0.0
+    ? static_cast<double>(firstSampleIndex(seg.start - seg.entry, step))
+    : std::min(std::max(0.0, std::floor((seg.start - seg.entry) / step - seg.shift)), largest);
+  const double endIndex = std::ceil((seg.stop - seg.entry) / step - 0.5 - seg.shift);
   if (!(endIndex > startIndex))
   {
     return false;
@@ -207,6 +216,7 @@ public:
         {
           continue;
         }
+        seg.shift = this->Frame.jitter ? jitterOffset(px, py) - 0.5 : 0.0;
         if (this->Frame.isoCount > 0)
         {
           this->castIsoRay(field, ray, origin, direction, seg, out, hitDistance, stats);
@@ -281,6 +291,7 @@ public:
     glm::dvec3 inverseDirection{ 0.0 }; ///< 1 / direction, infinite along an axis it does not move
     double entry = 0.0;
     double step = 1.0;
+    double shift = 0.0; ///< the lattice's phase (Segment::shift)
 
     /**
      * The brick of `level` holding the cell of index-space sample position p (as Field::sample
@@ -308,7 +319,7 @@ public:
       const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
       visible = range[0] <= range[1] &&
         this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
-      const double last = std::floor((exit - this->entry) / this->step - 0.5);
+      const double last = std::floor((exit - this->entry) / this->step - 0.5 - this->shift);
       // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
       return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
                            : std::numeric_limits<long>::max() - 1;
@@ -341,7 +352,8 @@ public:
     const glm::dvec3 delta(step * direction);
     const float termination = this->Frame.earlyTerminationOpacity;
     const float refinement = this->Frame.refinementThreshold;
-    auto position = [&](double m) { return glm::vec3(entryPoint + (m + 0.5) * delta); };
+    const double shift = seg.shift;
+    auto position = [&](double m) { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
 
     // A classified point of the ray: its table coordinate (-1 where the scalar is not finite)
     // and the extinction integral up to it.
@@ -446,19 +458,21 @@ public:
       oracle += stepVisible ? samples - stepStart : 0;
     };
 
-    // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
-    // ray starts at it, and the end of the traversal (the exit, the opaque depth or the bound),
-    // so that material right at a face is integrated up to the face.
-    const double endParameter = (seg.stop - seg.entry) / step - 0.5;
+    // The crossing's ends are points of their own: the entry (sample parameter -1/2, or
+    // -1/2 - shift), where the ray starts at it, and the end of the traversal (the exit, the
+    // opaque depth or the bound), so that material right at a face is integrated up to the face.
+    const double entryParameter = -0.5 - shift;
+    const double endParameter = (seg.stop - seg.entry) / step - 0.5 - shift;
     if (shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
+      integrateStep(
+        classify(entryParameter), entryParameter, classify(endParameter), endParameter, 0);
       endSample = 0;
     }
     Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
     if (firstSample == 0 && !shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
+      integrateStep(classify(entryParameter), entryParameter, current, 0.0, 0);
     }
     // Empty-space leaping: where sample m lies in an invisible brick, every step to another
     // sample in it is transparent; so is a step to a sample in a touching invisible brick (their
@@ -479,6 +493,7 @@ public:
       walk.inverseDirection = 1.0 / direction;
       walk.entry = seg.entry;
       walk.step = step;
+      walk.shift = shift;
     }
     long nextCheck = firstSample;
     long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
@@ -541,7 +556,7 @@ public:
     stats.oracleSamples += oracle;
     if (hitDistance && firstVisible >= 0)
     {
-      *hitDistance = static_cast<float>(seg.entry + (firstVisible + 0.5) * step);
+      *hitDistance = static_cast<float>(seg.entry + ((firstVisible + 0.5) + shift) * step);
     }
     out[0] = acc.color.r;
     out[1] = acc.color.g;
@@ -557,6 +572,20 @@ private:
   glm::dvec3 BoxMax;
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
 };
+}
+
+double jitterOffset(int px, int py)
+{
+  // A 32-bit integer mix of the pixel's coordinates (no state: the same offset in every frame
+  // and thread); its top 24 bits, plus one, over 2^24: in (0, 1].
+  std::uint32_t h = static_cast<std::uint32_t>(px) * 0x9E3779B1u ^
+    (static_cast<std::uint32_t>(py) + 0x7F4A7C15u) * 0x85EBCA77u;
+  h ^= h >> 16;
+  h *= 0x7FEB352Du;
+  h ^= h >> 15;
+  h *= 0x846CA68Bu;
+  h ^= h >> 16;
+  return static_cast<double>((h >> 8) + 1u) / 16777216.0;
 }
 
 RayCastStatistics castRays(const RayCastFrame& frame, float* rgba)

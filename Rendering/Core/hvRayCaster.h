@@ -59,6 +59,10 @@ struct RayCastFrame
   /// within it; this bound only guarantees that no frame does unbounded work.
   long maxSamplesPerRay = 1L << 16;
   int threads = 0;                   ///< <= 0: all hardware threads
+  /// Jittering: sample m of the ray of pixel (px, py) lies at e + (m + o) s d with o in (0, 1] a
+  /// hash of the pixel (jitterOffset), instead of o = 1/2: the same lattice in every frame, and
+  /// every skip lands on it. Iso-surface mode (exact crossings) is unaffected.
+  bool jitter = false;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
   bool usePassOneBounds = false;
   PassOneBounds bounds;
@@ -98,9 +102,13 @@ struct RayCastStatistics
   long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling
 };
 
+/// The jittered lattice offset o in (0, 1] of pixel (px, py): a deterministic integer hash.
+HVRENDERINGCORE_EXPORT double jitterOffset(int px, int py);
+
 /**
  * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
- * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
+ * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex; with
+ * jitter, e + (m + jitterOffset) s d); the ray
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
  * opacity reaches earlyTerminationOpacity. Each step between two samples is pre-integrated for a
  * scalar varying linearly along it (TransferTable::integrate) and shaded at its middle; steps

@@ -1,8 +1,11 @@
 // Skipping is lossless: on real data, with steep and smooth transfer functions and in
 // iso-surface mode, under perspective and parallel projection, for several brick sizes, the frame
 // bounded by pass 1's brick faces and leaping over invisible bricks holds the same bits as the
-// frame of the same ray caster run from entry to exit without leaping, with fewer samples.
+// frame of the same ray caster run from entry to exit without leaping, with fewer samples; with
+// jittering too (each ray's own shifted lattice), at brick size 8.
 #include "hvTestScenes.h"
+
+#include <array>
 
 int TestHybridVolumeLossless(int argc, char* argv[])
 {
@@ -21,10 +24,13 @@ int TestHybridVolumeLossless(int argc, char* argv[])
     {
       for (bool parallel : { false, true })
       {
-        for (int brickSize : { 8, 3, 16 })
+        for (int run = 0; run < 4; ++run)
         {
+          const int brickSize = run < 3 ? std::array<int, 3>{ 8, 3, 16 }[run] : 8;
+          const bool jitter = run == 3;
           vtkNew<vtkHybridVolumeMapper> mapper;
           mapper->SetBrickSize(brickSize);
+          mapper->SetUseJittering(jitter);
           const bool iso = std::string(tf) == "iso";
           vtkSmartPointer<vtkVolume> volume =
             hvtest::makeVolume(image, mapper, data, iso ? "steep" : tf);
@@ -42,7 +48,8 @@ int TestHybridVolumeLossless(int argc, char* argv[])
           const vtkIdType fullSamples = frames.fullSamples;
           const int difference = hvtest::maxDifference(frames.full, frames.bounded);
           std::cout << data << " " << tf << (parallel ? " parallel" : " perspective")
-                    << " brick size " << brickSize << ": max difference " << difference
+                    << " brick size " << brickSize << (jitter ? " jittered" : "")
+                    << ": max difference " << difference
                     << "/255, samples " << boundedSamples << " bounded vs " << fullSamples
                     << " entry-to-exit\n";
           if (!frames.identical() || difference != 0)
