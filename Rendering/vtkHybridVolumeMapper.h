@@ -14,14 +14,16 @@
  *    visible material (section 3.1, in a single pass). The depths are read back once per frame.
  *    A ray started at the first face and stopped at the last misses no material: the skipping is
  *    lossless. PassOneMode SCALAR_SLICES draws the paper's own slices instead.
- * 2. Pass 2, on the CPU on all cores: per pixel a ray through the pixel centre, traversed only
- *    between those depths (and the depth of opaque geometry already drawn), leaping over the
- *    invisible bricks between them (UseEmptySpaceLeaping), with trilinear
+ * 2. Pass 2, on the CPU on all cores: per pixel (of the ray image: ImageSampleDistance) a ray
+ *    through the pixel centre, traversed only between those depths (and the depth of opaque
+ *    geometry already drawn), leaping over the invisible bricks between them
+ *    (UseEmptySpaceLeaping), with trilinear
  *    interpolation, post-classification, opacity correction for the step, on-the-fly
  *    central-difference gradients, Phong shading under the headlight, opacity-weighted
  *    front-to-back compositing and early ray termination (section 3.2).
  * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
- *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
+ *    blending, one texel per pixel (stretched with bilinear filtering where ImageSampleDistance
+ *    is not 1), so it mixes with the opaque props drawn before it.
  *
  * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
  * short or float. NaN and infinite float voxels add nothing (they are counted, and a warning says
@@ -31,6 +33,34 @@
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
  * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
  * supported (each is reported as an error, and nothing is drawn).
+ *
+ * The common interface of VTK's ray casters (vtkFixedPointVolumeRayCastMapper,
+ * vtkGPUVolumeRayCastMapper, vtkSmartVolumeMapper), so that programs written for them run with
+ * this mapper swapped in:
+ * - ImageSampleDistance (one ray per that many pixels each way; pass 1 and the scene's depth at
+ *   the rays' resolution, the image stretched over the viewport with bilinear filtering; each
+ *   ray stops at the nearest opaque geometry of the pixels its texel reaches, so that no pixel of
+ *   geometry in front of the volume shows the volume behind it), Minimum/MaximumImageSampleDistance.
+ * - AutoAdjustSampleDistances (default on, as in VTK): the image sample distance fitted to the
+ *   volume's allocated render time as vtkFixedPointVolumeRayCastMapper fits it, and
+ *   InteractiveSampleDistance along the rays of interactive frames; still frames (the window's
+ *   StillUpdateRate) are cast at full resolution and the still sample distance.
+ *   InteractiveAdjustSampleDistances (vtkSmartVolumeMapper's): adjust exactly in interactive
+ *   frames. InteractiveUpdateRate says which frames are interactive, for the preview and for
+ *   the adjustment alike (vtkSmartVolumeMapper's setting of that name means the same).
+ * - LockSampleDistanceToInputSpacing (vtkVolumeMapper's spacing-adjusted distance), UseJittering
+ *   (a hashed per-pixel phase of each ray's sample lattice: deterministic, lossless skipping),
+ *   IntermixIntersectingGeometry, FinalColorWindow / FinalColorLevel (on the hand-back),
+ *   IsRenderSupported, GetLastUsedRenderMode and TimeToDraw (the frame's time, which vtkVolume
+ *   takes as its estimated render time).
+ * - Accepted without effect, each warning once when set away from its default:
+ *   SetRequestedRenderMode (one method here), MaxMemoryInBytes, MaxMemoryFraction, UseDepthPass
+ *   (pass 1 already bounds every ray), GlobalIlluminationReach, VolumetricScatteringBlending (no
+ *   scattering), InterpolationMode and LowResMode (no resampling), Partitions.
+ * - A vtkShaderProperty on the volume with user shader code or replacements is not used; a
+ *   warning says so once per shader property.
+ * Not provided: vtkGPUVolumeRayCastMapper's RenderToImage (GetColorImage, GetDepthImage), masks
+ * (SetMaskInput), 2D transfer functions and its per-function range types.
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.
@@ -379,7 +409,10 @@ public:
    * The interaction behaviour of section 4 (Figure 6): during interaction the window shows pass
    * 1's composited slice image (texture-based volume rendering with the property's transfer
    * functions, unshaded) and pass 2 is skipped; the next still frame casts rays. Default
-   * INTERACTIVE_AUTO with InteractiveUpdateRate 1 (frames per second).
+   * INTERACTIVE_AUTO with InteractiveUpdateRate 1 (frames per second). InteractiveUpdateRate
+   * also decides which ray-cast frames are interactive for AutoAdjustSampleDistances and
+   * InteractiveAdjustSampleDistances (the window's DesiredUpdateRate at or above it, or the
+   * volume's allocated render time below its inverse), as vtkSmartVolumeMapper's does.
    */
   vtkSetClampMacro(InteractiveMode, int, INTERACTIVE_AUTO, INTERACTIVE_NEVER_PREVIEW);
   vtkGetMacro(InteractiveMode, int);
