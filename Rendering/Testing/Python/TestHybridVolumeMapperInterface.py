@@ -121,6 +121,26 @@ def psnr(a, b):
     return float("inf") if rmse == 0.0 else 20.0 * math.log10(1.0 / rmse)
 
 
+def gpu_images(scene, image_sample_distances, jitter=False):
+    """The window's pixels with vtkGPUVolumeRayCastMapper in the scene's volume (same data,
+    property, camera, the same step), one per image sample distance; the scene's mapper is put
+    back afterwards."""
+    from vtkmodules.vtkRenderingVolume import vtkGPUVolumeRayCastMapper
+    import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401
+    gpu = vtkGPUVolumeRayCastMapper()
+    gpu.SetInputData(scene.image)
+    gpu.AutoAdjustSampleDistancesOff()
+    gpu.SetSampleDistance(scene.mapper.GetLastSampleDistance())
+    gpu.SetUseJittering(1 if jitter else 0)
+    scene.volume.SetMapper(gpu)
+    images = []
+    for isd in image_sample_distances:
+        gpu.SetImageSampleDistance(isd)
+        images.append(scene.render())
+    scene.volume.SetMapper(scene.mapper)
+    return images
+
+
 def test_defaults_and_script():
     """A program written for vtkSmartVolumeMapper / vtkFixedPointVolumeRayCastMapper runs
     unchanged: every call exists, and the defaults keep the still image."""
@@ -258,6 +278,15 @@ def test_image_sample_distance():
     # A half-resolution image of detailed data (the engine's edges, 128 x 128): edges lose their
     # sharpness; the pixels stay those of the full image to about 10/255 (29 dB measured).
     check(p_half >= 25.0, "ImageSampleDistance 2 is close to the full image (>= 25 dB)")
+    # vtkGPUVolumeRayCastMapper casts the same half-resolution grid and stretches it the same
+    # way: its image departs from its own full image as much (29.35 dB measured, ours 29.09 dB).
+    gpu_full, gpu_half = gpu_images(s, (1.0, 2.0))
+    p_gpu = psnr(gpu_half, gpu_full)
+    print("    vtkGPUVolumeRayCastMapper: ImageSampleDistance 2 vs its full image %.2f dB; ours "
+          "vs its at ImageSampleDistance 2: %.2f dB (full resolution: %.2f dB)" %
+          (p_gpu, psnr(half_pixels, gpu_half), psnr(full_pixels, gpu_full)))
+    check(p_half >= p_gpu - 1.0, "ImageSampleDistance 2 departs from the full image no more "
+          "than vtkGPUVolumeRayCastMapper's does from its own (+1 dB)")
     m.SetImageSampleDistance(0.5)
     fine_pixels = s.render()
     p_fine = psnr(fine_pixels, full_pixels)
@@ -430,6 +459,10 @@ def test_jittering():
     print("    jittering: largest change %.4f of the float image, vs unjittered %.2f dB; vs "
           "reference %.2f dB (unjittered %.2f), max %d, bad %.4f" %
           (change, psnr(jitter_pixels, plain_pixels), p_jitter, p_plain, mx, bad))
+    gpu_plain, = gpu_images(s, (1.0,))
+    gpu_jitter, = gpu_images(s, (1.0,), True)
+    print("    vtkGPUVolumeRayCastMapper: jittered vs its unjittered image %.2f dB (ours %.2f dB)"
+          % (psnr(gpu_jitter, gpu_plain), psnr(jitter_pixels, plain_pixels)))
     check(change > 0.0, "jittering changes the image")
     check(p_jitter >= 40.0, "jittered image vs reference >= 40 dB")
     s.render()
