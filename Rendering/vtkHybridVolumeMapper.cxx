@@ -69,10 +69,13 @@ struct FrameKey
   int height = 0;
   hv::ShadingParameters shading;
   std::vector<float> sceneDepth;
+  /// Cropping and clipping planes (keptRegionKey): a plane's own edits do not modify the mapper.
+  std::vector<double> kept;
 
   bool operator==(const FrameKey& o) const
   {
     return this->mapperTime == o.mapperTime && this->volumeTime == o.volumeTime &&
+      this->kept == o.kept &&
       this->tableTime == o.tableTime && this->indexToWorld == o.indexToWorld &&
       this->worldToNdc == o.worldToNdc && this->width == o.width && this->height == o.height &&
       this->shading.enabled == o.shading.enabled && this->shading.ambient == o.shading.ambient &&
@@ -80,6 +83,36 @@ struct FrameKey
       this->shading.specularPower == o.shading.specularPower && this->sceneDepth == o.sceneDepth;
   }
 };
+
+/// Every number the kept region of a frame depends on (in index space: the region and the
+/// index-to-world matrix), to tell when it changed.
+std::vector<double> keptRegionKey(const hv::KeptRegion& region, const glm::dmat4& indexToWorld)
+{
+  std::vector<double> key;
+  if (region.keepsEverything())
+  {
+    return key;
+  }
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      key.push_back(indexToWorld[c][r]);
+      key.push_back(region.cropping ? region.indexToCropping[c][r] : 0.0);
+    }
+  }
+  key.push_back(region.cropping ? 1.0 : 0.0);
+  key.push_back(region.cropping ? static_cast<double>(region.croppingFlags) : 0.0);
+  for (int i = 0; i < 6; ++i)
+  {
+    key.push_back(region.cropping ? region.croppingPlanes[i] : 0.0);
+  }
+  for (const glm::dvec4& plane : region.clippingPlanes)
+  {
+    key.insert(key.end(), { plane.x, plane.y, plane.z, plane.w });
+  }
+  return key;
+}
 }
 
 struct vtkHybridVolumeMapper::vtkInternals
@@ -102,6 +135,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   std::vector<std::uint8_t> PassOneVisible; // per coarse brick
   vtkMTimeType VisibilityTableTime = 0;
   vtkMTimeType VisibilityBricksTime = 0;
+  std::vector<double> VisibilityKept; // keptRegionKey of the kept region pass 1 was built for
   vtkNew<vtkHybridVolumePassOne> PassOne;
 
   // Classification, rebuilt when the property or the sample distance change.
@@ -314,10 +348,14 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::UpdateBrickVisibility()
+void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
 {
   vtkInternals& in = *this->Internals;
-  if (in.VisibilityTableTime == in.TableBuildTime && in.VisibilityBricksTime == in.BricksBuildTime)
+  const hv::KeptRegion kept = hvvtk::keptRegion(this, in.Data);
+  const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, in.Data);
+  std::vector<double> keptKey = keptRegionKey(kept, indexToWorld);
+  if (in.VisibilityTableTime == in.TableBuildTime &&
+    in.VisibilityBricksTime == in.BricksBuildTime && in.VisibilityKept == keptKey)
   {
     return;
   }
@@ -337,10 +375,36 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   }
   in.PassOneVisible = hv::brickVisibility(
     in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
+  // Cropping and clipping planes: a brick with no kept point adds nothing (its faces are not
+  // drawn); one partly kept stays visible, so that the faces still bound the kept material. The
+  // box tested is the drawn one, grown by the faces' margin.
+  if (!kept.keepsEverything())
+  {
+    const hv::IndexKeptRegion region(kept, indexToWorld);
+    const hv::BrickLevel& level = in.Bricks.coarse;
+    for (int k = 0; k < level.bricks.z; ++k)
+    {
+      for (int j = 0; j < level.bricks.y; ++j)
+      {
+        for (int i = 0; i < level.bricks.x; ++i)
+        {
+          const std::size_t b = level.index(glm::ivec3(i, j, k));
+          glm::dvec3 lo;
+          glm::dvec3 hi;
+          level.box(glm::ivec3(i, j, k), in.Bricks.dims, lo, hi);
+          if (in.PassOneVisible[b] && !region.mayKeep(lo - FaceMargin, hi + FaceMargin))
+          {
+            in.PassOneVisible[b] = 0;
+          }
+        }
+      }
+    }
+  }
   in.PassOne->SetBrickFaces(
     hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin));
   in.VisibilityTableTime = in.TableBuildTime;
   in.VisibilityBricksTime = in.BricksBuildTime;
+  in.VisibilityKept = std::move(keptKey);
 }
 
 //------------------------------------------------------------------------------
@@ -634,7 +698,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 
   this->UpdateVolume(image, scalars);
   const bool edited = this->UpdateTables(property, vol);
-  this->UpdateBrickVisibility();
+  this->UpdateBrickVisibility(vol);
   in.SlicePass->SetViewIndependentSampling(this->ViewIndependentSampling != 0);
   in.SlicePass->SetSampleBound(this->PassOneSampleBound);
   in.SlicePass->SetAlphaTestThreshold(this->AlphaTestThreshold);
@@ -691,6 +755,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
+  frame.kept = hvvtk::keptRegion(this, in.Data);
   if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
   {
     frame.bricks = &in.Bricks;
@@ -732,6 +797,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.height = height;
   key.shading = frame.shading;
   key.sceneDepth = in.SceneDepth;
+  key.kept = keptRegionKey(frame.kept, frame.indexToWorld);
   if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey)
   {
     this->LastFrameReused = 1;

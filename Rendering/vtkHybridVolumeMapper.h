@@ -393,7 +393,7 @@ private:
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
-  void UpdateBrickVisibility();
+  void UpdateBrickVisibility(vtkVolume* vol);
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
   void CheckLights(vtkRenderer* ren);
   void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);

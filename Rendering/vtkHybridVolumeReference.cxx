@@ -157,6 +157,7 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   const double* background = renderer->GetBackground();
   frame.background = glm::dvec3(background[0], background[1], background[2]);
   frame.stepFraction = this->StepFraction;
+  frame.kept = hvvtk::keptRegion(mapper, data);
   frame.threads = this->NumberOfThreads;
 
   vtkNew<vtkFloatArray> pixels;

@@ -10,6 +10,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -121,6 +122,41 @@ bool isFinite(const glm::dmat4& m)
 }
 }
 
+namespace
+{
+/// Why the mapper's cropping planes or clipping planes cannot define a kept region, or "".
+std::string findKeptRegionProblem(vtkVolumeMapper* mapper)
+{
+  if (mapper->GetCropping())
+  {
+    const double* planes = mapper->GetCroppingRegionPlanes();
+    if (!std::all_of(planes, planes + 6, [](double p) { return std::isfinite(p); }))
+    {
+      return "the cropping region planes are not finite (vtkVolumeMapper::"
+             "SetCroppingRegionPlanes)";
+    }
+  }
+  vtkPlaneCollection* clipping = mapper->GetClippingPlanes();
+  for (int i = 0; clipping && i < clipping->GetNumberOfItems(); ++i)
+  {
+    vtkPlane* plane = clipping->GetItem(i);
+    const double* n = plane ? plane->GetNormal() : nullptr;
+    const double* o = plane ? plane->GetOrigin() : nullptr;
+    const bool finite = n && std::isfinite(n[0]) && std::isfinite(n[1]) && std::isfinite(n[2]) &&
+      std::isfinite(o[0]) && std::isfinite(o[1]) && std::isfinite(o[2]);
+    if (!finite || (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0))
+    {
+      std::ostringstream s;
+      s << "clipping plane " << i << " of " << clipping->GetNumberOfItems()
+        << " has a zero or non-finite normal or a non-finite origin (vtkPlane::SetNormal, "
+           "SetOrigin)";
+      return s.str();
+    }
+  }
+  return std::string();
+}
+}
+
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars)
 {
@@ -219,13 +255,10 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
     return std::string("blend mode ") + blendModeName(blendMode) + " is not supported: use " +
       (allowIsoSurface ? "COMPOSITE_BLEND or ISOSURFACE_BLEND" : "COMPOSITE_BLEND");
   }
-  if (mapper->GetCropping())
+  std::string keptProblem = findKeptRegionProblem(mapper);
+  if (!keptProblem.empty())
   {
-    return "cropping is not supported: turn Cropping off";
-  }
-  if (mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
-  {
-    return "clipping planes are not supported: remove them";
+    return keptProblem;
   }
   vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
   if (!property)
@@ -304,6 +337,27 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
     data.indexToData[3][row] = offset;
   }
   return data;
+}
+
+hv::KeptRegion keptRegion(vtkVolumeMapper* mapper, const VolumeData& data)
+{
+  hv::KeptRegion region;
+  region.cropping = mapper->GetCropping() != 0;
+  region.indexToCropping = data.indexToData;
+  const double* planes = mapper->GetCroppingRegionPlanes();
+  std::copy(planes, planes + 6, region.croppingPlanes);
+  region.croppingFlags = static_cast<std::uint32_t>(mapper->GetCroppingRegionFlags());
+  vtkPlaneCollection* clipping = mapper->GetClippingPlanes();
+  for (int i = 0; clipping && i < clipping->GetNumberOfItems(); ++i)
+  {
+    vtkPlane* plane = clipping->GetItem(i);
+    const glm::dvec3 normal(plane->GetNormal()[0], plane->GetNormal()[1], plane->GetNormal()[2]);
+    const glm::dvec3 origin(plane->GetOrigin()[0], plane->GetOrigin()[1], plane->GetOrigin()[2]);
+    // Scaled to a unit normal, so that the plane's value is a distance (for margins).
+    const double length = glm::length(normal);
+    region.clippingPlanes.emplace_back(normal / length, -glm::dot(normal, origin) / length);
+  }
+  return region;
 }
 
 glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data)

@@ -3,6 +3,7 @@
 #ifndef vtkHybridVolumeScene_h
 #define vtkHybridVolumeScene_h
 
+#include "hvKeptRegion.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
@@ -33,8 +34,8 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
  * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
- * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
- * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
+ * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), finite
+ * cropping planes and clipping planes with finite, non-zero normals, 1D transfer functions (RGB or gray colour), no gradient opacity.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);
@@ -50,6 +51,13 @@ struct VolumeData
   long long nonFiniteCount = 0;
 };
 VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
+
+/**
+ * The mapper's cropping (CroppingRegionPlanes in the image's data coordinates, before the
+ * vtkVolume's matrix, and the 27 CroppingRegionFlags) and clipping planes (world coordinates,
+ * kept on the side their normal points to) as the core's kept region.
+ */
+hv::KeptRegion keptRegion(vtkVolumeMapper* mapper, const VolumeData& data);
 
 /// Voxel index space to world (the volume's matrix included).
 glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data);

@@ -19,35 +19,69 @@ constexpr int TileSize = 16;
 struct Segment
 {
   double entry = 0.0; ///< where the ray enters the volume (anchor of the sample grid)
-  double start = 0.0; ///< first distance that must be covered by samples
+  double start = 0.0; ///< first distance that must be covered by samples (pass 1's bound)
   double stop = 0.0;  ///< last distance that must be covered by samples
+  /// The kept pieces of the ray that reach into [start, stop], ascending: each starts where the
+  /// kept material starts (possibly before `start`) and ends at min(its end, stop).
+  KeptInterval pieces[IndexKeptRegion::MaxIntervals];
+  int pieceCount = 0;
 };
 
 /**
- * The samples [firstSample, endSample) that cover `seg` with steps of `step` (sample m at
- * entry + (m + 1/2) step), computed in double so that no step, however small, overflows an
- * integer; at most maxSamples of them (the rest of the ray is dropped and counted).
+ * The lattice steps of one kept piece [kept, stop] of a traversal that starts at `start` (sample
+ * m at entry + (m + 1/2) step; parameters in units of samples): samples [firstSample, endSample)
+ * start steps, the last one ending at endParameter (the piece's end). Where the piece starts at or
+ * after `start`, or within the step that holds `start`, its start is material's boundary and the
+ * partial step from startParameter to firstSample is integrated too (partialStart); where `start`
+ * (a lossless bound of pass 1) cuts the piece later, the traversal begins at the sample of the
+ * step holding `start`, as it does for an unbounded piece. Computed in double so that no step,
+ * however small, overflows an integer; at most `budget` samples (the rest of the ray is dropped).
  */
-bool sampleRange(const Segment& seg, double step, long maxSamples, long& firstSample,
-  long& endSample, RayCastStatistics& stats)
+struct PieceSteps
 {
-  if (!(step > 0.0) || !(seg.stop > seg.start))
+  long firstSample = 0;
+  long endSample = 0;
+  double startParameter = 0.0;
+  double endParameter = 0.0;
+  bool partialStart = true;
+  bool truncated = false;
+
+  bool hasSamples() const { return this->endSample > this->firstSample; }
+};
+
+bool pieceSteps(const KeptInterval& piece, double entry, double start, double step, long budget,
+  PieceSteps& out)
+{
+  if (!(step > 0.0) || !(piece.stop > piece.start))
   {
     return false;
   }
-  const double startIndex = static_cast<double>(firstSampleIndex(seg.start - seg.entry, step));
-  const double endIndex = std::ceil((seg.stop - seg.entry) / step - 0.5);
-  if (!(endIndex > startIndex))
+  out.startParameter = (piece.start - entry) / step - 0.5;
+  out.endParameter = (piece.stop - entry) / step - 0.5;
+  constexpr double largest = static_cast<double>(std::numeric_limits<long>::max() / 4);
+  double first = std::min(std::ceil(out.startParameter), largest);
+  out.partialStart = true;
+  if (start > piece.start)
   {
-    return false;
+    const double cut = static_cast<double>(firstSampleIndex(start - entry, step));
+    if (cut > first)
+    {
+      first = cut;
+      out.partialStart = false;
+    }
   }
-  const double limit = static_cast<double>(std::max(maxSamples, 1L));
-  if (endIndex - startIndex > limit)
+  double end = std::min(std::ceil(out.endParameter), largest);
+  if (!(end > first))
   {
-    ++stats.truncatedRays;
+    // No sample inside: the piece is one partial step, where it starts at material's boundary.
+    out.firstSample = out.endSample = static_cast<long>(std::max(first, 0.0));
+    return out.partialStart && out.endParameter > out.startParameter;
   }
-  firstSample = static_cast<long>(startIndex);
-  endSample = static_cast<long>(std::min(endIndex, startIndex + limit));
+  const double limit = static_cast<double>(std::max(budget, 1L));
+  out.truncated = end - first > limit;
+  end = std::min(end, first + limit);
+  out.firstSample = static_cast<long>(first);
+  out.endSample = static_cast<long>(end);
   return true;
 }
 
@@ -71,6 +105,7 @@ public:
     , WorldToIndex(glm::inverse(frame.indexToWorld))
     , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
     , BoxMax(glm::dvec3(frame.volume.dims - 1))
+    , Kept(frame.kept, frame.indexToWorld)
     , Shading(frame.shading)
   {
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
@@ -102,7 +137,29 @@ public:
     {
       this->applyBounds(pixel, ray, indexOrigin, indexDirection, tEnter, tExit, seg);
     }
-    return seg.stop > seg.start;
+    if (!(seg.stop > seg.start))
+    {
+      return false;
+    }
+    // The kept pieces of the whole crossing (whatever the bounds, so that a bounded ray has the
+    // pieces of an unbounded one), those that reach into the traversal, cut at its stop.
+    KeptInterval kept[IndexKeptRegion::MaxIntervals];
+    int keptCount = 1;
+    kept[0] = { tEnter, tEnd };
+    if (!this->Kept.keepsEverything())
+    {
+      keptCount = this->Kept.intervals(indexOrigin, indexDirection, tEnter, tEnd, kept);
+    }
+    seg.pieceCount = 0;
+    for (int i = 0; i < keptCount; ++i)
+    {
+      const double stop = std::min(kept[i].stop, seg.stop);
+      if (stop > seg.start && stop > kept[i].start)
+      {
+        seg.pieces[seg.pieceCount++] = { kept[i].start, stop };
+      }
+    }
+    return seg.pieceCount > 0;
   }
 
   void applyBounds(std::size_t pixel, const Ray& ray, const glm::dvec3& origin,
@@ -244,14 +301,19 @@ public:
     const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
     RayCastStatistics& stats) const
   {
-    if (!(seg.stop > seg.start))
+    if (seg.pieceCount == 0)
     {
       return;
     }
     ++stats.raysCast;
-    const IsoHit hit = firstIsoCrossing(
-      field, origin, direction, seg.start, seg.stop, this->Frame.isoValues, this->Frame.isoCount);
-    stats.cellsVisited += hit.cells;
+    // The nearest crossing inside the kept region: the pieces in order, the first that holds one.
+    IsoHit hit;
+    for (int i = 0; i < seg.pieceCount && !hit.found; ++i)
+    {
+      hit = firstIsoCrossing(field, origin, direction, std::max(seg.pieces[i].start, seg.start),
+        seg.pieces[i].stop, this->Frame.isoValues, this->Frame.isoCount);
+      stats.cellsVisited += hit.cells;
+    }
     if (!hit.found)
     {
       return;
@@ -322,15 +384,24 @@ public:
   {
     const double step = this->Frame.sampleDistance;
     // Sample m lies at entry + (m + 1/2) step. Positions are computed from m, never accumulated,
-    // so that a ray that skips takes bit-identical samples to one that does not.
-    long firstSample = 0;
-    long endSample = 0;
-    const bool sampled =
-      sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
-    // A ray that crosses the volume for less than half a step (near a silhouette edge) holds no
-    // sample of the lattice; it still holds material: one step from its entry to its exit.
-    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
-    if (!sampled && !shortRay)
+    // so that a ray that skips (or is cropped) takes bit-identical samples to one that does not.
+    // The steps of each kept piece; a piece shorter than half a step (near a silhouette edge or a
+    // cropping plane) may hold no sample of the lattice, yet it holds material: one partial step.
+    PieceSteps steps[IndexKeptRegion::MaxIntervals];
+    int stepped = 0;
+    long budget = this->Frame.maxSamplesPerRay;
+    bool truncated = false;
+    for (int i = 0; i < seg.pieceCount && budget > 0; ++i)
+    {
+      if (pieceSteps(seg.pieces[i], seg.entry, seg.start, step, budget, steps[stepped]))
+      {
+        truncated = truncated || steps[stepped].truncated;
+        budget -= steps[stepped].endSample - steps[stepped].firstSample;
+        ++stepped;
+      }
+    }
+    stats.truncatedRays += truncated ? 1 : 0;
+    if (stepped == 0)
     {
       return;
     }
@@ -446,20 +517,6 @@ public:
       oracle += stepVisible ? samples - stepStart : 0;
     };
 
-    // The crossing's ends are points of their own: the entry (sample parameter -1/2), where the
-    // ray starts at it, and the end of the traversal (the exit, the opaque depth or the bound),
-    // so that material right at a face is integrated up to the face.
-    const double endParameter = (seg.stop - seg.entry) / step - 0.5;
-    if (shortRay)
-    {
-      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
-      endSample = 0;
-    }
-    Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
-    if (firstSample == 0 && !shortRay)
-    {
-      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
-    }
     // Empty-space leaping: where sample m lies in an invisible brick, every step to another
     // sample in it is transparent; so is a step to a sample in a touching invisible brick (their
     // ranges overlap), which a step of at most a fine brick along each axis always reaches. The
@@ -480,62 +537,85 @@ public:
       walk.entry = seg.entry;
       walk.step = step;
     }
-    long nextCheck = firstSample;
-    long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
-    for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+    for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
-      if (leap && m >= nextCheck)
+      const long firstSample = steps[piece].firstSample;
+      const long endSample = steps[piece].endSample;
+      // A piece's ends are points of their own: its start (the entry into the volume or a
+      // cropping or clipping plane; sample parameter -1/2 at the entry), where the traversal
+      // starts there, and its end (the exit, a plane, the opaque depth or the bound), so that
+      // material right at a face is integrated up to the face.
+      const double startParameter = steps[piece].startParameter;
+      const double endParameter = steps[piece].endParameter;
+      if (!steps[piece].hasSamples())
       {
-        long target = m; // the sample being examined
-        long land = m;   // the last sample of the run of invisible bricks so far
-        for (;;)
-        {
-          // The coarse brick first (unless the sample is known to lie in a visible one); inside
-          // a visible one, the fine brick.
-          const glm::vec3 p = position(static_cast<double>(target));
-          bool visible = true;
-          long lastInside = 0;
-          if (target >= coarseEnd)
-          {
-            lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
-            coarseEnd = visible ? lastInside + 1 : target;
-          }
-          if (visible)
-          {
-            lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
-          }
-          if (visible || lastInside < target)
-          {
-            // Material (or a sample the brick's box disowns): sample from here on.
-            land = target > m ? target - 1 : m;
-            nextCheck = std::max(lastInside, target) + 1;
-            break;
-          }
-          ++stats.bricksLeapt;
-          land = std::min(lastInside, endSample - 1);
-          nextCheck = land + 1;
-          if (!bricksTouch || lastInside + 1 >= endSample)
-          {
-            break; // the next sample may lie in a brick that does not touch this one
-          }
-          target = lastInside + 1;
-        }
-        if (land > m)
-        {
-          m = land;
-          current = classify(static_cast<double>(m));
-        }
+        integrateStep(classify(startParameter), startParameter, classify(endParameter),
+          endParameter, firstSample);
+        continue;
       }
-      const double sm = static_cast<double>(m);
-      const bool last = m + 1 >= endSample;
-      const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
-      if (!(mNext > sm))
+      Point current = classify(static_cast<double>(firstSample));
+      if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
-        break;
+        integrateStep(classify(startParameter), startParameter, current,
+          static_cast<double>(firstSample), firstSample);
       }
-      const Point next = classify(mNext);
-      integrateStep(current, sm, next, mNext, m);
-      current = next;
+      long nextCheck = firstSample;
+      long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
+      for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+      {
+        if (leap && m >= nextCheck)
+        {
+          long target = m; // the sample being examined
+          long land = m;   // the last sample of the run of invisible bricks so far
+          for (;;)
+          {
+            // The coarse brick first (unless the sample is known to lie in a visible one);
+            // inside a visible one, the fine brick.
+            const glm::vec3 p = position(static_cast<double>(target));
+            bool visible = true;
+            long lastInside = 0;
+            if (target >= coarseEnd)
+            {
+              lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
+              coarseEnd = visible ? lastInside + 1 : target;
+            }
+            if (visible)
+            {
+              lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
+            }
+            if (visible || lastInside < target)
+            {
+              // Material (or a sample the brick's box disowns): sample from here on.
+              land = target > m ? target - 1 : m;
+              nextCheck = std::max(lastInside, target) + 1;
+              break;
+            }
+            ++stats.bricksLeapt;
+            land = std::min(lastInside, endSample - 1);
+            nextCheck = land + 1;
+            if (!bricksTouch || lastInside + 1 >= endSample)
+            {
+              break; // the next sample may lie in a brick that does not touch this one
+            }
+            target = lastInside + 1;
+          }
+          if (land > m)
+          {
+            m = land;
+            current = classify(static_cast<double>(m));
+          }
+        }
+        const double sm = static_cast<double>(m);
+        const bool last = m + 1 >= endSample;
+        const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
+        if (!(mNext > sm))
+        {
+          break;
+        }
+        const Point next = classify(mNext);
+        integrateStep(current, sm, next, mNext, m);
+        current = next;
+      }
     }
     stats.samples += samples;
     stats.oracleSamples += oracle;
@@ -555,6 +635,7 @@ private:
   glm::dmat4 WorldToIndex;
   glm::mat3 GradientToWorld;
   glm::dvec3 BoxMax;
+  IndexKeptRegion Kept; ///< frame.kept in index space
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
 };
 }

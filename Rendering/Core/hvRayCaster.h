@@ -3,6 +3,7 @@
 #define hvRayCaster_h
 
 #include "hvCulling.h"
+#include "hvKeptRegion.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -63,6 +64,11 @@ struct RayCastFrame
   bool usePassOneBounds = false;
   PassOneBounds bounds;
 
+  /// Cropping and clipping planes: the field exists only inside the kept region, and a ray is
+  /// integrated over its kept pieces only (each starting and ending exactly at the region's
+  /// boundary). Pass 1's bounds must have been found for the same region (or a larger one).
+  KeptRegion kept;
+
   /// Empty-space leaping between the bounds (composite mode): the brick grid of the volume and
   /// the visibility of each range of its value bins for this frame's table (rangeVisibility). A
   /// ray that reaches an invisible brick (coarse, or fine inside a visible coarse one) moves on to
@@ -102,7 +108,9 @@ struct RayCastStatistics
  * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
  * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
- * opacity reaches earlyTerminationOpacity. Each step between two samples is pre-integrated for a
+ * opacity reaches earlyTerminationOpacity. Only the kept pieces of the ray (frame.kept) are
+ * integrated: the partial steps from a piece's start to its first sample and from its last sample
+ * to its end included, so that cropping moves no sample. Each step between two samples is pre-integrated for a
  * scalar varying linearly along it (TransferTable::integrate) and shaded at its middle; steps
  * across which the opacity changes sharply are split into sub-steps (refinementThreshold).
  * Non-finite scalars add nothing.

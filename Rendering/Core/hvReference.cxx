@@ -23,7 +23,7 @@ namespace
 {
 template <typename T>
 void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
-  const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
+  const IndexKeptRegion& kept, const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
   double minimumGradient, int py, float* rgb)
 {
   const glm::dvec3 boxMax(frame.volume.dims - 1);
@@ -43,40 +43,53 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
       {
         tExit = std::min(tExit, view.depthToDistance(ray, px, py, frame.sceneDepth[pixel]));
       }
-      // Segment m is [t0 + m d, t0 + (m + 1) d], the last one cut at the exit; each is sampled
-      // at its midpoint and weighted by its length, so a homogeneous slab of any thickness is
-      // integrated exactly.
-      for (long m = 0;; ++m)
+      // Segment m is [t0 + m d, t0 + (m + 1) d], cut to each kept piece of the ray (the whole
+      // crossing where nothing is cropped or clipped: the last segment cut at the exit); each is
+      // sampled at its midpoint and weighted by its length, so a homogeneous slab of any
+      // thickness is integrated exactly, and nothing outside the kept region is sampled.
+      KeptInterval pieces[IndexKeptRegion::MaxIntervals];
+      const int pieceCount = kept.intervals(origin, direction, tEnter, tExit, pieces);
+      for (int piece = 0; piece < pieceCount; ++piece)
       {
-        const double segmentStart = tEnter + m * step;
-        if (segmentStart >= tExit)
+        const double pieceStart = pieces[piece].start;
+        const double pieceStop = pieces[piece].stop;
+        for (long m = static_cast<long>(std::floor((pieceStart - tEnter) / step));; ++m)
         {
-          break;
+          const double segmentStart = std::max(tEnter + m * step, pieceStart);
+          const double segmentStop = std::min(tEnter + (m + 1) * step, pieceStop);
+          if (segmentStart >= pieceStop)
+          {
+            break;
+          }
+          if (!(segmentStop > segmentStart))
+          {
+            continue;
+          }
+          const double segmentLength = segmentStop - segmentStart;
+          const double t = segmentStart + 0.5 * segmentLength;
+          const glm::dvec3 p = origin + t * direction;
+          const double v = field.sample(p);
+          if (!std::isfinite(v))
+          {
+            continue; // a non-finite scalar adds nothing (optical model)
+          }
+          const double a = frame.opacity(v);
+          if (a <= 0.0)
+          {
+            continue;
+          }
+          const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
+          glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
+          if (frame.shading.enabled)
+          {
+            const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
+            const double magnitude = glm::length(g);
+            c = std::isfinite(magnitude) && magnitude > minimumGradient
+              ? shadeHeadlight(c, std::abs(glm::dot(g, ray.direction)) / magnitude, frame.shading)
+              : shadeFlat(c, frame.shading);
+          }
+          acc.add(c, alpha);
         }
-        const double segmentLength = std::min(step, tExit - segmentStart);
-        const double t = segmentStart + 0.5 * segmentLength;
-        const glm::dvec3 p = origin + t * direction;
-        const double v = field.sample(p);
-        if (!std::isfinite(v))
-        {
-          continue; // a non-finite scalar adds nothing (optical model)
-        }
-        const double a = frame.opacity(v);
-        if (a <= 0.0)
-        {
-          continue;
-        }
-        const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
-        glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
-        if (frame.shading.enabled)
-        {
-          const glm::dvec3 g = gradientToWorld * field.centralDifference(p);
-          const double magnitude = glm::length(g);
-          c = std::isfinite(magnitude) && magnitude > minimumGradient
-            ? shadeHeadlight(c, std::abs(glm::dot(g, ray.direction)) / magnitude, frame.shading)
-            : shadeFlat(c, frame.shading);
-        }
-        acc.add(c, alpha);
       }
     }
     const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * frame.background;
@@ -99,6 +112,7 @@ double renderReference(const ReferenceFrame& frame, float* rgb)
   }
   const ViewGeometry view(frame.worldToNdc, frame.width, frame.height);
   const glm::dmat4 worldToIndex = glm::inverse(frame.indexToWorld);
+  const IndexKeptRegion kept(frame.kept, frame.indexToWorld);
   const glm::dmat3 gradientToWorld = glm::transpose(glm::inverse(linear));
   // Flat shading below 1e-6 of the scalar range per (smallest) voxel spacing: the same threshold
   // at any scale of the data or of its spacing.
@@ -109,8 +123,7 @@ double renderReference(const ReferenceFrame& frame, float* rgb)
       parallelFor(frame.height, frame.threads,
         [&](int py, int)
         {
-          referenceRow(
-            field, frame, view, worldToIndex, gradientToWorld, step, minimumGradient, py, rgb);
+          referenceRow(field, frame, view, kept, worldToIndex, gradientToWorld, step, minimumGradient, py, rgb);
         });
     });
   return step;

@@ -3,6 +3,7 @@
 #ifndef hvReference_h
 #define hvReference_h
 
+#include "hvKeptRegion.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -42,13 +43,15 @@ struct ReferenceFrame
   double stepFraction = 1.0 / 16.0; ///< step = smallest world spacing * stepFraction
   int threads = 0;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry (nullptr: none)
+  KeptRegion kept; ///< cropping and clipping planes: the field exists only inside
 };
 
 /**
  * Renders the reference image into `rgb` (3 floats per pixel, linear in [0, 1]): per pixel one ray
  * through its centre from the near to the far plane; samples at t0 + (m + 1/2) d from the entry t0
  * into the bounds, d = stepFraction * smallest spacing (the last, partial step sampled at its own
- * midpoint and weighted by its length); double precision; exact transfer-function evaluation;
+ * midpoint and weighted by its length; likewise the segments cut by the boundary of the kept
+ * region, outside which nothing is sampled); double precision; exact transfer-function evaluation;
  * sample opacity 1 - (1 - a)^(length / u); headlight Blinn-Phong, two-sided, with central
  * differences of one voxel; front-to-back compositing with no early termination and no skipping;
  * C + (1 - A) background. Returns the step used.

@@ -8,7 +8,8 @@ set(core_tests
   TestBrickGrid
   TestReferenceClosedForm
   TestIsoSurface
-  TestParallelFor)
+  TestParallelFor
+  TestKeptRegion)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
