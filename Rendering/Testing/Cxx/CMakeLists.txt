@@ -3,6 +3,7 @@
 # Xvfb (see the README).
 set(rendering_tests
   TestHybridVolumeBadInput
+  TestHybridVolumeCropping
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
   TestHybridVolumePassOneSampling
@@ -29,6 +30,11 @@ target_link_libraries(hvRenderingTests PRIVATE
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+# VTK's own mappers for side-by-side comparisons (TestHybridVolumeCropping --case vtk).
+if (TARGET VTK::RenderingVolumeOpenGL2)
+  target_link_libraries(hvRenderingTests PRIVATE VTK::RenderingVolumeOpenGL2)
+  vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingVolumeOpenGL2)
+endif ()
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -63,6 +69,13 @@ hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
 hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
+foreach (case IN ITEMS cropping clipping)
+  hybridvolume_rendering_test("TestHybridVolumeCropping_${case}" TestHybridVolumeCropping
+    --case ${case})
+endforeach ()
+if (TARGET VTK::RenderingVolumeOpenGL2)
+  hybridvolume_rendering_test(TestHybridVolumeCropping_vtk TestHybridVolumeCropping --case vtk)
+endif ()
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms

@@ -6,6 +6,7 @@
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -137,7 +138,8 @@ int TestHybridVolumeBadInput(int, char*[])
     const char* name;
     const char* expected;
   } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
-    { "iso-surface without values", "needs at least one iso value" }, { "cropping", "cropping" } };
+    { "iso-surface without values", "needs at least one iso value" }, { "clipping plane with a zero normal", "clipping plane 0" },
+    { "non-finite cropping planes", "cropping region planes are not finite" } };
   for (const auto& s : settings)
   {
     errors->Clear();
@@ -150,10 +152,18 @@ int TestHybridVolumeBadInput(int, char*[])
       mapper->SetBlendModeToIsoSurface();
       volume->GetProperty()->GetIsoSurfaceValues()->SetNumberOfContours(0);
     }
-    else
+    else if (std::string(s.name) == "clipping plane with a zero normal")
     {
       mapper->SetBlendModeToComposite();
+      vtkNew<vtkPlane> plane;
+      plane->SetNormal(0.0, 0.0, 0.0);
+      mapper->AddClippingPlane(plane);
+    }
+    else
+    {
+      mapper->RemoveAllClippingPlanes();
       mapper->CroppingOn();
+      mapper->SetCroppingRegionPlanes(0.0, std::nan(""), 0.0, 1.0, 0.0, 1.0);
     }
     window->Render();
     const std::string message = errors->GetError() ? errors->GetErrorMessage() : "";
