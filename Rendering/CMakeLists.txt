@@ -2,6 +2,7 @@ set(shader_files
   glsl/vtkHybridVolumeBrickFacesFS.glsl
   glsl/vtkHybridVolumeBrickFacesVS.glsl
   glsl/vtkHybridVolumeDisplayFS.glsl
+  glsl/vtkHybridVolumeKeptRegion.glsl
   glsl/vtkHybridVolumePreviewFS.glsl
   glsl/vtkHybridVolumeSliceHitsFS.glsl
   glsl/vtkHybridVolumeSlicesVS.glsl)

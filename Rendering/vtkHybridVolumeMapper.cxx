@@ -614,6 +614,9 @@ bool vtkHybridVolumeMapper::RenderPreview(
   vtkInternals& in = *this->Internals;
   const hvvtk::Clock::time_point start = hvvtk::Clock::now();
   const StackChoice stack = chooseStack(ren, vol, in.Data);
+  // The preview shows the kept region of cropping and clipping planes only.
+  in.SlicePass->SetKeptRegion(
+    hv::IndexKeptRegion(hvvtk::keptRegion(this, in.Data), hvvtk::indexToWorld(vol, in.Data)), 0.0);
   if (reportProblem(
         this, in.SlicePass->RenderPreview(renWin, ren, vol, in.Data, stack.axis, stack.view)))
   {
@@ -641,6 +644,13 @@ bool vtkHybridVolumeMapper::RenderPassOne(
   {
     if (slices)
     {
+      // A slice fragment stands for the ray's slab around it: within the bounds' margin (a
+      // slice spacing) along the stack axis and, for the rays the bounds apply to (slope at
+      // most 2), twice that across each other axis, at most 3 margins away; it counts where a
+      // kept point lies that near (plus a margin for the shader's float rounding).
+      const double spacing = in.SlicePass->GetSliceSpacing(stack.axis, stack.view);
+      in.SlicePass->SetKeptRegion(
+        hv::IndexKeptRegion(hvvtk::keptRegion(this, in.Data), indexToWorld), 3.0 * spacing + 0.01);
       error = in.SlicePass->DrawHits(renWin, ren, vol, in.Data, stack.axis, stack.view);
       // A full slice spacing before the first hit, as the paper does.
       in.PassOneMargin = in.SlicePass->GetSliceSpacing(stack.axis, stack.view);

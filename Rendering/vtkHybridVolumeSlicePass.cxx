@@ -3,6 +3,7 @@
 #include "vtkHybridVolumeGL.h"
 #include "vtkHybridVolumeScene.h"
 
+#include "hvKeptRegion.h"
 #include "hvVolume.h"
 
 #include "vtkCamera.h"
@@ -19,6 +20,7 @@
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
 
+#include "vtkHybridVolumeKeptRegion.h"
 #include "vtkHybridVolumePreviewFS.h"
 #include "vtkHybridVolumeSliceHitsFS.h"
 #include "vtkHybridVolumeSlicesVS.h"
@@ -157,6 +159,32 @@ double vtkHybridVolumeSlicePass::GetSliceSpacing(int axis, const double viewInde
 }
 
 //------------------------------------------------------------------------------
+void vtkHybridVolumeSlicePass::SetKeptRegion(const hv::IndexKeptRegion& region, double hitMargin)
+{
+  const std::vector<glm::dvec4>& planes = region.planes();
+  this->ClippingPlaneCount = static_cast<int>(std::min<std::size_t>(planes.size(), 16));
+  for (int i = 0; i < this->ClippingPlaneCount; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      this->ClippingPlanes[i][c] = static_cast<float>(planes[i][c]);
+    }
+  }
+  this->Cropping = region.cropping() ? 1 : 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      this->CroppingAxes[a][c] = static_cast<float>(region.croppingAxis(a)[c]);
+    }
+    this->CroppingLow[a] = static_cast<float>(region.low(a));
+    this->CroppingHigh[a] = static_cast<float>(region.high(a));
+  }
+  this->CroppingFlags = static_cast<int>(region.croppingFlags());
+  this->HitMargin = static_cast<float>(hitMargin);
+}
+
+//------------------------------------------------------------------------------
 std::string vtkHybridVolumeSlicePass::DrawHits(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
   vtkVolume* vol, const hvvtk::VolumeData& voxels, int axis, const double viewIndex[3])
 {
@@ -195,12 +223,21 @@ std::string vtkHybridVolumeSlicePass::DrawSlices(vtkOpenGLRenderWindow* window, 
   const double first = (preview && towardsHigher) ? (count - 1) * sliceSpacing : 0.0;
   const double step = (preview && towardsHigher) ? -sliceSpacing : sliceSpacing;
 
+  std::string fragment = preview ? vtkHybridVolumePreviewFS : vtkHybridVolumeSliceHitsFS;
+  vtkShaderProgram::Substitute(fragment, "//HV::KeptRegion::Dec", vtkHybridVolumeKeptRegion);
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
-    vtkHybridVolumeSlicesVS, preview ? vtkHybridVolumePreviewFS : vtkHybridVolumeSliceHitsFS, "");
+    vtkHybridVolumeSlicesVS, fragment.c_str(), "");
   if (!program)
   {
     return "Cannot render the scalar slices: their shaders did not compile";
   }
+  program->SetUniformi("clippingPlaneCount", this->ClippingPlaneCount);
+  program->SetUniform4fv("clippingPlanes", 16, this->ClippingPlanes);
+  program->SetUniformi("cropping", this->Cropping);
+  program->SetUniform4fv("croppingAxes", 3, this->CroppingAxes);
+  program->SetUniform3f("croppingLow", this->CroppingLow);
+  program->SetUniform3f("croppingHigh", this->CroppingHigh);
+  program->SetUniformi("croppingFlags", this->CroppingFlags);
   const glm::dmat4 indexToWorld = hvvtk::indexToWorld(vol, voxels);
   hvgl::setMatrixUniform(program, "indexToClip", hvvtk::worldToNdc(ren) * indexToWorld);
   hvgl::setMatrixUniform(program, "indexToWorld", indexToWorld);
@@ -241,6 +278,7 @@ std::string vtkHybridVolumeSlicePass::DrawSlices(vtkOpenGLRenderWindow* window, 
   else
   {
     program->SetUniformf("alphaTestThreshold", static_cast<float>(this->AlphaTestThreshold));
+    program->SetUniformf("keptMargin", this->HitMargin);
   }
   this->SliceArray->Bind();
   glDrawArraysInstanced(GL_TRIANGLES, 0, 6, count);
@@ -268,6 +306,8 @@ void vtkHybridVolumeSlicePass::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "SampleBound: " << this->SampleBound << " voxels\n";
   os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
+  os << indent << "Kept region: " << this->ClippingPlaneCount << " clipping planes, cropping "
+     << (this->Cropping ? "on" : "off") << ", hit margin " << this->HitMargin << " voxels\n";
   os << indent << "ScalarsUploaded: " << (this->ScalarsUploaded ? "yes" : "no") << "\n";
   os << indent << "TransferUploaded: " << (this->TransferUploaded ? "yes" : "no") << "\n";
 }

@@ -41,6 +41,10 @@ class vtkVolume;
 class vtkVolumeProperty;
 class vtkWindow;
 
+namespace hv
+{
+class IndexKeptRegion;
+}
 namespace hvvtk
 {
 struct VolumeData;
@@ -73,6 +77,15 @@ public:
   vtkSetMacro(AlphaTestThreshold, double);
   vtkGetMacro(AlphaTestThreshold, double);
   ///@}
+
+  /**
+   * The kept region of cropping and clipping planes (index space), honoured by both draws: the
+   * preview shows only kept fragments; DrawHits keeps a fragment where a kept point lies within
+   * `hitMargin` index units of it (the slab a slice stands for), so that pass 1's bounds stay
+   * conservative. The first 16 clipping planes are honoured; further ones are left out of the
+   * slices (pass 1's bounds only get looser; the preview shows more than the ray cast image).
+   */
+  void SetKeptRegion(const hv::IndexKeptRegion& region, double hitMargin);
 
   /// The voxels changed: the scalar texture is made again before the next draw.
   void ScalarsModified() { this->ScalarsUploaded = false; }
@@ -138,6 +151,15 @@ private:
   bool TransferUploaded = false;
   std::vector<float> Table;                // TableSize x 2 RGBA
   float ScalarToTable[2] = { 0.0f, 1.0f }; // texture value -> table coordinate
+  // The kept region's uniforms (vtkHybridVolumeKeptRegion.glsl).
+  int ClippingPlaneCount = 0;
+  float ClippingPlanes[16][4] = {};
+  int Cropping = 0;
+  float CroppingAxes[3][4] = {};
+  float CroppingLow[3] = {};
+  float CroppingHigh[3] = {};
+  int CroppingFlags = 0;
+  float HitMargin = 0.0f;
 };
 
 #endif

@@ -76,6 +76,17 @@ public:
    */
   bool mayKeep(const glm::dvec3& lo, const glm::dvec3& hi) const;
 
+  ///@{
+  /// The index-space description, for shaders: cropping axis a is the cropping coordinate
+  /// dot(xyz, p) + w of index point p, its regions split at low(a) and high(a) (>= low(a)).
+  bool cropping() const { return this->Cropping; }
+  std::uint32_t croppingFlags() const { return this->Flags; }
+  const glm::dvec4& croppingAxis(int a) const { return this->CroppingAxes[a]; }
+  double low(int a) const { return this->Low[a]; }
+  double high(int a) const { return this->High[a]; }
+  const std::vector<glm::dvec4>& planes() const { return this->Planes; }
+  ///@}
+
 private:
   /// The cropping region (0, 1, 2) of coordinate x along axis a.
   int croppingRegion(int axis, double x) const

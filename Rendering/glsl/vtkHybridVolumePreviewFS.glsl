@@ -15,12 +15,19 @@ uniform vec3 viewDirection;     // parallel projection: the direction of project
 uniform vec3 cameraPosition;    // perspective: the eye
 
 in vec3 textureCoord;
+in vec3 indexPosition;
 in vec3 worldPosition;
 
 //VTK::Output::Dec
+//HV::KeptRegion::Dec
 
 void main()
 {
+  // Cropping and clipping planes: only the kept region is shown.
+  if (!isKept(indexPosition, 0.0))
+  {
+    discard;
+  }
   float u = scalarToTable.x + scalarToTable.y * texture(scalars, textureCoord).r;
   // Non-finite voxels are uploaded far below the range (u < 0): empty space.
   if (!(u >= 0.0))

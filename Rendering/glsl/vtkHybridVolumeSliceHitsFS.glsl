@@ -7,16 +7,25 @@ uniform sampler3D scalars;        // normalized scalars
 uniform sampler2D transfer;       // row 0: colour + opacity, row 1: culling opacity
 uniform vec2 scalarToTable;       // table coordinate = x + y * texture value
 uniform float alphaTestThreshold;
+uniform float keptMargin; // index units: a fragment counts where a kept point is this near
 
 in vec3 textureCoord;
+in vec3 indexPosition;
 in vec3 worldPosition;
 
 in float eyeDepth;
 
 //VTK::Output::Dec
+//HV::KeptRegion::Dec
 
 void main()
 {
+  // Cropping and clipping planes: the material a slice stands for lies within its slab, so a
+  // fragment is dropped only where no point that near is kept (the bounds stay conservative).
+  if (!isKept(indexPosition, keptMargin))
+  {
+    discard;
+  }
   float u = scalarToTable.x + scalarToTable.y * texture(scalars, textureCoord).r;
   // Non-finite voxels are uploaded far below the range (u < 0): empty space.
   if (!(u >= 0.0))

@@ -12,6 +12,7 @@ uniform float firstSlice;  // index coordinate of instance 0 along the stack axi
 uniform float sliceStep;   // index distance between consecutive instances (signed: draw order)
 
 out vec3 textureCoord;
+out vec3 indexPosition; // for the kept region of cropping and clipping planes
 out vec3 worldPosition;
 out float eyeDepth; // linear in space: keeps its precision at any near and far planes
 
@@ -28,6 +29,7 @@ void main()
   p[axisV] = v * (dims[axisV] - 1.0);
   // Texel centres hold the voxels: index i sits at (i + 1/2) / n.
   textureCoord = (p + 0.5) / dims;
+  indexPosition = p;
   worldPosition = (indexToWorld * vec4(p, 1.0)).xyz;
   eyeDepth = dot(eyeDepthPlane, vec4(p, 1.0));
   gl_Position = indexToClip * vec4(p, 1.0);

@@ -69,7 +69,7 @@ hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
 hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
-foreach (case IN ITEMS cropping clipping)
+foreach (case IN ITEMS cropping clipping slices)
   hybridvolume_rendering_test("TestHybridVolumeCropping_${case}" TestHybridVolumeCropping
     --case ${case})
 endforeach ()

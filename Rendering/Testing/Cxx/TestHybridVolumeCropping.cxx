@@ -7,6 +7,9 @@
 //   --case clipping: one, two and three planes against the reference and lossless, a plane that
 //     keeps nothing draws nothing, a plane through the camera, planes moved between frames (the
 //     frame is cast again, not reused); baseline: two planes.
+//   --case slices: PassOneMode SCALAR_SLICES honours the kept region (against the reference,
+//     still skipping), and the interaction preview shows only the kept region; baseline: the
+//     cropped and clipped preview.
 //   --case vtk: the same scenes with vtkFixedPointVolumeRayCastMapper and
 //     vtkGPUVolumeRayCastMapper (Debian's VTK): ours agrees with each, cropped and clipped, as
 //     well as the reference does (within 1.5 dB: each peer's own departures from the model), and
@@ -269,6 +272,87 @@ int testClipping(hvtest::Scene& scene)
   return failures;
 }
 
+/// Pixels covered (not background) in one image and not in the other, of either.
+std::size_t coverageDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+{
+  std::size_t count = 0;
+  for (std::size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3)
+  {
+    const bool inA = a[i] != 0 || a[i + 1] != 0 || a[i + 2] != 0;
+    const bool inB = b[i] != 0 || b[i + 1] != 0 || b[i + 2] != 0;
+    count += inA != inB ? 1 : 0;
+  }
+  return count;
+}
+
+int testSlices(hvtest::Scene& scene)
+{
+  int failures = 0;
+  const int black[3] = { 0, 0, 0 };
+  // Pass 1 in SCALAR_SLICES mode honours the kept region (conservatively): the frames keep
+  // their accuracy and still skip.
+  scene.mapper->SetPassOneModeToScalarSlices();
+  setCroppingPlanes(scene.mapper, scene.image);
+  scene.mapper->CroppingOn();
+  for (const Preset& preset : { Presets[0], Presets[4] })
+  {
+    scene.mapper->SetCroppingRegionFlags(preset.flags);
+    scene.window->Render();
+    failures += checkFrame(scene, std::string("slices, ") + preset.name);
+  }
+  scene.mapper->CroppingOff();
+  setClippingPlanes(scene.mapper, scene.image, 2);
+  failures += checkFrame(scene, "slices, 2 clipping planes");
+  scene.mapper->SetPassOneModeToBrickFaces();
+
+  // The preview shows the kept region: nothing for a plane that keeps nothing, and about the
+  // pixels of the ray-cast image otherwise.
+  auto preview = [&]()
+  {
+    scene.mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_ALWAYS_PREVIEW);
+    scene.window->Render();
+    std::vector<unsigned char> pixels = hvtest::readPixels(scene.window);
+    scene.mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_NEVER_PREVIEW);
+    return pixels;
+  };
+  scene.mapper->RemoveAllClippingPlanes();
+  const std::vector<unsigned char> uncroppedPreview = preview();
+  vtkNew<vtkPlane> away;
+  const double* b = scene.image->GetBounds();
+  away->SetOrigin(b[1] + 1.0, 0.0, 0.0);
+  away->SetNormal(1.0, 0.0, 0.0);
+  scene.mapper->AddClippingPlane(away);
+  const std::size_t nothing = hvtest::coveredPixels(preview(), black);
+  std::cout << "preview with a plane that keeps nothing: " << nothing << " pixels drawn\n";
+  if (nothing != 0)
+  {
+    std::cerr << "  the preview drew what a clipping plane removes\n";
+    ++failures;
+  }
+  scene.mapper->RemoveAllClippingPlanes();
+  setClippingPlanes(scene.mapper, scene.image, 1);
+  scene.mapper->CroppingOn();
+  scene.mapper->SetCroppingRegionFlagsToSubVolume();
+  scene.window->Render();
+  const std::vector<unsigned char> rayCast = hvtest::readPixels(scene.window);
+  const std::vector<unsigned char> croppedPreview = preview();
+  const std::size_t covered = hvtest::coveredPixels(rayCast, black);
+  const std::size_t differ = coverageDifference(rayCast, croppedPreview);
+  const std::size_t differUncropped = coverageDifference(rayCast, uncroppedPreview);
+  std::cout << "cropped and clipped preview: " << differ << " pixels covered differently from "
+            << "the ray-cast frame (" << covered << " covered), " << differUncropped
+            << " for the uncropped preview\n";
+  if (!(differ * 10 < covered) || !(differ * 4 < differUncropped))
+  {
+    std::cerr << "  the preview does not show the kept region\n";
+    ++failures;
+  }
+  // The baseline: that preview.
+  scene.mapper->SetInteractiveMode(vtkHybridVolumeMapper::INTERACTIVE_ALWAYS_PREVIEW);
+  scene.window->Render();
+  return failures;
+}
+
 /// Our image, VTK's fixed-point and GPU mappers' images of the current settings of `scene`'s
 /// mapper (cropping and clipping copied).
 struct PeerImages
@@ -389,6 +473,10 @@ int TestHybridVolumeCropping(int argc, char* argv[])
   else if (which == "clipping")
   {
     failures += testClipping(scene);
+  }
+  else if (which == "slices")
+  {
+    failures += testSlices(scene);
   }
   else if (which == "vtk")
   {
