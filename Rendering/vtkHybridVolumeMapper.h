@@ -29,8 +29,26 @@
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
- * supported (each is reported as an error, and nothing is drawn).
+ * several values: the nearest crossing). Other blend modes are not supported (reported as an
+ * error, and nothing is drawn).
+ *
+ * Cropping and clipping planes (vtkVolumeMapper::SetCropping, SetCroppingRegionPlanes,
+ * SetCroppingRegionFlags and its presets, AddClippingPlane / SetClippingPlanes, any number): the
+ * volume exists only inside the kept region, elsewhere it is empty, and each ray is integrated
+ * over its kept pieces exactly, from the boundary where it enters to the one where it leaves
+ * (the partial steps at both ends included; the samples stay on the lattice anchored at the
+ * volume's entry, so cropping moves none). The cropping planes are in the image's data
+ * coordinates (origin, spacing and direction matrix applied, before the vtkVolume's matrix:
+ * they move with the volume) and split space into 27 regions, kept where their bit of
+ * CroppingRegionFlags is set (region x + 3 y + 9 z, as vtkVolumeMapper numbers them; along an
+ * axis a value below the min plane is region 0, from min up to the max plane region 1, from the
+ * max plane on region 2). Clipping planes are in world coordinates and keep the side their
+ * normal points to, as VTK's ray casters do (a vtkPlane's own Transform is not applied, as in
+ * VTK's mappers). Pass 1 leaves out the bricks that hold no kept point, so the rays skip what is
+ * cropped; PassOneMode SCALAR_SLICES keeps a slice fragment where a kept point lies within its
+ * slab, and the interaction preview shows the kept region only (the first 16 clipping planes;
+ * further ones are left out of the slices). Iso-surface mode finds the nearest crossing inside
+ * the kept region. The vtkPlane objects may be edited between frames: the frame is cast again.
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.

@@ -9,7 +9,9 @@
  * centre, post-classified with the property's exact piecewise-linear transfer functions, shaded
  * under a white headlight (two-sided Blinn-Phong with central-difference gradients), step
  * StepFraction times the smallest world spacing, double precision, no early termination, no
- * skipping. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
+ * skipping. The mapper's cropping and clipping planes are honoured as vtkHybridVolumeMapper
+ * defines them: nothing outside the kept region is sampled, and the steps are cut at its
+ * boundary. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
  * included), so that every renderer's error is measured against the same image.
  *
  * It is slow by design (minutes for 512x512 on 256^3 data, on all cores); cache its output.

@@ -35,7 +35,8 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
  * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
  * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), finite
- * cropping planes and clipping planes with finite, non-zero normals, 1D transfer functions (RGB or gray colour), no gradient opacity.
+ * cropping planes and clipping planes with finite, non-zero normals, 1D transfer functions (RGB
+ * or gray colour), no gradient opacity.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);

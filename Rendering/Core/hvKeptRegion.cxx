@@ -155,8 +155,8 @@ bool IndexKeptRegion::contains(const glm::dvec3& p) const
 namespace
 {
 /// The range of the affine function dot(xyz, p) + w over the box [lo, hi].
-void affineRange(const glm::dvec4& f, const glm::dvec3& lo, const glm::dvec3& hi, double& least,
-  double& most)
+void affineRange(
+  const glm::dvec4& f, const glm::dvec3& lo, const glm::dvec3& hi, double& least, double& most)
 {
   least = most = f.w;
   for (int j = 0; j < 3; ++j)

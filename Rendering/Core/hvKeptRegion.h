@@ -31,7 +31,7 @@ struct HVRENDERINGCORE_EXPORT KeptRegion
   /// Voxel index space to the coordinates of the cropping planes (the image's data coordinates).
   glm::dmat4 indexToCropping{ 1.0 };
   double croppingPlanes[6] = { 0.0, 1.0, 0.0, 1.0, 0.0, 1.0 };
-  std::uint32_t croppingFlags = 0x2000; ///< VTK_CROP_SUBVOLUME: the middle region only
+  std::uint32_t croppingFlags = 0x2000;   ///< VTK_CROP_SUBVOLUME: the middle region only
   std::vector<glm::dvec4> clippingPlanes; ///< world: kept where dot(xyz, p) + w >= 0
 
   bool keepsEverything() const { return !this->cropping && this->clippingPlanes.empty(); }

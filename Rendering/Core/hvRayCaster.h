@@ -110,9 +110,10 @@ struct RayCastStatistics
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
  * opacity reaches earlyTerminationOpacity. Only the kept pieces of the ray (frame.kept) are
  * integrated: the partial steps from a piece's start to its first sample and from its last sample
- * to its end included, so that cropping moves no sample. Each step between two samples is pre-integrated for a
- * scalar varying linearly along it (TransferTable::integrate) and shaded at its middle; steps
- * across which the opacity changes sharply are split into sub-steps (refinementThreshold).
+ * to its end included, so that cropping moves no sample. Each step between two samples is
+ * pre-integrated for a scalar varying linearly along it (TransferTable::integrate) and shaded at
+ * its middle; steps across which the opacity changes sharply are split into sub-steps
+ * (refinementThreshold).
  * Non-finite scalars add nothing.
  */
 HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);

@@ -23,8 +23,8 @@ namespace
 {
 template <typename T>
 void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
-  const IndexKeptRegion& kept, const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
-  double minimumGradient, int py, float* rgb)
+  const IndexKeptRegion& kept, const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld,
+  double step, double minimumGradient, int py, float* rgb)
 {
   const glm::dvec3 boxMax(frame.volume.dims - 1);
   for (int px = 0; px < frame.width; ++px)
@@ -123,7 +123,8 @@ double renderReference(const ReferenceFrame& frame, float* rgb)
       parallelFor(frame.height, frame.threads,
         [&](int py, int)
         {
-          referenceRow(field, frame, view, kept, worldToIndex, gradientToWorld, step, minimumGradient, py, rgb);
+          referenceRow(field, frame, view, kept, worldToIndex, gradientToWorld, step,
+            minimumGradient, py, rgb);
         });
     });
   return step;

@@ -138,7 +138,8 @@ int TestHybridVolumeBadInput(int, char*[])
     const char* name;
     const char* expected;
   } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
-    { "iso-surface without values", "needs at least one iso value" }, { "clipping plane with a zero normal", "clipping plane 0" },
+    { "iso-surface without values", "needs at least one iso value" },
+    { "clipping plane with a zero normal", "clipping plane 0" },
     { "non-finite cropping planes", "cropping region planes are not finite" } };
   for (const auto& s : settings)
   {

@@ -2,8 +2,9 @@
 // CroppingRegionFlags; ClippingPlanes), on the engine in a small window:
 //   --case cropping: the five flag presets (sub-volume, fence, inverted fence, cross, inverted
 //     cross) against the reference (>= 40 dB), skipping lossless (bit-identical with and without
-//     pass-1 bounds and leaping) and cheaper, all 27 flags the same bits as no cropping, iso-surface
-//     mode cropped and lossless, cropping under a vtkVolume matrix; baseline: the inverted cross.
+//     pass-1 bounds and leaping) and cheaper, all 27 flags the same bits as no cropping,
+//     iso-surface mode cropped and lossless, cropping under a vtkVolume matrix; baseline: the
+//     inverted cross.
 //   --case clipping: one, two and three planes against the reference and lossless, a plane that
 //     keeps nothing draws nothing, a plane through the camera, planes moved between frames (the
 //     frame is cast again, not reused); baseline: two planes.
@@ -64,8 +65,8 @@ void setClippingPlanes(vtkVolumeMapper* mapper, vtkImageData* image, int count)
   {
     vtkNew<vtkPlane> plane;
     plane->SetNormal(normals[i][0], normals[i][1], normals[i][2]);
-    const double length = std::sqrt(normals[i][0] * normals[i][0] +
-      normals[i][1] * normals[i][1] + normals[i][2] * normals[i][2]);
+    const double length = std::sqrt(normals[i][0] * normals[i][0] + normals[i][1] * normals[i][1] +
+      normals[i][2] * normals[i][2]);
     double origin[3];
     for (int a = 0; a < 3; ++a)
     {
@@ -273,7 +274,8 @@ int testClipping(hvtest::Scene& scene)
 }
 
 /// Pixels covered (not background) in one image and not in the other, of either.
-std::size_t coverageDifference(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
+std::size_t coverageDifference(
+  const std::vector<unsigned char>& a, const std::vector<unsigned char>& b)
 {
   std::size_t count = 0;
   for (std::size_t i = 0; i + 2 < a.size() && i + 2 < b.size(); i += 3)
@@ -370,8 +372,8 @@ PeerImages renderPeers(hvtest::Scene& scene)
   fixedPoint->SetNumberOfThreads(2);
   vtkNew<vtkGPUVolumeRayCastMapper> gpu;
   gpu->SetUseJittering(0);
-  for (vtkVolumeMapper* peer : { static_cast<vtkVolumeMapper*>(fixedPoint.Get()),
-         static_cast<vtkVolumeMapper*>(gpu.Get()) })
+  for (vtkVolumeMapper* peer :
+    { static_cast<vtkVolumeMapper*>(fixedPoint.Get()), static_cast<vtkVolumeMapper*>(gpu.Get()) })
   {
     peer->SetInputData(scene.image);
     peer->SetCropping(scene.mapper->GetCropping());

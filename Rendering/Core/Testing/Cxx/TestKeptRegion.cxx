@@ -57,7 +57,8 @@ int checkAgainstPoints(const hv::IndexKeptRegion& region, const glm::dvec3& orig
     for (int i = 0; i < count; ++i)
     {
       inPiece = inPiece || (t >= pieces[i].start && t <= pieces[i].stop);
-      nearEnd = nearEnd || std::abs(t - pieces[i].start) < 1e-9 || std::abs(t - pieces[i].stop) < 1e-9;
+      nearEnd =
+        nearEnd || std::abs(t - pieces[i].start) < 1e-9 || std::abs(t - pieces[i].stop) < 1e-9;
     }
     if (!nearEnd && inPiece != region.contains(origin + t * direction))
     {
@@ -102,10 +103,12 @@ int TestKeptRegion(int, char*[])
     hv::KeptInterval pieces[7];
     const glm::dvec3 origin(-1.0, 7.0, 6.0);
     const glm::dvec3 along(1, 0, 0);
-    HV_CHECK(hv::IndexKeptRegion(cropping(Fence), identity)
-               .intervals(origin, along, 0.0, 20.0, pieces) == 1);
-    HV_CHECK(hv::IndexKeptRegion(cropping(Cross), identity)
-               .intervals(origin, along, 0.0, 20.0, pieces) == 1);
+    HV_CHECK(
+      hv::IndexKeptRegion(cropping(Fence), identity).intervals(origin, along, 0.0, 20.0, pieces) ==
+      1);
+    HV_CHECK(
+      hv::IndexKeptRegion(cropping(Cross), identity).intervals(origin, along, 0.0, 20.0, pieces) ==
+      1);
     HV_CHECK(hv::IndexKeptRegion(cropping(InvertedCross), identity)
                .intervals(origin, along, 0.0, 20.0, pieces) == 0);
     // The inverted fence (the eight corner regions) at y and z below: the two x corners, two
@@ -132,8 +135,8 @@ int TestKeptRegion(int, char*[])
   // shifting index-to-world matrix.
   {
     hv::KeptRegion kept;
-    kept.clippingPlanes.emplace_back(1.0, 0.0, 0.0, -3.0);  // x >= 3
-    kept.clippingPlanes.emplace_back(-1.0, 0.0, 0.0, 7.0);  // x <= 7
+    kept.clippingPlanes.emplace_back(1.0, 0.0, 0.0, -3.0); // x >= 3
+    kept.clippingPlanes.emplace_back(-1.0, 0.0, 0.0, 7.0); // x <= 7
     const glm::dmat4 indexToWorld = glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 0.0, 0.0)) *
       glm::scale(glm::dmat4(1.0), glm::dvec3(2.0, 1.0, 1.0)); // world x = 1 + 2 i
     const hv::IndexKeptRegion region(kept, indexToWorld);
@@ -177,7 +180,8 @@ int TestKeptRegion(int, char*[])
         const double length = glm::length(b - a);
         rayFailures += checkAgainstPoints(region, a, (b - a) / length, 0.0, length);
         hv::KeptInterval pieces[7];
-        mostPieces = std::max(mostPieces, region.intervals(a, (b - a) / length, 0.0, length, pieces));
+        mostPieces =
+          std::max(mostPieces, region.intervals(a, (b - a) / length, 0.0, length, pieces));
         const glm::dvec3 lo = glm::min(a, b);
         const glm::dvec3 hi = lo + 0.5;
         for (int s = 0; s < 20; ++s)
