@@ -425,9 +425,11 @@ int testPeers(hvtest::Scene& scene)
     const double referenceGpu = psnr(reference, cropped.gpu, "reference vs GPU");
     psnr(plain.ours, cropped.fixedPoint, "our uncropped image vs fixed point");
     const double gpuUncropped = psnr(plain.ours, cropped.gpu, "our uncropped image vs GPU");
-    // Each peer departs from the model in its own ways (the fixed-point mapper's 15-bit sample
-    // positions and unweighted steps, the GPU mapper's full first step at a clipping plane):
-    // ours must agree with each about as well as the model itself does.
+    // Each peer departs from the model in its own ways, and cropping shows more of them: a cut
+    // exposes inner surfaces whose gradient faces away from the light, which the optical model
+    // shades two-sided and VTK's mappers leave dark (the 3-plane scene's few pixels of up to
+    // 140/255 agree within 15/255 unshaded). Ours must agree with each about as well as the
+    // model itself does.
     if (fixed < referenceFixed - 1.5 || gpu < referenceGpu - 1.5)
     {
       std::cerr << "  " << label << ": further from VTK's mappers than the reference is\n";
