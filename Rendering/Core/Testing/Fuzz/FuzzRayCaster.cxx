@@ -1052,6 +1052,40 @@ void makeScene(Random& r, Case& c, std::ostream& log)
     const char* modes[] = { "1 (none)", "0", "constant", "random" };
     log << ", scene depth " << modes[mode];
   }
+  // Cropping and clipping planes (three cases in ten): random planes through and around the
+  // volume, random region flags, 0 to 3 clipping planes through random points near it.
+  if (r.chance(0.3))
+  {
+    hv::KeptRegion& kept = c.frame.kept;
+    kept.cropping = r.chance(0.6);
+    if (kept.cropping)
+    {
+      // Cropping coordinates: index space, or world (the planes then oblique in index space).
+      const bool world = r.chance(0.3);
+      kept.indexToCropping = world ? c.frame.indexToWorld : glm::dmat4(1.0);
+      const glm::dvec3 extent(c.frame.volume.dims - 1);
+      for (int a = 0; a < 3; ++a)
+      {
+        const double scale = world ? c.box.diagonal : extent[a];
+        const double centre = world ? c.box.centre[a] : 0.5 * extent[a];
+        kept.croppingPlanes[2 * a] = centre + scale * r.uniform(-0.7, 0.5);
+        kept.croppingPlanes[2 * a + 1] = centre + scale * r.uniform(-0.5, 0.7); // may be < min
+      }
+      const std::uint32_t presets[] = { 0x0002000u, 0x2ebfebau, 0x5140145u, 0x0417410u,
+        0x7be8befu, 0x7ffffffu, 0u };
+      kept.croppingFlags =
+        r.chance(0.5) ? presets[r.integer(0, 6)] : static_cast<std::uint32_t>(r.next() & 0x7ffffff);
+    }
+    const int planes = r.integer(0, 3);
+    for (int i = 0; i < planes; ++i)
+    {
+      const glm::dvec3 normal = r.direction();
+      const glm::dvec3 through = c.box.centre + 0.5 * c.box.diagonal * r.uniform() * r.direction();
+      kept.clippingPlanes.emplace_back(normal, -glm::dot(normal, through));
+    }
+    log << ", cropping " << (kept.cropping ? "on" : "off") << " flags 0x" << std::hex
+        << kept.croppingFlags << std::dec << ", " << planes << " clipping planes";
+  }
 }
 
 /// The reference (two cases in five): a smaller window over the same view, its step within its
@@ -1091,6 +1125,7 @@ void makeReference(Random& r, Case& c, std::ostream& log)
   }
   f.threads = r.integer(1, 4);
   f.sceneDepth = nullptr;
+  f.kept = c.frame.kept;
   log << "\n  reference " << f.width << "x" << f.height << " step fraction " << f.stepFraction
       << ", background (" << f.background.r << ", " << f.background.g << ", " << f.background.b
       << ")";
