@@ -138,6 +138,7 @@ int testCropping(hvtest::Scene& scene)
   vtkNew<vtkFloatArray> uncropped;
   scene.mapper->GetLastImage(uncropped);
   const vtkIdType uncroppedSamples = scene.mapper->GetLastSamples();
+  const vtkIdType uncroppedTriangles = scene.mapper->GetLastPassOneTriangles();
 
   // All 27 regions kept: the same bits as no cropping.
   setCroppingPlanes(scene.mapper, scene.image);
@@ -158,10 +159,19 @@ int testCropping(hvtest::Scene& scene)
   {
     scene.mapper->SetCroppingRegionFlags(preset.flags);
     failures += checkFrame(scene, preset.name);
-    // Pass 1 leaves out the cropped bricks: fewer samples than uncropped.
+    // Fewer samples than uncropped; pass 1 leaves out the bricks with no kept point, and the
+    // sub-volume is bounded by fewer faces (the other presets' regions have more faces).
+    std::cout << "  pass 1: " << scene.mapper->GetLastPassOneTriangles() << " triangles ("
+              << uncroppedTriangles << " uncropped)\n";
     if (!(scene.mapper->GetLastSamples() < uncroppedSamples))
     {
       std::cerr << "  " << preset.name << ": no fewer samples than the uncropped frame\n";
+      ++failures;
+    }
+    if (preset.flags == VTK_CROP_SUBVOLUME &&
+      !(scene.mapper->GetLastPassOneTriangles() < uncroppedTriangles))
+    {
+      std::cerr << "  pass 1 drew the bricks that the sub-volume crops\n";
       ++failures;
     }
   }
