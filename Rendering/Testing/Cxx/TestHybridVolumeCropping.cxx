@@ -258,6 +258,26 @@ int testClipping(hvtest::Scene& scene)
   scene.mapper->AddClippingPlane(throughCamera);
   failures += checkFrame(scene, "a plane through the camera");
 
+  // The camera inside the volume, a plane through it and a second one ahead: the rays start
+  // inside (pass 1 cannot bound their near end), and the pieces start at the planes.
+  {
+    vtkNew<vtkCamera> saved;
+    saved->DeepCopy(camera);
+    const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    camera->SetPosition(centre[0] - 40.0, centre[1] - 30.0, centre[2]);
+    camera->SetFocalPoint(centre[0] + 60.0, centre[1] + 50.0, centre[2] + 10.0);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetClippingRange(0.5, 600.0);
+    throughCamera->SetOrigin(camera->GetPosition());
+    throughCamera->SetNormal(0.0, 0.3, 1.0);
+    vtkNew<vtkPlane> ahead;
+    ahead->SetOrigin(centre[0], centre[1], centre[2]);
+    ahead->SetNormal(1.0, 0.8, 0.0);
+    scene.mapper->AddClippingPlane(ahead);
+    failures += checkFrame(scene, "the camera inside, two planes");
+    camera->DeepCopy(saved);
+  }
+
   // Planes edited between frames: the frame is not reused, and matches the new reference.
   setClippingPlanes(scene.mapper, scene.image, 2);
   scene.window->Render();
