@@ -7,6 +7,7 @@
 #include "vtkHybridVolumeSlicePass.h"
 
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvRayCaster.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -106,6 +107,7 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
+  hv::IntensityTable Intensity; // the intensity blend modes' c(v), a(v) and f' a(v)
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -324,11 +326,24 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   // Pass 2 leaps over the bricks the table makes transparent; pass 1 bounds the rays by the
   // bricks the culling function keeps (the same bricks unless a culling function or an alpha
   // test asks for more to be culled), or by those that hold an iso value.
-  in.LeapVisible = hv::rangeVisibility(in.Bricks.bins, in.Table);
+  // Intensity modes: average intensity leaps over (and bounds the rays by) the bricks that meet
+  // its AverageIPScalarRange; additive over those the table makes transparent, as composite;
+  // maximum / minimum intensity leap by the ray's extremum (in the ray caster) and bound the rays
+  // by the bricks that may hold a value with opacity above (below) every left-out value.
+  hv::BlendMode mode;
+  hvvtk::blendModeOf(this->BlendMode, mode);
+  in.LeapVisible = mode == hv::BlendMode::AverageIntensity
+    ? hv::averageRangeVisibility(in.Bricks.bins, in.Intensity)
+    : hv::rangeVisibility(in.Bricks.bins, in.Table);
   std::vector<std::uint8_t> passOneRanges;
   if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     passOneRanges = hv::rangeVisibility(in.Bricks.bins, in.IsoValues);
+  }
+  else if (mode == hv::BlendMode::MaximumIntensity || mode == hv::BlendMode::MinimumIntensity)
+  {
+    passOneRanges = hv::extremumRangeVisibility(
+      in.Bricks.bins, in.Intensity, mode == hv::BlendMode::MaximumIntensity);
   }
   else if (!in.RangeOpacity.empty())
   {
@@ -386,6 +401,11 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
+  // The intensity modes read c(v) and a(v) at single values, a as the property gives it (no
+  // step correction), and f' a(v) for the average and additive integrals.
+  in.Intensity.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high,
+    property->GetScalarOpacityUnitDistance(0), this->AverageIPScalarRange[0],
+    this->AverageIPScalarRange[1]);
 
   // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
   in.IsoValues.clear();
@@ -404,7 +424,11 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   // vtkPiecewiseFunction is monotonic, midpoints and sharpness included), and over every range of
   // bins. Without either, pass 1 culls exactly what the table makes transparent.
   in.RangeOpacity.clear();
-  if (!isoSurface && (this->CullingFunction || this->AlphaTestThreshold > 0.0))
+  // (Composite and additive modes: in the others, whether a brick matters is not a question of
+  // its opacity, and pass 1 keeps what their exact rules keep.)
+  const bool opacityCulls = this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ||
+    this->BlendMode == vtkVolumeMapper::ADDITIVE_BLEND;
+  if (opacityCulls && (this->CullingFunction || this->AlphaTestThreshold > 0.0))
   {
     const hv::ValueBins bins(low, high);
     std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
@@ -691,12 +715,15 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
+  hvvtk::blendModeOf(this->BlendMode, frame.blendMode);
+  frame.intensity = &in.Intensity;
+  const bool intensityMode = frame.blendMode != hv::BlendMode::Composite;
   if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
   }
-  if (frame.shading.enabled)
+  if (frame.shading.enabled && !intensityMode)
   {
     this->CheckLights(ren);
   }
@@ -742,8 +769,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
-    if (this->UsePassOneBounds && passOneResolves(frame.worldToNdc * frame.indexToWorld,
-                                    in.Data.view.dims, std::max(width, height)))
+    // The scalar slices classify by opacity: exact bounds for composite and additive only.
+    const bool slicesExact = this->PassOneMode != SCALAR_SLICES ||
+      frame.blendMode == hv::BlendMode::Composite || frame.blendMode == hv::BlendMode::Additive;
+    if (this->UsePassOneBounds && slicesExact &&
+      passOneResolves(
+        frame.worldToNdc * frame.indexToWorld, in.Data.view.dims, std::max(width, height)))
     {
       if (!this->RenderPassOne(renWin, ren, vol, width, height))
       {
@@ -783,6 +814,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 bool vtkHybridVolumeMapper::IsPreviewFrame(
   vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited)
 {
+  // The preview draws composite slices: the intensity modes always cast rays.
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    return false;
+  }
   switch (this->InteractiveMode)
   {
     case INTERACTIVE_ALWAYS_PREVIEW:

@@ -156,6 +156,9 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.scalarRange[1] = data.scalarRange[1];
   const double* background = renderer->GetBackground();
   frame.background = glm::dvec3(background[0], background[1], background[2]);
+  hvvtk::blendModeOf(mapper->GetBlendMode(), frame.blendMode);
+  frame.averageRange[0] = mapper->GetAverageIPScalarRange()[0];
+  frame.averageRange[1] = mapper->GetAverageIPScalarRange()[1];
   frame.stepFraction = this->StepFraction;
   frame.threads = this->NumberOfThreads;
 

@@ -9,7 +9,9 @@
  * centre, post-classified with the property's exact piecewise-linear transfer functions, shaded
  * under a white headlight (two-sided Blinn-Phong with central-difference gradients), step
  * StepFraction times the smallest world spacing, double precision, no early termination, no
- * skipping. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
+ * skipping. The mapper's blend mode is honoured: composite, maximum / minimum intensity (the
+ * extremum v over the ray, c(v) a(v) with opacity a(v)), average intensity (with its
+ * AverageIPScalarRange) and additive, as the optical model defines them, unshaded. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
  * included), so that every renderer's error is measured against the same image.
  *
  * It is slow by design (minutes for 512x512 on 256^3 data, on all cores); cache its output.

@@ -84,6 +84,31 @@ const char* blendModeName(int mode)
 }
 }
 
+bool blendModeOf(int vtkBlendMode, hv::BlendMode& mode)
+{
+  switch (vtkBlendMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      mode = hv::BlendMode::Composite;
+      return true;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      mode = hv::BlendMode::MaximumIntensity;
+      return true;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      mode = hv::BlendMode::MinimumIntensity;
+      return true;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      mode = hv::BlendMode::AverageIntensity;
+      return true;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      mode = hv::BlendMode::Additive;
+      return true;
+    default:
+      mode = hv::BlendMode::Composite;
+      return false;
+  }
+}
+
 namespace
 {
 /// Finite entries and a determinant that is neither zero nor lost to rounding, relative to the
@@ -214,10 +239,13 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   }
   const int blendMode = mapper->GetBlendMode();
   const bool isoSurface = allowIsoSurface && blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
-  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
+  hv::BlendMode coreMode;
+  if (!blendModeOf(blendMode, coreMode) && !isoSurface)
   {
-    return std::string("blend mode ") + blendModeName(blendMode) + " is not supported: use " +
-      (allowIsoSurface ? "COMPOSITE_BLEND or ISOSURFACE_BLEND" : "COMPOSITE_BLEND");
+    return std::string("blend mode ") + blendModeName(blendMode) +
+      " is not supported: use COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND, MINIMUM_INTENSITY_BLEND, "
+      "AVERAGE_INTENSITY_BLEND, ADDITIVE_BLEND" +
+      (allowIsoSurface ? " or ISOSURFACE_BLEND" : "");
   }
   if (mapper->GetCropping())
   {

@@ -3,6 +3,7 @@
 #ifndef vtkHybridVolumeScene_h
 #define vtkHybridVolumeScene_h
 
+#include "hvIntensity.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
@@ -32,12 +33,17 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
- * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
- * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
+ * one-component point scalars (unsigned char, short, unsigned short, float), composite, maximum,
+ * minimum and average intensity and additive blending (and iso-surface blending with at least one
+ * iso value, where `allowIsoSurface`; SLICE_BLEND is not supported), no cropping, no
  * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);
+
+/// The core's blend mode of a vtkVolumeMapper blend mode; false for ISOSURFACE_BLEND (the core
+/// selects it by its iso values), SLICE_BLEND and unknown modes.
+bool blendModeOf(int vtkBlendMode, hv::BlendMode& mode);
 
 /// The voxels of `image` as the core sees them, and where they are.
 struct VolumeData

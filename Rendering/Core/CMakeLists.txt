@@ -1,6 +1,6 @@
 # The core of the ray caster: plain C++17 with GLM, no VTK and no OpenGL (a plain CMake library,
 # not a VTK module, so that nothing of VTK reaches it).
-set(core_names hvCulling hvIsoSurface hvParallel hvRayCaster hvRayGeometry hvReference
+set(core_names hvCulling hvIntensity hvIsoSurface hvParallel hvRayCaster hvRayGeometry hvReference
   hvTransferTable)
 set(core_sources)
 set(core_headers hvVolume.h)

@@ -207,7 +207,11 @@ public:
         {
           continue;
         }
-        if (this->Frame.isoCount > 0)
+        if (this->Frame.blendMode != BlendMode::Composite)
+        {
+          this->castIntensityRay(field, origin, direction, seg, out, hitDistance, stats);
+        }
+        else if (this->Frame.isoCount > 0)
         {
           this->castIsoRay(field, ray, origin, direction, seg, out, hitDistance, stats);
         }
@@ -547,6 +551,411 @@ public:
     out[1] = acc.color.g;
     out[2] = acc.color.b;
     out[3] = acc.alpha;
+  }
+
+  /**
+   * Maximum / minimum intensity leaping: from ray distance t0 on, the bricks of `level` that the
+   * ray passes through, in order (a 3D DDA over the brick grid: every brick whose closed box the
+   * segment meets), as long as none can hold a value that would raise `best` (a signed value,
+   * sign * f, with `margin` for the float rounding of samples); returns the distance up to which
+   * they reach (t0 where the brick at t0 may raise it, +infinity where the ray leaves the grid).
+   * `exit`: where the ray leaves the brick at t0.
+   */
+  double extremumRunEnd(const BrickGrid& grid, const BrickLevel& level, const glm::dvec3& origin,
+    const glm::dvec3& direction, double t0, float sign, float best, double margin, double& exit,
+    long long& leapt) const
+  {
+    const glm::ivec3& dims = grid.dims;
+    const glm::dvec3 p = origin + t0 * direction;
+    glm::ivec3 b;
+    glm::ivec3 stepDirection;
+    glm::dvec3 tMax;
+    glm::dvec3 tDelta;
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double x = std::min(std::max(p[axis], 0.0), static_cast<double>(dims[axis] - 1));
+      const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
+      b[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+      const double d = direction[axis];
+      if (d > 0.0)
+      {
+        const int face = std::min((b[axis] + 1) * level.size, dims[axis] - 1);
+        tMax[axis] = (face - origin[axis]) / d;
+        tDelta[axis] = level.size / d;
+        stepDirection[axis] = 1;
+      }
+      else if (d < 0.0)
+      {
+        tMax[axis] = (b[axis] * level.size - origin[axis]) / d;
+        tDelta[axis] = -level.size / d;
+        stepDirection[axis] = -1;
+      }
+      else
+      {
+        tMax[axis] = infinity;
+        tDelta[axis] = infinity;
+        stepDirection[axis] = 0;
+      }
+    }
+    const ValueBins& bins = grid.bins;
+    auto skippable = [&](const glm::ivec3& brick)
+    {
+      const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
+      if (range[0] > range[1])
+      {
+        return true; // no finite value: nothing to take the extremum of
+      }
+      // The end bins hold every value beyond the bins' range.
+      const double bound = sign > 0.0f
+        ? (range[1] == ValueBins::Count - 1 ? infinity : bins.binHigh(range[1]))
+        : (range[0] == 0 ? infinity : -bins.binLow(range[0]));
+      return bound + margin <= static_cast<double>(best);
+    };
+    exit = std::min({ tMax.x, tMax.y, tMax.z });
+    double reached = t0;
+    const int limit = level.bricks.x + level.bricks.y + level.bricks.z + 3;
+    for (int visited = 0; visited < limit; ++visited)
+    {
+      if (!skippable(b))
+      {
+        return reached;
+      }
+      ++leapt;
+      const int axis = tMax.x <= tMax.y ? (tMax.x <= tMax.z ? 0 : 2) : (tMax.y <= tMax.z ? 1 : 2);
+      reached = tMax[axis];
+      if (!(reached < infinity))
+      {
+        return infinity;
+      }
+      b[axis] += stepDirection[axis];
+      if (b[axis] < 0 || b[axis] >= level.bricks[axis])
+      {
+        return infinity; // the ray has left the grid: nothing more to sample
+      }
+      tMax[axis] += tDelta[axis];
+    }
+    return reached;
+  }
+
+  /**
+   * Intensity modes (maximum, minimum and average intensity, additive; optical model, "Blend
+   * modes"). The ray is the chain of points of the composite ray: the entry (sample parameter
+   * -1/2) where the ray starts at it, samples m at entry + (m + 1/2) step, and the end of the
+   * traversal. Each link is a step along which the scalar is taken to vary linearly (average,
+   * additive: integrated exactly through the table's running integral of f' a) or, for the
+   * extremum, searched between its samples where it holds a peak (a golden-section search of the
+   * true field: the maximum of a trilinear field along a segment can lie between samples).
+   * Positions come from the chain index, never accumulated, so that leaping takes the same
+   * samples. Non-finite samples add nothing.
+   */
+  template <typename T>
+  void castIntensityRay(const Field<T>& field, const glm::dvec3& origin,
+    const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
+    RayCastStatistics& stats) const
+  {
+    const IntensityTable* table = this->Frame.intensity;
+    const double step = this->Frame.sampleDistance;
+    if (!table || table->empty())
+    {
+      return;
+    }
+    long firstSample = 0;
+    long endSample = 0;
+    const bool sampled =
+      sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
+    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
+    if (!sampled && !shortRay)
+    {
+      return;
+    }
+    ++stats.raysCast;
+    if (shortRay)
+    {
+      firstSample = 0;
+      endSample = 0;
+    }
+    const double endParameter = (seg.stop - seg.entry) / step - 0.5;
+    // Chain index j: -1 the entry, firstSample .. endSample - 1 the samples, endSample the end.
+    const long begin = firstSample == 0 ? -1 : firstSample;
+    const long last = endSample;
+    const double endPoint =
+      shortRay ? endParameter : std::min(endParameter, static_cast<double>(endSample));
+    auto parameter = [&](long j)
+    { return j < 0 ? -0.5 : (j == last ? endPoint : static_cast<double>(j)); };
+    const glm::dvec3 entryPoint(origin + seg.entry * direction);
+    const glm::dvec3 delta(step * direction);
+    auto position = [&](double m) { return glm::vec3(entryPoint + (m + 0.5) * delta); };
+    long long samples = 0;
+    long long oracle = 0;
+    // The last four chain points' values (a step reads its neighbours too).
+    struct Slot
+    {
+      long j = std::numeric_limits<long>::min();
+      float v = 0.0f;
+    };
+    Slot cache[4];
+    auto value = [&](long j)
+    {
+      Slot& slot = cache[static_cast<unsigned long>(j) & 3u];
+      if (slot.j != j)
+      {
+        slot.j = j;
+        slot.v = field.sample(position(parameter(j)));
+        ++samples;
+      }
+      return slot.v;
+    };
+    const BlendMode mode = this->Frame.blendMode;
+    const float infinity = std::numeric_limits<float>::infinity();
+
+    if (mode == BlendMode::MaximumIntensity || mode == BlendMode::MinimumIntensity)
+    {
+      // In signed values s = sign * f the extremum is a maximum; non-finite values are -inf.
+      const float sign = mode == BlendMode::MaximumIntensity ? 1.0f : -1.0f;
+      auto signedAt = [&](double m)
+      {
+        const float v = field.sample(position(m));
+        ++samples;
+        return std::isfinite(v) ? sign * v : -infinity;
+      };
+      auto signedValue = [&](long j)
+      {
+        const float v = value(j);
+        return std::isfinite(v) ? sign * v : -infinity;
+      };
+      const BrickGrid* grid = this->Frame.bricks;
+      // Leaping: a brick is passed over where its range (plus the rounding of float samples,
+      // far below this margin) cannot exceed the extremum so far; the extremum, and so the image,
+      // is the one the ray would find without leaping (every skipped step's candidate is at most
+      // the extremum at that point, by the same margin).
+      const double margin = grid
+        ? 1e-3 * (grid->bins.binHigh(ValueBins::Count - 1) - grid->bins.binLow(0)) +
+          1e-5 *
+            std::max(std::abs(grid->bins.binLow(0)),
+              std::abs(grid->bins.binHigh(ValueBins::Count - 1)))
+        : 0.0;
+      float best = -infinity;
+      double bestParameter = 0.0;
+      long nextCheck = begin;
+      for (long j = begin; j < last; ++j)
+      {
+        if (grid && j >= nextCheck && best > -infinity)
+        {
+          const double t0 = seg.entry + (parameter(j) + 0.5) * step;
+          double brickExit = t0;
+          const double until = this->extremumRunEnd(*grid, grid->fine, origin, direction, t0, sign,
+            best, margin, brickExit, stats.bricksLeapt);
+          if (until > t0)
+          {
+            // Every step up to the last chain point at or before `until` lies in those bricks.
+            const double reach = (until - seg.entry) / step - 0.5;
+            const long land = endPoint <= reach
+              ? last
+              : std::min(last - 1, static_cast<long>(std::floor(std::max(reach, -1.0))));
+            if (land >= last)
+            {
+              break;
+            }
+            j = std::max(j, land);
+            nextCheck = j + 1;
+          }
+          else
+          {
+            const double after = (brickExit - seg.entry) / step - 0.5;
+            nextCheck = after < static_cast<double>(last)
+              ? std::max(j + 1, static_cast<long>(std::floor(std::max(after, -1.0))) + 1)
+              : last;
+          }
+        }
+        const long long stepStart = samples;
+        const float a = signedValue(j);
+        const float b = signedValue(j + 1);
+        float candidate = std::max(a, b);
+        double where = a >= b ? parameter(j) : parameter(j + 1);
+        if (a > -infinity && b > -infinity)
+        {
+          const float before = j - 1 >= begin ? signedValue(j - 1) : -infinity;
+          const float after = j + 2 <= last ? signedValue(j + 2) : -infinity;
+          // A peak inside the step: rising into it and falling out of it. How far it can rise
+          // above the step's ends is of the order of the neighbouring differences (for a
+          // parabola, at most them): search only where that could beat the extremum so far.
+          if (before <= a && after <= b)
+          {
+            float slack = std::abs(b - a);
+            slack = before > -infinity ? std::max(slack, a - before) : slack;
+            slack = after > -infinity ? std::max(slack, b - after) : slack;
+            if (candidate + slack > best)
+            {
+              constexpr double ratio = 0.6180339887498949;
+              double lo = parameter(j);
+              double hi = parameter(j + 1);
+              double x1 = hi - ratio * (hi - lo);
+              double x2 = lo + ratio * (hi - lo);
+              float f1 = signedAt(x1);
+              float f2 = signedAt(x2);
+              auto keep = [&](float f, double x)
+              {
+                if (f > candidate)
+                {
+                  candidate = f;
+                  where = x;
+                }
+              };
+              keep(f1, x1);
+              keep(f2, x2);
+              for (int iteration = 0; iteration < 6; ++iteration)
+              {
+                if (f1 >= f2)
+                {
+                  hi = x2;
+                  x2 = x1;
+                  f2 = f1;
+                  x1 = hi - ratio * (hi - lo);
+                  f1 = signedAt(x1);
+                  keep(f1, x1);
+                }
+                else
+                {
+                  lo = x1;
+                  x1 = x2;
+                  f1 = f2;
+                  x2 = lo + ratio * (hi - lo);
+                  f2 = signedAt(x2);
+                  keep(f2, x2);
+                }
+              }
+            }
+          }
+        }
+        if (candidate > best)
+        {
+          best = candidate;
+          bestParameter = where;
+          oracle += samples - stepStart + 1;
+        }
+      }
+      stats.samples += samples;
+      stats.oracleSamples += oracle;
+      if (!(best > -infinity))
+      {
+        return;
+      }
+      const glm::vec4 e = table->entry(table->coordinate(sign * best));
+      out[0] = e.r * e.a;
+      out[1] = e.g * e.a;
+      out[2] = e.b * e.a;
+      out[3] = e.a;
+      if (hitDistance && e.a > 0.0f)
+      {
+        *hitDistance = static_cast<float>(seg.entry + (bestParameter + 0.5) * step);
+      }
+      return;
+    }
+
+    // Average intensity and additive: integrals along the ray of the weight f' a(f) (and, for the
+    // average, of the length where f lies in the average range). Leaping as in composite mode:
+    // a step between two samples in invisible touching bricks adds exactly zero.
+    const bool average = mode == BlendMode::AverageIntensity;
+    const double saturation = table->unitDistance(); // additive: g = 1 from here on
+    const bool leap = this->Frame.bricks && this->Frame.rangeVisible;
+    const glm::dvec3 indexStep = glm::abs(delta);
+    const bool bricksTouch = std::max({ indexStep.x, indexStep.y, indexStep.z }) <
+      0.99 * (leap ? this->Frame.bricks->fine.size : 1);
+    BrickWalk walk;
+    if (leap)
+    {
+      walk.grid = this->Frame.bricks;
+      walk.rangeVisible = this->Frame.rangeVisible;
+      walk.origin = origin;
+      walk.inverseDirection = 1.0 / direction;
+      walk.entry = seg.entry;
+      walk.step = step;
+    }
+    double sumWeight = 0.0;
+    double sumLength = 0.0;
+    long nextCheck = firstSample;
+    long coarseEnd = firstSample;
+    for (long j = begin; j < last; ++j)
+    {
+      if (leap && j >= 0 && j >= nextCheck && j < endSample)
+      {
+        long target = j;
+        long land = j;
+        for (;;)
+        {
+          const glm::vec3 p = position(static_cast<double>(target));
+          bool visible = true;
+          long lastInside = 0;
+          if (target >= coarseEnd)
+          {
+            lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
+            coarseEnd = visible ? lastInside + 1 : target;
+          }
+          if (visible)
+          {
+            lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
+          }
+          if (visible || lastInside < target)
+          {
+            land = target > j ? target - 1 : j;
+            nextCheck = std::max(lastInside, target) + 1;
+            break;
+          }
+          ++stats.bricksLeapt;
+          land = std::min(lastInside, endSample - 1);
+          nextCheck = land + 1;
+          if (!bricksTouch || lastInside + 1 >= endSample)
+          {
+            break;
+          }
+          target = lastInside + 1;
+        }
+        j = std::max(j, land);
+      }
+      const long long stepStart = samples;
+      const float xa = table->coordinate(value(j));
+      const float xb = table->coordinate(value(j + 1));
+      const double length = step * (parameter(j + 1) - parameter(j));
+      double weight = 0.0;
+      double inRange = 0.0;
+      if (xa >= 0.0f && xb >= 0.0f)
+      {
+        table->integrate(xa, xb, length, average, weight, inRange);
+      }
+      else if (xa >= 0.0f || xb >= 0.0f)
+      {
+        // One end not finite: the half next to the finite end, as composite mode keeps it.
+        const float x = xa >= 0.0f ? xa : xb;
+        table->integrate(x, x, 0.5 * length, average, weight, inRange);
+      }
+      if (weight != 0.0 || inRange != 0.0)
+      {
+        sumWeight += weight;
+        sumLength += inRange;
+        oracle += samples - stepStart + 1;
+      }
+      if (!average && sumWeight >= saturation)
+      {
+        break; // g = min(1, ...) cannot change any more (the weight is never negative)
+      }
+    }
+    stats.samples += samples;
+    stats.oracleSamples += oracle;
+    float g = 0.0f;
+    if (average)
+    {
+      if (!(sumLength > 0.0))
+      {
+        return;
+      }
+      g = static_cast<float>(std::min(std::max(sumWeight / sumLength, 0.0), 1.0));
+    }
+    else
+    {
+      g = static_cast<float>(std::min(sumWeight / saturation, 1.0));
+    }
+    out[0] = out[1] = out[2] = out[3] = g;
   }
 
 private:

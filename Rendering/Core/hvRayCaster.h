@@ -3,6 +3,7 @@
 #define hvRayCaster_h
 
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -77,22 +78,36 @@ struct RayCastFrame
   const glm::vec3* isoColors = nullptr;
   int isoCount = 0;
 
+  /// Blend mode. The intensity modes (maximum, minimum, average intensity, additive) classify
+  /// with `intensity` (required for them; `table` still gives the scalar range), apply no
+  /// shading and ignore isoCount, refinementThreshold and earlyTerminationOpacity (additive mode
+  /// ends a ray once it saturates, which is exact). Their empty-space leaping, where `bricks` is
+  /// set: maximum / minimum intensity leap over the bricks (fine level) whose range cannot raise
+  /// (lower) the ray's current extremum, from the bricks' own ranges; average and additive leap
+  /// over the bricks that rangeVisible marks invisible (averageRangeVisibility; for additive
+  /// the composite rangeVisibility: a(v) = 0 over the range), as composite mode does.
+  BlendMode blendMode = BlendMode::Composite;
+  const IntensityTable* intensity = nullptr;
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
-  /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
-  /// where there is none.
+  /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing, or
+  /// (maximum / minimum intensity) of the extremum where its opacity is not zero; -1 where there
+  /// is none (and in average and additive modes).
   float* firstHitDistance = nullptr;
 };
 
 struct RayCastStatistics
 {
   long long raysCast = 0; ///< rays that took at least one step inside their bounds
-  /// Samples taken: trilinear interpolations in composite mode; shaded intersections (one per
-  /// ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
+  /// Samples taken: trilinear interpolations in composite and the intensity modes; shaded
+  /// intersections (one per ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
   long long samples = 0;
   long long cellsVisited = 0; ///< iso-surface mode: cells whose corners were examined
   /// Samples an ideal skipper would still take: those of the steps that add something (non-zero
   /// opacity) before termination, the sub-steps of refined steps included (an ideal skipper
-  /// integrates visible material as this ray caster does, and takes nothing else).
+  /// integrates visible material as this ray caster does, and takes nothing else). Intensity
+  /// modes: the samples of the steps that raised (lowered) the extremum, or that added to the
+  /// integrals.
   long long oracleSamples = 0;
   long long truncatedRays = 0; ///< rays cut at maxSamplesPerRay
   long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling

@@ -21,6 +21,81 @@ double PiecewiseLinear::operator()(double v) const
 
 namespace
 {
+/// The intensity modes along [tEnter, tExit]: premultiplied RGBA (optical model, "Blend modes").
+template <typename T>
+glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame,
+  const glm::dvec3& origin, const glm::dvec3& direction, double tEnter, double tExit, double step)
+{
+  const bool maximum = frame.blendMode == BlendMode::MaximumIntensity;
+  const bool extremum = maximum || frame.blendMode == BlendMode::MinimumIntensity;
+  const double low = frame.scalarRange[0];
+  const double range = frame.scalarRange[1] - frame.scalarRange[0];
+  auto opacity = [&](double v) { return std::min(std::max(frame.opacity(v), 0.0), 1.0); };
+  bool found = false;
+  double best = 0.0;
+  auto consider = [&](double v)
+  {
+    if (std::isfinite(v) && (!found || (maximum ? v > best : v < best)))
+    {
+      best = v;
+      found = true;
+    }
+  };
+  double weight = 0.0;
+  double length = 0.0;
+  if (extremum && tExit > tEnter)
+  {
+    consider(field.sample(origin + tEnter * direction));
+    consider(field.sample(origin + tExit * direction));
+  }
+  for (long m = 0;; ++m)
+  {
+    const double segmentStart = tEnter + m * step;
+    if (segmentStart >= tExit)
+    {
+      break;
+    }
+    const double segmentLength = std::min(step, tExit - segmentStart);
+    const double v = field.sample(origin + (segmentStart + 0.5 * segmentLength) * direction);
+    if (extremum)
+    {
+      consider(v);
+      continue;
+    }
+    if (!std::isfinite(v))
+    {
+      continue; // a non-finite scalar adds nothing (optical model)
+    }
+    if (frame.blendMode == BlendMode::AverageIntensity &&
+      !(v >= frame.averageRange[0] && v <= frame.averageRange[1]))
+    {
+      continue;
+    }
+    const double normalized = range > 0.0 ? (v - low) / range : 1.0;
+    weight += normalized * opacity(v) * segmentLength;
+    length += segmentLength;
+  }
+  if (extremum)
+  {
+    if (!found)
+    {
+      return glm::dvec4(0.0);
+    }
+    const double a = opacity(best);
+    return glm::dvec4(a * frame.red(best), a * frame.green(best), a * frame.blue(best), a);
+  }
+  double g = 0.0;
+  if (frame.blendMode == BlendMode::AverageIntensity)
+  {
+    g = length > 0.0 ? std::min(std::max(weight / length, 0.0), 1.0) : 0.0;
+  }
+  else
+  {
+    g = std::min(weight / frame.unitDistance, 1.0);
+  }
+  return glm::dvec4(g, g, g, g);
+}
+
 template <typename T>
 void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
   const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
@@ -42,6 +117,13 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
       if (frame.sceneDepth && frame.sceneDepth[pixel] < 1.0f)
       {
         tExit = std::min(tExit, view.depthToDistance(ray, px, py, frame.sceneDepth[pixel]));
+      }
+      if (frame.blendMode != BlendMode::Composite)
+      {
+        const glm::dvec4 rgba = referenceIntensity(field, frame, origin, direction, tEnter, tExit, step);
+        acc.color = glm::dvec3(rgba);
+        acc.alpha = rgba.a;
+        tExit = tEnter; // nothing left to composite
       }
       // Segment m is [t0 + m d, t0 + (m + 1) d], the last one cut at the exit; each is sampled
       // at its midpoint and weighted by its length, so a homogeneous slab of any thickness is

@@ -3,12 +3,14 @@
 #ifndef hvReference_h
 #define hvReference_h
 
+#include "hvIntensity.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
 
+#include <limits>
 #include <vector>
 
 namespace hv
@@ -42,6 +44,12 @@ struct ReferenceFrame
   double stepFraction = 1.0 / 16.0; ///< step = smallest world spacing * stepFraction
   int threads = 0;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry (nullptr: none)
+  /// Blend mode (optical model, "Blend modes"); the intensity modes take no shading. f' (average,
+  /// additive) is the scalar normalised by scalarRange.
+  BlendMode blendMode = BlendMode::Composite;
+  /// AverageIPScalarRange: average mode averages over the part of the ray where f lies in it.
+  double averageRange[2] = { -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
 };
 
 /**
@@ -51,7 +59,12 @@ struct ReferenceFrame
  * midpoint and weighted by its length); double precision; exact transfer-function evaluation;
  * sample opacity 1 - (1 - a)^(length / u); headlight Blinn-Phong, two-sided, with central
  * differences of one voxel; front-to-back compositing with no early termination and no skipping;
- * C + (1 - A) background. Returns the step used.
+ * C + (1 - A) background. Intensity modes, on the same segments: maximum / minimum intensity
+ * take the extremum over the segments' midpoints and the ray's two ends, v, and give c(v) a(v)
+ * with opacity a(v); additive g = min(1, (1/u) sum of f' a(f) length), average the sum of
+ * f' a(f) length over the segments whose midpoint lies in averageRange divided by their total
+ * length (none: empty), each grey g with opacity g; then C + (1 - A) background likewise.
+ * Returns the step used.
  */
 HVRENDERINGCORE_EXPORT double renderReference(const ReferenceFrame& frame, float* rgb);
 }

@@ -3,6 +3,7 @@
 # Xvfb (see the README).
 set(rendering_tests
   TestHybridVolumeBadInput
+  TestHybridVolumeBlendModes
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
   TestHybridVolumePassOneSampling
@@ -27,8 +28,11 @@ target_link_libraries(hvRenderingTests PRIVATE
   VTK::InteractionStyle
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
-  VTK::TestingRendering)
-vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  VTK::TestingRendering
+  # VTK's own mappers, for the side-by-side comparisons of the blend modes.
+  VTK::ImagingCore VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingVolumeOpenGL2)
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -56,6 +60,11 @@ foreach (case IN ITEMS
   list(GET fields 2 projection)
   hybridvolume_rendering_test("TestHybridVolume_${data}_${tf}_${projection}"
     TestHybridVolumeRealData --data ${data} --tf ${tf} --projection ${projection})
+endforeach ()
+# The intensity blend modes against their reference and VTK's mappers, lossless skipping.
+foreach (mode IN ITEMS max min average additive)
+  hybridvolume_rendering_test("TestHybridVolumeBlend_${mode}" TestHybridVolumeBlendModes
+    --mode ${mode})
 endforeach ()
 hybridvolume_rendering_test(TestHybridVolumeOpaqueActor TestHybridVolumeOpaqueActor)
 hybridvolume_rendering_test(TestHybridVolumeViewports TestHybridVolumeViewports)

@@ -136,14 +136,14 @@ int TestHybridVolumeBadInput(int, char*[])
   {
     const char* name;
     const char* expected;
-  } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
+  } settings[] = { { "blend mode", "SLICE_BLEND" },
     { "iso-surface without values", "needs at least one iso value" }, { "cropping", "cropping" } };
   for (const auto& s : settings)
   {
     errors->Clear();
     if (std::string(s.name) == "blend mode")
     {
-      mapper->SetBlendModeToMaximumIntensity();
+      mapper->SetBlendModeToSlice();
     }
     else if (std::string(s.name) == "iso-surface without values")
     {
