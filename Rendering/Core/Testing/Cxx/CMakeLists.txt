@@ -8,6 +8,7 @@ set(core_tests
   TestBrickGrid
   TestReferenceClosedForm
   TestIsoSurface
+  TestIntensityModes
   TestParallelFor)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
