@@ -25,12 +25,36 @@
  *
  * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
  * short or float. NaN and infinite float voxels add nothing (they are counted, and a warning says
- * how many, once per input). Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * how many, once per input). Blend modes: composite, iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
- * supported (each is reported as an error, and nothing is drawn).
+ * several values: the nearest crossing), and the intensity modes, as the project's optical model
+ * defines them (f the trilinear scalar over the ray inside the volume, u the property's
+ * ScalarOpacityUnitDistance, c and a its colour and scalar opacity, a as given, without step
+ * correction):
+ * - MAXIMUM_INTENSITY_BLEND / MINIMUM_INTENSITY_BLEND: v = max f (min f); the pixel is c(v) a(v)
+ *   (premultiplied) with opacity a(v). The extremum is searched between the samples where they
+ *   show a peak (a golden-section search of the true field), not just taken over the samples;
+ * - ADDITIVE_BLEND: g = min(1, (1/u) integral of f' a(f) dt), f' the scalar normalised by the
+ *   data's range to [0, 1]; grey g with opacity g (over a black background, VTK's GPU mapper's
+ *   image with its step equal to u);
+ * - AVERAGE_INTENSITY_BLEND: the integral of f' a(f) over the part of the ray where f lies in
+ *   AverageIPScalarRange, divided by that part's length; grey, opacity likewise; a ray with no
+ *   such part stays empty.
+ * The integrals are pre-integrated step by step (the scalar linear between samples). The
+ * intensity modes are not shaded (Shade is ignored, as VTK's mappers ignore it there), do not use
+ * early ray termination (additive mode stops where g saturates, which is exact) and always cast
+ * rays (no preview frames: the preview draws composite slices). Their skipping stays exact:
+ * pass 1 keeps, for maximum (minimum) intensity, the bricks that may hold a value at or above
+ * (below) the lowest (highest) value with non-zero opacity, which any visible extremum exceeds;
+ * for average intensity the bricks that meet AverageIPScalarRange; for additive, those with
+ * opacity (as composite). In the rays, maximum / minimum intensity leap over the bricks whose
+ * range cannot raise (lower) the extremum found so far; average and additive over the bricks that
+ * add nothing. CullingFunction and AlphaTestThreshold (lossy by request) apply to composite and
+ * additive modes only; in PassOneMode SCALAR_SLICES, whose slices classify by opacity, maximum,
+ * minimum and average intensity rays run from entry to exit. SLICE_BLEND, cropping and clipping
+ * planes are not supported (each is reported as an error, and nothing is drawn).
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.
@@ -95,7 +119,7 @@ public:
   /**
    * Pass 2 leaps over the invisible bricks between a ray's first and last hit (a 3D DDA over the
    * brick grid, landing on the ray's own sample lattice: the image does not change). Default on;
-   * composite mode.
+   * composite and the intensity modes (each with its own exact rule: see the class description).
    */
   vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);
@@ -221,6 +245,7 @@ public:
    * Pass 1 treats as empty a brick (in PassOneMode SCALAR_SLICES, a fragment) whose largest
    * opacity is at or below this value (the alpha test), in [0, 1]. Default 0: only material of
    * zero opacity is skipped, and the skipping is lossless; above 0 it is lossy by request.
+   * Composite and additive modes only (see the class description).
    */
   vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlphaTestThreshold, double);
@@ -232,7 +257,8 @@ public:
    * the property's functions shade). Null (the default): the property's scalar opacity. Pass 2
    * always uses the property's functions on the original values, so material this function
    * makes transparent is skipped, whatever the property says. Ignored in iso-surface mode, where
-   * pass 1 keeps the cells that hold an iso value.
+   * pass 1 keeps the cells that hold an iso value, and in maximum, minimum and average intensity
+   * modes, where pass 1 keeps what their exact rules keep (see the class description).
    */
   virtual void SetCullingFunction(vtkPiecewiseFunction* function);
   vtkGetObjectMacro(CullingFunction, vtkPiecewiseFunction);

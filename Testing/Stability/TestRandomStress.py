@@ -58,6 +58,10 @@ def random_transfer_function(scene, rng):
     if rng.random() < 0.25:
         scene.mapper.SetBlendModeToIsoSurface()
         scene.property.GetIsoSurfaceValues().SetValue(0, float(rng.uniform(low, high)))
+    elif rng.random() < 0.4:
+        # maximum, minimum, average intensity (with a random range) or additive
+        scene.mapper.SetBlendMode(int(rng.choice([1, 2, 3, 4])))
+        scene.mapper.SetAverageIPScalarRange(*sorted(float(v) for v in rng.uniform(low, high, 2)))
     else:
         scene.mapper.SetBlendModeToComposite()
 
