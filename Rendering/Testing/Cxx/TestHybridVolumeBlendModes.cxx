@@ -212,10 +212,13 @@ int TestHybridVolumeBlendModes(int argc, char* argv[])
   // VTK's mappers, same data, transfer functions and camera, the same step (half a voxel), full
   // image sampling, no jittering. Their departures from the model: both take the extremum of
   // their samples only (no search between them; the GPU mapper from its own start, through 8-bit
-  // textures), so thin vessels and dark gaps a few samples wide differ on their edges; the
-  // fixed-point mapper's image is moreover wider than the reference's (on the aneurism it covers
-  // 11% of the pixels where the reference covers 6%: vessel edges spread over their neighbours),
-  // which measured 28.6 dB (maximum) and 30.0 dB (minimum) against the reference. Bounds: 25 dB
+  // textures), so thin vessels and dark gaps a few samples wide differ on their edges (our own
+  // ray caster without that search measured 43.5 dB (maximum) and 53.5 dB (minimum) against the
+  // reference, the GPU mapper 44.4 and 40.9). The fixed-point mapper departs further, both ways
+  // (5% of the pixels brighter, 4% darker than the reference by more than 2/255), with no
+  // sub-pixel shift or blur of the reference explaining it (its fixed-point ray stepping and
+  // 15-bit tables are the likely causes; not traced further): 28.6 dB (maximum) and 30.0 dB
+  // (minimum) against the reference. Bounds: 25 dB
   // for the fixed-point mapper, 35 dB for the GPU mapper's extremum (measured 44.4 and 40.9) and
   // 50 dB for its integrals (average and additive, measured 58.5 and 66.0).
   // (A property of their own, the same functions: VTK's mappers give the one they read a gradient
