@@ -138,8 +138,14 @@ std::vector<std::uint8_t> averageRangeVisibility(const ValueBins& bins, const In
   {
     return visible;
   }
-  const double lo = table.valueAt(table.averageFirst() - 2.0);
-  const double hi = table.valueAt(table.averageLast() + 2.0);
+  // Values beyond the table count as its ends (as every lookup clamps): where the average range
+  // reaches within two entries of an end, nothing beyond that end is excluded.
+  const double infinity = std::numeric_limits<double>::infinity();
+  const double lo =
+    table.averageFirst() <= 2.0 ? -infinity : table.valueAt(table.averageFirst() - 2.0);
+  const double hi = table.averageLast() >= table.lastIndex() - 2.0
+    ? infinity
+    : table.valueAt(table.averageLast() + 2.0);
   for (int high = 0; high < n; ++high)
   {
     for (int low = 0; low <= high; ++low)

@@ -105,6 +105,9 @@ public:
   double firstOpaque() const { return this->FirstOpaque; }
   double lastOpaque() const { return this->LastOpaque; }
 
+  /// The last table coordinate, size - 1.
+  double lastIndex() const { return this->LastIndex; }
+
   /// The scalar value at table coordinate x (x may lie outside the table).
   double valueAt(double x) const
   {
@@ -143,7 +146,8 @@ HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> extremumRangeVisibility(
 
 /**
  * Range visibility in average intensity mode: 1 where the range meets the average range (two
- * table entries of margin). A brick outside it adds nothing to either integral of the average
+ * table entries of margin; values beyond the table's range count as its ends, as the lookups
+ * clamp them). A brick outside it adds nothing to either integral of the average
  * (not even length), so bounds and leaping over the others are exact.
  */
 HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> averageRangeVisibility(

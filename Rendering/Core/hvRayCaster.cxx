@@ -713,10 +713,12 @@ public:
     {
       // In signed values s = sign * f the extremum is a maximum; non-finite values are -inf.
       const float sign = mode == BlendMode::MaximumIntensity ? 1.0f : -1.0f;
+      long long searchSamples = 0; // the current step's search
       auto signedAt = [&](double m)
       {
         const float v = field.sample(position(m));
         ++samples;
+        ++searchSamples;
         return std::isfinite(v) ? sign * v : -infinity;
       };
       auto signedValue = [&](long j)
@@ -768,7 +770,7 @@ public:
               : last;
           }
         }
-        const long long stepStart = samples;
+        searchSamples = 0;
         const float a = signedValue(j);
         const float b = signedValue(j + 1);
         float candidate = std::max(a, b);
@@ -830,9 +832,10 @@ public:
         }
         if (candidate > best)
         {
+          // The oracle: the step's end and its search (the same with and without leaping).
           best = candidate;
           bestParameter = where;
-          oracle += samples - stepStart + 1;
+          oracle += 1 + searchSamples;
         }
       }
       stats.samples += samples;
@@ -913,7 +916,6 @@ public:
         }
         j = std::max(j, land);
       }
-      const long long stepStart = samples;
       const float xa = table->coordinate(value(j));
       const float xb = table->coordinate(value(j + 1));
       const double length = step * (parameter(j + 1) - parameter(j));
@@ -929,11 +931,12 @@ public:
         const float x = xa >= 0.0f ? xa : xb;
         table->integrate(x, x, 0.5 * length, average, weight, inRange);
       }
-      if (weight != 0.0 || inRange != 0.0)
+      if (weight != 0.0 || (average && inRange != 0.0))
       {
         sumWeight += weight;
         sumLength += inRange;
-        oracle += samples - stepStart + 1;
+        ++oracle; // the step's end
+
       }
       if (!average && sumWeight >= saturation)
       {

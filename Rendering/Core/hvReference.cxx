@@ -71,7 +71,10 @@ glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame
     {
       continue;
     }
-    const double normalized = range > 0.0 ? (v - low) / range : 1.0;
+    // f' in [0, 1] (a value beyond the range counts as its end, as the tables clamp it).
+    const double normalized = range > 0.0 && std::isfinite(range)
+      ? std::min(std::max((v - low) / range, 0.0), 1.0)
+      : (std::isfinite(range) ? 1.0 : 0.0);
     weight += normalized * opacity(v) * segmentLength;
     length += segmentLength;
   }

@@ -12,6 +12,7 @@
 // Case I of seed S depends on S and I alone, so that `--seed S --first I --iterations 1`
 // reproduces it without running the cases before it (--verbose describes it).
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvRayCaster.h"
 #include "hvRayGeometry.h"
 #include "hvReference.h"
@@ -720,6 +721,8 @@ struct Case
   int tableSize = 4096;
   double unitDistance = 1.0;
   hv::TransferTable table;
+  hv::IntensityTable intensity; ///< the intensity blend modes' table
+  double averageRange[2] = { 0.0, 0.0 };
   Box box;
 
   hv::RayCastFrame frame;
@@ -991,6 +994,33 @@ void makeSettings(Random& r, Case& c, std::ostream& log)
   c.wantHitDistance = r.chance(0.5);
   c.otherThreads = r.chance(0.25) ? r.integer(1, 4) : 0;
 
+  if (r.chance(0.25))
+  {
+    // An intensity blend mode, with an average range around, inside, beside or across the data
+    // (now and then empty or unbounded).
+    c.frame.blendMode = static_cast<hv::BlendMode>(r.integer(1, 4));
+    const double lo = c.volume.finiteLow;
+    const double hi = c.volume.finiteHigh;
+    double a = lo + (hi - lo) * r.uniform(-0.2, 1.2);
+    double b = lo + (hi - lo) * r.uniform(-0.2, 1.2);
+    if (!r.chance(0.1) && a > b)
+    {
+      std::swap(a, b);
+    }
+    if (r.chance(0.1))
+    {
+      a = -std::numeric_limits<double>::max();
+      b = std::numeric_limits<double>::max();
+    }
+    c.averageRange[0] = a;
+    c.averageRange[1] = b;
+    c.referenceFrame.blendMode = c.frame.blendMode;
+    c.referenceFrame.averageRange[0] = a;
+    c.referenceFrame.averageRange[1] = b;
+    log << ", blend mode " << static_cast<int>(c.frame.blendMode) << ", average range [" << a
+        << ", " << b << "]";
+    return;
+  }
   if (!r.chance(0.25))
   {
     log << ", composite";
@@ -1273,6 +1303,9 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   watchdog.begin("TransferTable::build");
   c.table.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
     c.frame.sampleDistance, c.unitDistance);
+  c.intensity.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
+    c.unitDistance, c.averageRange[0], c.averageRange[1]);
+  c.frame.intensity = &c.intensity;
   seconds = std::max(seconds, watchdog.end());
   // Empty-space leaping over a brick grid classified by this table, in most cases.
   hv::BrickGrid grid;
@@ -1282,7 +1315,9 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
     watchdog.begin("brickVisibility");
     grid = hv::computeBrickGrid(c.frame.volume, hv::ValueBins(c.volume.finiteLow, c.volume.finiteHigh),
       c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
-    visible = hv::rangeVisibility(grid.bins, c.table);
+    visible = c.frame.blendMode == hv::BlendMode::AverageIntensity
+      ? hv::averageRangeVisibility(grid.bins, c.intensity)
+      : hv::rangeVisibility(grid.bins, c.table);
     seconds = std::max(seconds, watchdog.end());
     c.frame.bricks = &grid;
     c.frame.rangeVisible = visible.data();
