@@ -101,6 +101,9 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkMTimeType BricksBuildTime = 0;
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
   std::vector<std::uint8_t> PassOneVisible; // per coarse brick
+  // Intensity modes: whether any fine brick could ever be leapt (where none can, the checks
+  // along the rays would only cost time).
+  bool IntensityLeapUseful = true;
   vtkMTimeType VisibilityTableTime = 0;
   vtkMTimeType VisibilityBricksTime = 0;
   vtkNew<vtkHybridVolumePassOne> PassOne;
@@ -335,6 +338,25 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   in.LeapVisible = mode == hv::BlendMode::AverageIntensity
     ? hv::averageRangeVisibility(in.Bricks.bins, in.Intensity)
     : hv::rangeVisibility(in.Bricks.bins, in.Table);
+  in.IntensityLeapUseful = true;
+  if (mode != hv::BlendMode::Composite)
+  {
+    const hv::BrickLevel& fine = in.Bricks.fine;
+    const std::vector<std::uint8_t> fineVisible = hv::brickVisibility(fine, in.LeapVisible);
+    bool useful = false;
+    for (std::size_t b = 0; b < fine.count() && !useful; ++b)
+    {
+      const std::uint8_t low = fine.ranges[2 * b];
+      const std::uint8_t high = fine.ranges[2 * b + 1];
+      // Maximum (minimum) intensity leaps a brick only below (above) the extremum so far: never
+      // one that holds the top (bottom) bin. The others leap the invisible bricks.
+      useful = low > high ||
+        (mode == hv::BlendMode::MaximumIntensity
+            ? high < hv::ValueBins::Count - 1
+            : (mode == hv::BlendMode::MinimumIntensity ? low > 0 : !fineVisible[b]));
+    }
+    in.IntensityLeapUseful = useful;
+  }
   std::vector<std::uint8_t> passOneRanges;
   if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
@@ -718,7 +740,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   hvvtk::blendModeOf(this->BlendMode, frame.blendMode);
   frame.intensity = &in.Intensity;
   const bool intensityMode = frame.blendMode != hv::BlendMode::Composite;
-  if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
+  if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && in.IntensityLeapUseful)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();

@@ -74,6 +74,43 @@ public:
     , Shading(frame.shading)
   {
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
+    const bool extremum = frame.blendMode == BlendMode::MaximumIntensity ||
+      frame.blendMode == BlendMode::MinimumIntensity;
+    if (extremum && frame.bricks)
+    {
+      // Per coarse brick, the bin of its most leapable fine brick: the lowest top bin (maximum
+      // intensity), the highest bottom bin (minimum); an empty fine brick counts as the most.
+      const BrickLevel& coarse = frame.bricks->coarse;
+      const BrickLevel& fine = frame.bricks->fine;
+      const bool maximum = frame.blendMode == BlendMode::MaximumIntensity;
+      const int ratio = std::max(1, coarse.size / fine.size);
+      this->CoarseBest.assign(coarse.count(), maximum ? 255 : 0);
+      glm::ivec3 c;
+      for (c.z = 0; c.z < coarse.bricks.z; ++c.z)
+        for (c.y = 0; c.y < coarse.bricks.y; ++c.y)
+          for (c.x = 0; c.x < coarse.bricks.x; ++c.x)
+          {
+            std::uint8_t best = maximum ? 255 : 0;
+            const glm::ivec3 first = c * ratio;
+            const glm::ivec3 last = glm::min((c + 1) * ratio, fine.bricks);
+            glm::ivec3 f;
+            for (f.z = first.z; f.z < last.z; ++f.z)
+              for (f.y = first.y; f.y < last.y; ++f.y)
+                for (f.x = first.x; f.x < last.x; ++f.x)
+                {
+                  const std::uint8_t* r = &fine.ranges[2 * fine.index(f)];
+                  if (r[0] > r[1])
+                  {
+                    best = maximum ? 0 : 255;
+                  }
+                  else
+                  {
+                    best = maximum ? std::min(best, r[1]) : std::max(best, r[0]);
+                  }
+                }
+            this->CoarseBest[coarse.index(c)] = best;
+          }
+    }
   }
 
   /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
@@ -554,6 +591,41 @@ public:
   }
 
   /**
+   * Maximum / minimum intensity: whether no fine brick of the coarse brick at ray distance t0 can
+   * be leapt over with extremum `best` (then `exit` is where the ray leaves that coarse brick),
+   * so that the ray need not look again before it.
+   */
+  bool coarseHopeless(const BrickGrid& grid, const glm::dvec3& origin, const glm::dvec3& direction,
+    double t0, float sign, float best, double margin, double& exit) const
+  {
+    const BrickLevel& level = grid.coarse;
+    const glm::dvec3 p = origin + t0 * direction;
+    glm::ivec3 b;
+    exit = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double x = std::min(std::max(p[axis], 0.0), static_cast<double>(grid.dims[axis] - 1));
+      const int cell = std::min(static_cast<int>(x), grid.dims[axis] - 2);
+      b[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+      const double d = direction[axis];
+      if (d > 0.0)
+      {
+        const int face = std::min((b[axis] + 1) * level.size, grid.dims[axis] - 1);
+        exit = std::min(exit, (face - origin[axis]) / d);
+      }
+      else if (d < 0.0)
+      {
+        exit = std::min(exit, (b[axis] * level.size - origin[axis]) / d);
+      }
+    }
+    const std::uint8_t bin = this->CoarseBest[level.index(b)];
+    const double infinity = std::numeric_limits<double>::infinity();
+    const double bound = sign > 0.0f ? (bin == ValueBins::Count - 1 ? infinity : grid.bins.binHigh(bin))
+                                     : (bin == 0 ? infinity : -grid.bins.binLow(bin));
+    return bound + margin > static_cast<double>(best);
+  }
+
+  /**
    * Maximum / minimum intensity leaping: from ray distance t0 on, the bricks of `level` that the
    * ray passes through, in order (a 3D DDA over the brick grid: every brick whose closed box the
    * segment meets), as long as none can hold a value that would raise `best` (a signed value,
@@ -746,8 +818,12 @@ public:
         {
           const double t0 = seg.entry + (parameter(j) + 0.5) * step;
           double brickExit = t0;
-          const double until = this->extremumRunEnd(*grid, grid->fine, origin, direction, t0, sign,
-            best, margin, brickExit, stats.bricksLeapt);
+          // Where no fine brick of this coarse brick can be leapt, look again after it.
+          const double until = this->coarseHopeless(*grid, origin, direction, t0, sign, best,
+                                 margin, brickExit)
+            ? t0
+            : this->extremumRunEnd(*grid, grid->fine, origin, direction, t0, sign, best, margin,
+                brickExit, stats.bricksLeapt);
           if (until > t0)
           {
             // Every step up to the last chain point at or before `until` lies in those bricks.
@@ -968,6 +1044,9 @@ private:
   glm::mat3 GradientToWorld;
   glm::dvec3 BoxMax;
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
+  /// Maximum / minimum intensity with bricks: per coarse brick, its most leapable fine brick's
+  /// top (bottom) bin.
+  std::vector<std::uint8_t> CoarseBest;
 };
 }
 
