@@ -175,6 +175,9 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.scalarRange[1] = data.scalarRange[1];
   const double* background = renderer->GetBackground();
   frame.background = glm::dvec3(background[0], background[1], background[2]);
+  hvvtk::blendModeOf(mapper->GetBlendMode(), frame.blendMode);
+  frame.averageRange[0] = mapper->GetAverageIPScalarRange()[0];
+  frame.averageRange[1] = mapper->GetAverageIPScalarRange()[1];
   frame.stepFraction = this->StepFraction;
   frame.kept = hvvtk::keptRegion(mapper, data);
   frame.threads = this->NumberOfThreads;

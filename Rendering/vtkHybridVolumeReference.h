@@ -12,7 +12,10 @@
  * StepFraction times the smallest world spacing, double precision, no early termination, no
  * skipping. The mapper's cropping and clipping planes are honoured as vtkHybridVolumeMapper
  * defines them: nothing outside the kept region is sampled, and the steps are cut at its
- * boundary. It works with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
+ * boundary. The mapper's blend mode is honoured: composite, maximum / minimum intensity (the
+ * extremum v over the ray, c(v) a(v) with opacity a(v)), average intensity (with its
+ * AverageIPScalarRange) and additive, as the optical model defines them, unshaded. It works
+ * with any vtkVolumeMapper whose input is a vtkImageData (VTK's mappers
  * included), so that every renderer's error is measured against the same image.
  *
  * It is slow by design (minutes for 512x512 on 256^3 data, on all cores); cache its output.

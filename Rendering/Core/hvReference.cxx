@@ -21,6 +21,97 @@ double PiecewiseLinear::operator()(double v) const
 
 namespace
 {
+/// The intensity modes along [tEnter, tExit]: premultiplied RGBA (optical model, "Blend modes").
+template <typename T>
+glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame,
+  const glm::dvec3& origin, const glm::dvec3& direction, double tEnter,
+  const KeptInterval* pieces, int pieceCount, double step)
+{
+  const bool maximum = frame.blendMode == BlendMode::MaximumIntensity;
+  const bool extremum = maximum || frame.blendMode == BlendMode::MinimumIntensity;
+  const double low = frame.scalarRange[0];
+  const double range = frame.scalarRange[1] - frame.scalarRange[0];
+  auto opacity = [&](double v) { return std::min(std::max(frame.opacity(v), 0.0), 1.0); };
+  bool found = false;
+  double best = 0.0;
+  auto consider = [&](double v)
+  {
+    if (std::isfinite(v) && (!found || (maximum ? v > best : v < best)))
+    {
+      best = v;
+      found = true;
+    }
+  };
+  double weight = 0.0;
+  double length = 0.0;
+  // The segments of the composite reference, cut to each kept piece of the ray; the extremum
+  // modes also take each piece's two ends.
+  for (int piece = 0; piece < pieceCount; ++piece)
+  {
+    const double pieceStart = pieces[piece].start;
+    const double pieceStop = pieces[piece].stop;
+    if (extremum && pieceStop > pieceStart)
+    {
+      consider(field.sample(origin + pieceStart * direction));
+      consider(field.sample(origin + pieceStop * direction));
+    }
+    for (long m = static_cast<long>(std::floor((pieceStart - tEnter) / step));; ++m)
+    {
+      const double segmentStart = std::max(tEnter + m * step, pieceStart);
+      const double segmentStop = std::min(tEnter + (m + 1) * step, pieceStop);
+      if (segmentStart >= pieceStop)
+      {
+        break;
+      }
+      if (!(segmentStop > segmentStart))
+      {
+        continue;
+      }
+      const double segmentLength = segmentStop - segmentStart;
+      const double v = field.sample(origin + (segmentStart + 0.5 * segmentLength) * direction);
+      if (extremum)
+      {
+        consider(v);
+        continue;
+      }
+      if (!std::isfinite(v))
+      {
+        continue; // a non-finite scalar adds nothing (optical model)
+      }
+      if (frame.blendMode == BlendMode::AverageIntensity &&
+        !(v >= frame.averageRange[0] && v <= frame.averageRange[1]))
+      {
+        continue;
+      }
+      // f' in [0, 1] (a value beyond the range counts as its end, as the tables clamp it).
+      const double normalized = range > 0.0 && std::isfinite(range)
+        ? std::min(std::max((v - low) / range, 0.0), 1.0)
+        : (std::isfinite(range) ? 1.0 : 0.0);
+      weight += normalized * opacity(v) * segmentLength;
+      length += segmentLength;
+    }
+  }
+  if (extremum)
+  {
+    if (!found)
+    {
+      return glm::dvec4(0.0);
+    }
+    const double a = opacity(best);
+    return glm::dvec4(a * frame.red(best), a * frame.green(best), a * frame.blue(best), a);
+  }
+  double g = 0.0;
+  if (frame.blendMode == BlendMode::AverageIntensity)
+  {
+    g = length > 0.0 ? std::min(std::max(weight / length, 0.0), 1.0) : 0.0;
+  }
+  else
+  {
+    g = std::min(weight / frame.unitDistance, 1.0);
+  }
+  return glm::dvec4(g, g, g, g);
+}
+
 template <typename T>
 void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const ViewGeometry& view,
   const IndexKeptRegion& kept, const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld,
@@ -48,7 +139,15 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
       // sampled at its midpoint and weighted by its length, so a homogeneous slab of any
       // thickness is integrated exactly, and nothing outside the kept region is sampled.
       KeptInterval pieces[IndexKeptRegion::MaxIntervals];
-      const int pieceCount = kept.intervals(origin, direction, tEnter, tExit, pieces);
+      int pieceCount = kept.intervals(origin, direction, tEnter, tExit, pieces);
+      if (frame.blendMode != BlendMode::Composite)
+      {
+        const glm::dvec4 rgba =
+          referenceIntensity(field, frame, origin, direction, tEnter, pieces, pieceCount, step);
+        acc.color = glm::dvec3(rgba);
+        acc.alpha = rgba.a;
+        pieceCount = 0; // nothing left to composite
+      }
       for (int piece = 0; piece < pieceCount; ++piece)
       {
         const double pieceStart = pieces[piece].start;

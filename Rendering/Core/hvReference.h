@@ -3,6 +3,7 @@
 #ifndef hvReference_h
 #define hvReference_h
 
+#include "hvIntensity.h"
 #include "hvKeptRegion.h"
 #include "hvRenderingCoreModule.h"
 #include "hvLighting.h"
@@ -11,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <limits>
 #include <vector>
 
 namespace hv
@@ -50,6 +52,12 @@ struct ReferenceFrame
   int threads = 0;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry (nullptr: none)
   KeptRegion kept; ///< cropping and clipping planes: the field exists only inside
+  /// Blend mode (optical model, "Blend modes"); the intensity modes take no shading. f' (average,
+  /// additive) is the scalar normalised by scalarRange.
+  BlendMode blendMode = BlendMode::Composite;
+  /// AverageIPScalarRange: average mode averages over the part of the ray where f lies in it.
+  double averageRange[2] = { -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
 };
 
 /**
@@ -60,8 +68,12 @@ struct ReferenceFrame
  * region, outside which nothing is sampled); double precision; exact transfer-function evaluation;
  * sample opacity 1 - (1 - a g)^(length / u), g the gradient opacity (1 without); Blinn-Phong
  * under the frame's lights, two-sided, with central differences of one voxel; front-to-back
- * compositing with no early termination and no skipping;
- * C + (1 - A) background. Returns the step used.
+ * compositing with no early termination and no skipping; C + (1 - A) background. Intensity
+ * modes, on the same segments: maximum / minimum intensity take the extremum over the segments'
+ * midpoints and the kept pieces' ends, v, and give c(v) a(v) with opacity a(v); additive
+ * g = min(1, (1/u) sum of f' a(f) length), average the sum of f' a(f) length over the segments
+ * whose midpoint lies in averageRange divided by their total length (none: empty), each grey g
+ * with opacity g; then C + (1 - A) background likewise. Returns the step used.
  */
 HVRENDERINGCORE_EXPORT double renderReference(const ReferenceFrame& frame, float* rgb);
 }

@@ -137,7 +137,7 @@ int TestHybridVolumeBadInput(int, char*[])
   {
     const char* name;
     const char* expected;
-  } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
+  } settings[] = { { "blend mode", "SLICE_BLEND" },
     { "iso-surface without values", "needs at least one iso value" },
     { "clipping plane with a zero normal", "clipping plane 0" },
     { "non-finite cropping planes", "cropping region planes are not finite" } };
@@ -146,7 +146,7 @@ int TestHybridVolumeBadInput(int, char*[])
     errors->Clear();
     if (std::string(s.name) == "blend mode")
     {
-      mapper->SetBlendModeToMaximumIntensity();
+      mapper->SetBlendModeToSlice();
     }
     else if (std::string(s.name) == "iso-surface without values")
     {
