@@ -15,6 +15,9 @@ namespace
 void setUpTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int filter)
 {
   texture->SetContext(window);
+  // The format of an earlier creation would stay (vtkTextureObject keeps it): a float volume
+  // after an unsigned char one would be stored in 8 bits, clamped to [0, 1].
+  texture->ResetFormatAndType();
   texture->SetMinificationFilter(filter);
   texture->SetMagnificationFilter(filter);
   texture->SetWrapS(vtkTextureObject::ClampToEdge);

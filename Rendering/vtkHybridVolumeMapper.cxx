@@ -633,6 +633,16 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
 
   this->UpdateVolume(image, scalars);
+  const double largest = std::max(std::abs(in.Data.scalarRange[0]), std::abs(in.Data.scalarRange[1]));
+  if (!(largest <= std::numeric_limits<float>::max()))
+  {
+    // The ray caster samples in float: such values would read as infinite.
+    vtkErrorMacro(<< "Cannot render: the scalars '" << (scalars->GetName() ? scalars->GetName() : "")
+                  << "' reach " << largest << ", beyond the range of float ("
+                  << std::numeric_limits<float>::max()
+                  << ") in which the ray caster samples: rescale them.");
+    return;
+  }
   const bool edited = this->UpdateTables(property, vol);
   this->UpdateBrickVisibility();
   in.SlicePass->SetViewIndependentSampling(this->ViewIndependentSampling != 0);

@@ -44,14 +44,44 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type)
     case VTK_UNSIGNED_CHAR:
       type = hv::ScalarType::UInt8;
       return true;
+    case VTK_SIGNED_CHAR:
+      type = hv::ScalarType::Int8;
+      return true;
+    case VTK_CHAR:
+      type = hv::scalarTypeFor<char>();
+      return true;
     case VTK_SHORT:
-      type = hv::ScalarType::Int16;
+      type = hv::scalarTypeFor<short>();
       return true;
     case VTK_UNSIGNED_SHORT:
-      type = hv::ScalarType::UInt16;
+      type = hv::scalarTypeFor<unsigned short>();
+      return true;
+    case VTK_INT:
+      type = hv::scalarTypeFor<int>();
+      return true;
+    case VTK_UNSIGNED_INT:
+      type = hv::scalarTypeFor<unsigned int>();
+      return true;
+    case VTK_LONG:
+      type = hv::scalarTypeFor<long>();
+      return true;
+    case VTK_UNSIGNED_LONG:
+      type = hv::scalarTypeFor<unsigned long>();
+      return true;
+    case VTK_LONG_LONG:
+      type = hv::scalarTypeFor<long long>();
+      return true;
+    case VTK_UNSIGNED_LONG_LONG:
+      type = hv::scalarTypeFor<unsigned long long>();
+      return true;
+    case VTK_ID_TYPE:
+      type = hv::scalarTypeFor<vtkIdType>();
       return true;
     case VTK_FLOAT:
       type = hv::ScalarType::Float32;
+      return true;
+    case VTK_DOUBLE:
+      type = hv::ScalarType::Float64;
       return true;
     default:
       return false;
@@ -176,7 +206,8 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     std::ostringstream s;
     s << "scalars of type " << scalars->GetDataTypeAsString()
-      << " are not supported (unsigned char, short, unsigned short or float)";
+      << " are not supported: use a numeric type (char, short, int, long, long long, their "
+         "signed and unsigned variants, float or double)";
     return s.str();
   }
   if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
@@ -261,28 +292,38 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
   data.view.data = scalars->GetVoidPointer(0);
   scalarTypeOf(scalars->GetDataType(), data.view.type);
   data.view.dims = glm::ivec3(dims[0], dims[1], dims[2]);
-  if (data.view.type == hv::ScalarType::Float32)
+  if (hv::isFloatingPoint(data.view.type))
   {
     // The range of the finite values (non-finite voxels add nothing), and how many others.
-    const float* values = static_cast<const float*>(data.view.data);
-    const vtkIdType count = scalars->GetNumberOfTuples();
-    double low = std::numeric_limits<double>::infinity();
-    double high = -low;
-    for (vtkIdType i = 0; i < count; ++i)
+    auto finiteRange = [&](const auto* values)
     {
-      const float v = values[i];
-      if (std::isfinite(v))
+      const vtkIdType count = scalars->GetNumberOfTuples();
+      double low = std::numeric_limits<double>::infinity();
+      double high = -low;
+      for (vtkIdType i = 0; i < count; ++i)
       {
-        low = std::min(low, static_cast<double>(v));
-        high = std::max(high, static_cast<double>(v));
+        const double v = static_cast<double>(values[i]);
+        if (std::isfinite(v))
+        {
+          low = std::min(low, v);
+          high = std::max(high, v);
+        }
+        else
+        {
+          ++data.nonFiniteCount;
+        }
       }
-      else
-      {
-        ++data.nonFiniteCount;
-      }
+      data.scalarRange[0] = low <= high ? low : 0.0;
+      data.scalarRange[1] = low <= high ? high : 1.0;
+    };
+    if (data.view.type == hv::ScalarType::Float32)
+    {
+      finiteRange(static_cast<const float*>(data.view.data));
     }
-    data.scalarRange[0] = low <= high ? low : 0.0;
-    data.scalarRange[1] = low <= high ? high : 1.0;
+    else
+    {
+      finiteRange(static_cast<const double*>(data.view.data));
+    }
   }
   else
   {

@@ -32,8 +32,8 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
- * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
- * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
+ * one-component point scalars of any numeric type (scalarTypeOf), composite blending (and
+ * iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
  * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
@@ -46,7 +46,8 @@ struct VolumeData
   double scalarRange[2] = { 0.0, 1.0 };
   /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)).
   glm::dmat4 indexToData{ 1.0 };
-  /// Voxels whose value is NaN or infinite (float data); scalarRange is that of the others.
+  /// Voxels whose value is NaN or infinite (float and double data); scalarRange is that of the
+  /// others.
   long long nonFiniteCount = 0;
 };
 VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);

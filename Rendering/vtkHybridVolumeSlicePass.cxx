@@ -70,12 +70,14 @@ std::string vtkHybridVolumeSlicePass::UploadTextures(
   const double high = voxels.scalarRange[1];
   if (!this->ScalarsUploaded)
   {
-    // 8-bit data as it is; 16-bit data normalized over its range; float as it is. The texture's
-    // value t maps back to the scalar offset + scale t.
+    // 8-bit data as it is; 16-bit data normalized over its range; every other type as float
+    // (a converted copy, non-finite voxels replaced). The texture's value t maps back to the
+    // scalar offset + scale t.
     double offset = 0.0;
     double scale = 1.0;
     const std::size_t count = static_cast<std::size_t>(v.dims.x) * v.dims.y * v.dims.z;
     std::vector<std::uint16_t> normalized;
+    std::vector<float> converted;
     const void* data = v.data;
     int type = VTK_FLOAT;
     if (v.type == hv::ScalarType::UInt8)
@@ -87,37 +89,53 @@ std::string vtkHybridVolumeSlicePass::UploadTextures(
     {
       normalized.resize(count);
       const double toUnit = high > low ? 65535.0 / (high - low) : 0.0;
-      hv::dispatchField(v,
-        [&](const auto& field)
+      auto normalize = [&](const auto* values)
+      {
+        for (std::size_t i = 0; i < count; ++i)
         {
-          (void)field;
-          for (std::size_t i = 0; i < count; ++i)
-          {
-            const double value = v.type == hv::ScalarType::Int16
-              ? static_cast<const std::int16_t*>(v.data)[i]
-              : static_cast<const std::uint16_t*>(v.data)[i];
-            normalized[i] = static_cast<std::uint16_t>(std::lround((value - low) * toUnit));
-          }
-          return 0;
-        });
+          normalized[i] =
+            static_cast<std::uint16_t>(std::lround((static_cast<double>(values[i]) - low) * toUnit));
+        }
+      };
+      if (v.type == hv::ScalarType::Int16)
+      {
+        normalize(static_cast<const std::int16_t*>(v.data));
+      }
+      else
+      {
+        normalize(static_cast<const std::uint16_t*>(v.data));
+      }
       data = normalized.data();
       type = VTK_UNSIGNED_SHORT;
       offset = low;
       scale = high - low;
     }
-    std::vector<float> finite;
-    if (v.type == hv::ScalarType::Float32 && voxels.nonFiniteCount > 0)
+    else if (v.type != hv::ScalarType::Float32 || voxels.nonFiniteCount > 0)
     {
-      // A texture must not hold NaN or infinities (filtering spreads them): non-finite voxels
-      // go far below the range, where the slice shaders discard them.
-      const float* values = static_cast<const float*>(v.data);
+      // As float, as the ray caster reads them. A texture must not hold NaN or infinities
+      // (filtering spreads them): non-finite voxels go far below the range, where the slice
+      // shaders discard them.
       const float below = static_cast<float>(low - 2.0 * (high - low) - 1.0);
-      finite.resize(count);
-      for (std::size_t i = 0; i < count; ++i)
-      {
-        finite[i] = std::isfinite(values[i]) ? values[i] : below;
-      }
-      data = finite.data();
+      converted.resize(count);
+      hv::dispatchField(v,
+        [&](const auto& field)
+        {
+          const glm::ivec3 d = field.dims();
+          std::size_t i = 0;
+          for (int z = 0; z < d.z; ++z)
+          {
+            for (int y = 0; y < d.y; ++y)
+            {
+              for (int x = 0; x < d.x; ++x, ++i)
+              {
+                const float value = field.value(x, y, z);
+                converted[i] = std::isfinite(value) ? value : below;
+              }
+            }
+          }
+          return 0;
+        });
+      data = converted.data();
     }
     if (!hvgl::createTexture3D(this->ScalarTexture, window, vtkTextureObject::Linear, v.dims.x,
           v.dims.y, v.dims.z, 1, type, data))

@@ -89,6 +89,59 @@ inline __m128 row(const float* p)
   return _mm_loadu_ps(p);
 }
 
+// The other types: each voxel converted as static_cast<float> converts it (round to nearest, as
+// the portable code), so that sampling gives the portable formula's bits for every type.
+inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
+{
+  std::uint16_t a;
+  std::uint16_t b;
+  std::memcpy(&a, p, 2);
+  std::memcpy(&b, q, 2);
+  const __m128i v = _mm_cvtsi32_si128(static_cast<int>(a | (static_cast<std::uint32_t>(b) << 16)));
+  // Each byte to the top of its 32-bit lane, then an arithmetic shift back: sign extension.
+  const __m128i words = _mm_unpacklo_epi8(v, v);
+  return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
+}
+inline __m128 row(const std::int8_t* p)
+{
+  std::int32_t a;
+  std::memcpy(&a, p, 4);
+  const __m128i v = _mm_cvtsi32_si128(a);
+  const __m128i words = _mm_unpacklo_epi8(v, v);
+  return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
+}
+inline __m128 pairs(const std::int32_t* p, const std::int32_t* q)
+{
+  const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
+  const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q));
+  return _mm_cvtepi32_ps(_mm_unpacklo_epi64(a, b));
+}
+inline __m128 row(const std::int32_t* p)
+{
+  return _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+inline __m128 pairs(const double* p, const double* q)
+{
+  return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(q)));
+}
+inline __m128 row(const double* p)
+{
+  return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)));
+}
+/// unsigned int and the 64-bit integers: converted one by one (SSE2 has no such conversion).
+template <typename T>
+__m128 pairs(const T* p, const T* q)
+{
+  return _mm_set_ps(static_cast<float>(q[1]), static_cast<float>(q[0]), static_cast<float>(p[1]),
+    static_cast<float>(p[0]));
+}
+template <typename T>
+__m128 row(const T* p)
+{
+  return _mm_set_ps(static_cast<float>(p[3]), static_cast<float>(p[2]), static_cast<float>(p[1]),
+    static_cast<float>(p[0]));
+}
+
 template <int Lane>
 __m128 broadcast(__m128 v)
 {
@@ -103,14 +156,82 @@ inline __m128 lerp(__m128 a, __m128 b, __m128 t)
 }
 #endif
 
-/// Scalar types the ray caster reads directly, without a converted copy.
+/**
+ * Scalar types the ray caster reads directly, without a converted copy: every numeric type of a
+ * vtkImageData. The ray caster reads each voxel as a float (static_cast<float>): exact for the
+ * 8- and 16-bit types and for integers up to 2^24 in magnitude; larger 32- and 64-bit integers
+ * and doubles keep float's 24 significant bits (a relative rounding of at most 6e-8 of the
+ * value). Doubles beyond float's range would read as infinite: the mapper refuses such data.
+ * The reference integrator reads every type in double (64-bit integers beyond 2^53 rounded).
+ */
 enum class ScalarType
 {
   UInt8,
   Int16,
   UInt16,
-  Float32
+  Float32,
+  Int8,
+  Int32,
+  UInt32,
+  Int64,
+  UInt64,
+  Float64
 };
+
+/// The ScalarType of C++ type T (the fixed-width integers, float and double).
+template <typename T>
+constexpr ScalarType scalarTypeFor()
+{
+  static_assert(std::is_arithmetic<T>::value, "a numeric type");
+  if constexpr (std::is_floating_point<T>::value)
+  {
+    static_assert(sizeof(T) == 4 || sizeof(T) == 8, "float or double");
+    return sizeof(T) == 4 ? ScalarType::Float32 : ScalarType::Float64;
+  }
+  else if constexpr (sizeof(T) == 1)
+  {
+    return std::is_signed<T>::value ? ScalarType::Int8 : ScalarType::UInt8;
+  }
+  else if constexpr (sizeof(T) == 2)
+  {
+    return std::is_signed<T>::value ? ScalarType::Int16 : ScalarType::UInt16;
+  }
+  else if constexpr (sizeof(T) == 4)
+  {
+    return std::is_signed<T>::value ? ScalarType::Int32 : ScalarType::UInt32;
+  }
+  else
+  {
+    static_assert(sizeof(T) == 8, "at most 64 bits");
+    return std::is_signed<T>::value ? ScalarType::Int64 : ScalarType::UInt64;
+  }
+}
+
+/// Whether values of `type` may be NaN or infinite (the floating-point types).
+inline bool isFloatingPoint(ScalarType type)
+{
+  return type == ScalarType::Float32 || type == ScalarType::Float64;
+}
+
+/// Bytes per voxel of `type`.
+inline std::size_t scalarSize(ScalarType type)
+{
+  switch (type)
+  {
+    case ScalarType::UInt8:
+    case ScalarType::Int8:
+      return 1;
+    case ScalarType::Int16:
+    case ScalarType::UInt16:
+      return 2;
+    case ScalarType::Float32:
+    case ScalarType::Int32:
+    case ScalarType::UInt32:
+      return 4;
+    default:
+      return 8;
+  }
+}
 
 /// A non-owning view of a one-component scalar volume, x fastest in memory. Every axis must
 /// have at least two samples.
@@ -446,6 +567,18 @@ auto dispatchField(const VolumeView& view, Functor&& f)
       return f(Field<std::uint16_t>(view));
     case ScalarType::Float32:
       return f(Field<float>(view));
+    case ScalarType::Int8:
+      return f(Field<std::int8_t>(view));
+    case ScalarType::Int32:
+      return f(Field<std::int32_t>(view));
+    case ScalarType::UInt32:
+      return f(Field<std::uint32_t>(view));
+    case ScalarType::Int64:
+      return f(Field<std::int64_t>(view));
+    case ScalarType::UInt64:
+      return f(Field<std::uint64_t>(view));
+    case ScalarType::Float64:
+      return f(Field<double>(view));
     case ScalarType::UInt8:
     default:
       return f(Field<std::uint8_t>(view));

@@ -11,6 +11,7 @@ set(rendering_tests
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
   TestHybridVolumeRealData
+  TestHybridVolumeScalarTypes
   TestHybridVolumeSettings
   TestHybridVolumeViewports)
 set(rendering_test_sources)
@@ -63,6 +64,7 @@ hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
 hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
+hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms

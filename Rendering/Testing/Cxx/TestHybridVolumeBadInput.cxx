@@ -2,9 +2,8 @@
 // drawn, nothing crashes, and the next valid frame renders normally.
 #include "hvTestScenes.h"
 
-#include "vtkDoubleArray.h"
+#include "vtkBitArray.h"
 #include "vtkFloatArray.h"
-#include "vtkIntArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkUnsignedCharArray.h"
@@ -85,8 +84,7 @@ int TestHybridVolumeBadInput(int, char*[])
   };
   vtkNew<vtkUnsignedCharArray> threeComponents;
   threeComponents->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> doubles;
-  vtkNew<vtkIntArray> ints;
+  vtkNew<vtkBitArray> bits;
   vtkNew<vtkUnsignedCharArray> flat;
   auto empty = vtkSmartPointer<vtkImageData>::New();
   empty->SetExtent(0, -1, 0, -1, 0, -1);
@@ -96,8 +94,7 @@ int TestHybridVolumeBadInput(int, char*[])
     { "empty extent", empty, "empty extent" },
     { "one slice", makeImage(8, 8, 1, flat), "at least 2" },
     { "three components", makeImage(8, 8, 8, threeComponents), "3 components" },
-    { "double scalars", makeImage(8, 8, 8, doubles), "type double" },
-    { "int scalars", makeImage(8, 8, 8, ints), "type int" },
+    { "bit scalars", makeImage(8, 8, 8, bits), "type bit" },
   };
   for (const Case& c : cases)
   {

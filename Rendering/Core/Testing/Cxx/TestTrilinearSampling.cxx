@@ -6,26 +6,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <type_traits>
 #include <vector>
 
 namespace
 {
-template <typename T>
-hv::ScalarType scalarTypeOf()
-{
-  if (std::is_same<T, std::int16_t>::value)
-  {
-    return hv::ScalarType::Int16;
-  }
-  if (std::is_same<T, std::uint16_t>::value)
-  {
-    return hv::ScalarType::UInt16;
-  }
-  return std::is_same<T, float>::value ? hv::ScalarType::Float32 : hv::ScalarType::UInt8;
-}
-
 /// gradient() (32 reads in the interior) against its definition, interpolatedGridGradient()
 /// (the eight grid points' central differences, weighted), at random points of a random volume of
 /// type T whose cells are interior, at the border and outside: equal within float rounding.
@@ -41,7 +28,7 @@ int checkFastGradient(double scale)
   {
     v = static_cast<T>(value(random));
   }
-  const hv::VolumeView view{ voxels.data(), scalarTypeOf<T>(), dims };
+  const hv::VolumeView view{ voxels.data(), hv::scalarTypeFor<T>(), dims };
   const hv::Field<T> field(view);
   std::uniform_real_distribution<float> x(-0.5f, dims.x - 0.5f);
   std::uniform_real_distribution<float> y(-0.5f, dims.y - 0.5f);
@@ -82,6 +69,88 @@ int checkFastGradient(double scale)
       HV_CHECK_NEAR(fast[axis], definition[axis], 1e-6 * scale);
     }
   }
+  return failures;
+}
+
+/// Field<T> of one type: a 3x2x2 volume whose voxels are i + 3 j + 6 k (times `scale`, plus
+/// `offset`) read back by value(), sample<float> and sample<double> through dispatchField (the
+/// view's type picks T); a negative offset for the signed types.
+template <typename T>
+int checkType(double scale, double offset)
+{
+  int failures = 0;
+  std::vector<T> voxels(12);
+  for (int n = 0; n < 12; ++n)
+  {
+    voxels[n] = static_cast<T>(offset + scale * n);
+  }
+  const hv::VolumeView view{ voxels.data(), hv::scalarTypeFor<T>(), { 3, 2, 2 } };
+  const double at = hv::dispatchField(view,
+    [](const auto& f) { return static_cast<double>(f.value(2, 1, 1)); });
+  HV_CHECK_NEAR(at, static_cast<float>(offset + scale * 11), 0.0);
+  // f = offset + scale (x + 3 y + 6 z): exact at (1.5, 0.5, 0.25) in double, within float
+  // rounding in float.
+  const double expected = offset + scale * (1.5 + 1.5 + 1.5);
+  const double inDouble = hv::dispatchField(
+    view, [](const auto& f) { return f.sample(glm::dvec3(1.5, 0.5, 0.25)); });
+  HV_CHECK_NEAR(inDouble, expected, 1e-12 * std::max(std::abs(expected), 1.0));
+  const double inFloat = hv::dispatchField(
+    view, [](const auto& f) { return static_cast<double>(f.sample(glm::vec3(1.5f, 0.5f, 0.25f))); });
+  HV_CHECK_NEAR(inFloat, expected, 1e-6 * (std::abs(offset) + 12 * scale));
+  // The gradient is (1, 3, 6) scale everywhere (one-sided at the border).
+  const glm::vec3 g = hv::dispatchField(
+    view, [](const auto& f) { return f.gradient(glm::vec3(0.5f, 0.5f, 0.5f)); });
+  HV_CHECK_NEAR(g.x, scale, 1e-6 * scale);
+  HV_CHECK_NEAR(g.y, 3.0 * scale, 3e-6 * scale);
+  HV_CHECK_NEAR(g.z, 6.0 * scale, 6e-6 * scale);
+  return failures;
+}
+
+int checkTypes()
+{
+  int failures = 0;
+  failures += checkType<std::uint8_t>(20.0, 10.0);
+  failures += checkType<std::int8_t>(20.0, -110.0);
+  failures += checkType<std::int16_t>(2000.0, -11000.0);
+  failures += checkType<std::uint16_t>(5000.0, 3.0);
+  failures += checkType<std::int32_t>(1.0e8, -5.5e8);
+  failures += checkType<std::uint32_t>(3.0e8, 7.0);
+  failures += checkType<std::int64_t>(1.0e17, -5.5e17);
+  failures += checkType<std::uint64_t>(1.5e18, 11.0);
+  failures += checkType<float>(0.25f, -1.5f);
+  failures += checkType<double>(1e30, -5e30);
+
+  // The reference reads a double volume in double: a step of 2^-40 above 1, which float rounds
+  // away, survives sample<double>.
+  std::vector<double> fine(8, 1.0);
+  fine[1] = 1.0 + std::ldexp(1.0, -40);
+  const hv::Field<double> fineField(hv::VolumeView{ fine.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
+  HV_CHECK(fineField.sample(glm::dvec3(1.0, 0.0, 0.0)) == fine[1]);
+  HV_CHECK(fineField.sample(glm::dvec3(0.5, 0.0, 0.0)) == 1.0 + std::ldexp(1.0, -41));
+  HV_CHECK(fineField.sample(glm::vec3(1.0f, 0.0f, 0.0f)) == 1.0f);
+
+  // Beyond float's range too (the mapper refuses such data; the reference reads it).
+  std::vector<double> huge(8, 1e300);
+  huge[1] = -1e300;
+  const hv::Field<double> hugeField(hv::VolumeView{ huge.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
+  HV_CHECK_NEAR(hugeField.sample(glm::dvec3(0.25, 0.0, 0.0)), 0.5e300, 1e285);
+
+  // A 64-bit integer reads exactly in double up to 2^53 (float keeps 24 bits).
+  std::vector<std::int64_t> big(8, 0);
+  big[7] = (std::int64_t(1) << 53) - 1;
+  const hv::Field<std::int64_t> bigField(hv::VolumeView{ big.data(), hv::ScalarType::Int64, { 2, 2, 2 } });
+  HV_CHECK(bigField.sample(glm::dvec3(1.0, 1.0, 1.0)) == static_cast<double>(big[7]));
+
+  // NaN and infinities in double data read as such (the callers treat them as empty).
+  std::vector<double> special(8, 0.0);
+  special[0] = std::numeric_limits<double>::quiet_NaN();
+  special[7] = std::numeric_limits<double>::infinity();
+  const hv::Field<double> specialField(
+    hv::VolumeView{ special.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
+  HV_CHECK(std::isnan(specialField.sample(glm::dvec3(0.5, 0.5, 0.5))));
+  HV_CHECK(std::isnan(specialField.sample(glm::vec3(0.5f, 0.5f, 0.5f))));
+  HV_CHECK(!std::isfinite(specialField.sample(glm::vec3(1.0f, 1.0f, 1.0f))));
+  HV_CHECK(std::isinf(specialField.value(1, 1, 1)));
   return failures;
 }
 }
@@ -149,7 +218,14 @@ int TestTrilinearSampling(int, char*[])
     });
   HV_CHECK_NEAR(wideValue, 60000.0, 1e-2);
 
+  failures += checkTypes();
   failures += checkFastGradient<std::uint8_t>(255.0);
+  failures += checkFastGradient<std::int8_t>(127.0);
+  failures += checkFastGradient<std::int32_t>(2.0e9);
+  failures += checkFastGradient<std::uint32_t>(4.0e9);
+  failures += checkFastGradient<std::int64_t>(9.0e18);
+  failures += checkFastGradient<std::uint64_t>(1.8e19);
+  failures += checkFastGradient<double>(1e30);
   failures += checkFastGradient<std::int16_t>(32767.0);
   failures += checkFastGradient<std::uint16_t>(65535.0);
   failures += checkFastGradient<float>(1e30);
