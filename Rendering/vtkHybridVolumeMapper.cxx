@@ -338,7 +338,8 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   in.PassOneVisible = hv::brickVisibility(
     in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
   in.PassOne->SetBrickFaces(
-    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin));
+    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin,
+      in.Data.view.boxMargin));
   in.VisibilityTableTime = in.TableBuildTime;
   in.VisibilityBricksTime = in.BricksBuildTime;
 }
@@ -354,7 +355,7 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   // No ray through the volume is longer than its diagonal: a step of diagonal / maximum keeps
   // every ray within MaximumSamplesPerRay.
   const double diagonal =
-    glm::length(glm::dmat3(indexToWorld) * glm::dvec3(in.Data.view.dims - 1));
+    glm::length(glm::dmat3(indexToWorld) * (in.Data.view.boxHigh() - in.Data.view.boxLow()));
   const double step = std::max(requested, diagonal / this->MaximumSamplesPerRay);
   if (step > requested && requested != this->WarnedSampleDistance)
   {
@@ -633,12 +634,14 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
 
   this->UpdateVolume(image, scalars);
-  const double largest = std::max(std::abs(in.Data.scalarRange[0]), std::abs(in.Data.scalarRange[1]));
+  const double largest =
+    std::max(std::abs(in.Data.scalarRange[0]), std::abs(in.Data.scalarRange[1]));
   if (!(largest <= std::numeric_limits<float>::max()))
   {
     // The ray caster samples in float: such values would read as infinite.
-    vtkErrorMacro(<< "Cannot render: the scalars '" << (scalars->GetName() ? scalars->GetName() : "")
-                  << "' reach " << largest << ", beyond the range of float ("
+    vtkErrorMacro(<< "Cannot render: the scalars '"
+                  << (scalars->GetName() ? scalars->GetName() : "") << "' reach " << largest
+                  << ", beyond the range of float ("
                   << std::numeric_limits<float>::max()
                   << ") in which the ray caster samples: rescale them.");
     return;

@@ -23,9 +23,9 @@
  * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
  *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
  *
- * Input: vtkImageData with one-component point scalars of any numeric type (signed char, char,
- * unsigned char, short, unsigned short, int, unsigned int, long, unsigned long, long long,
- * unsigned long long, vtkIdType, float, double), read in place, values used as they are (no
+ * Input: vtkImageData with one-component point or cell scalars of any numeric type (signed char,
+ * char, unsigned char, short, unsigned short, int, unsigned int, long, unsigned long, long
+ * long, unsigned long long, vtkIdType, float, double), read in place, values used as they are (no
  * rescaling). Pass 2 samples every type in float: exact for the 8- and 16-bit types and for
  * integers up to 2^24; larger integers and doubles keep float's 24 significant bits (a relative
  * rounding of at most 6e-8 of the value, so data whose range is tiny against its magnitude, such
@@ -33,7 +33,14 @@
  * with an error. The reference (vtkHybridVolumeReference) reads every type in double. Pass 1's
  * scalar slices and the interaction preview upload 8-bit data as it is, 16-bit data normalized
  * and every other type as a float copy. NaN and infinite float and double voxels add nothing
- * (they are counted, and a warning says how many, once per input). Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * (they are counted, and a warning says how many, once per input). The scalars are those
+ * vtkVolumeMapper's ScalarMode and SelectScalarArray (by name or id) pick: point data, or cell
+ * data (at least 2 cells per axis), which is defined as VTK's GPU mapper renders it: each cell's
+ * value is a sample at the cell centre, the field is their trilinear interpolation and, in the
+ * outer half cells between the outermost centres and the image's point bounds, that of the
+ * nearest point of the centres' box (clamped); the volume spans the point bounds. (Iso-surfaces
+ * of cell data end at the outermost centres; the preview's slices span them along the stack
+ * axis.) Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;

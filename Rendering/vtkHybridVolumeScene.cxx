@@ -190,9 +190,16 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "the input has no scalars to render";
   }
-  if (cellFlag)
+  if (cellFlag == 2)
   {
-    return "the input's scalars are cell data: point scalars are needed";
+    return "the selected scalars are field data of the image, neither point nor cell data";
+  }
+  if (cellFlag == 1 && (dims[0] < 3 || dims[1] < 3 || dims[2] < 3))
+  {
+    std::ostringstream s;
+    s << "the input's scalars are cell data over " << dims[0] - 1 << " x " << dims[1] - 1 << " x "
+      << dims[2] - 1 << " cells: at least 2 along each axis are needed";
+    return s.str();
   }
   if (scalars->GetNumberOfComponents() != 1)
   {
@@ -210,9 +217,13 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
          "signed and unsigned variants, float or double)";
     return s.str();
   }
-  if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+  const vtkIdType expected = cellFlag == 1
+    ? static_cast<vtkIdType>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1)
+    : static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (scalars->GetNumberOfTuples() != expected)
   {
-    return "the number of scalars does not match the image dimensions";
+    return cellFlag == 1 ? "the number of cell scalars does not match the image's cells"
+                         : "the number of scalars does not match the image dimensions";
   }
   const double* spacing = image->GetSpacing();
   const double* origin = image->GetOrigin();
@@ -284,6 +295,15 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   return std::string();
 }
 
+bool isCellData(vtkImageData* image, vtkDataArray* scalars)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const vtkIdType points = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  return scalars->GetNumberOfTuples() != points &&
+    scalars->GetNumberOfTuples() == image->GetNumberOfCells();
+}
+
 VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
 {
   VolumeData data;
@@ -291,7 +311,12 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
   image->GetDimensions(dims);
   data.view.data = scalars->GetVoidPointer(0);
   scalarTypeOf(scalars->GetDataType(), data.view.type);
-  data.view.dims = glm::ivec3(dims[0], dims[1], dims[2]);
+  // Cell data: a sample at each cell centre, half a cell in from the points; the volume's box is
+  // still the image's point bounds (the outer half cells clamped), as VTK's GPU mapper has it.
+  data.cellData = isCellData(image, scalars);
+  const int cells = data.cellData ? 1 : 0;
+  data.view.dims = glm::ivec3(dims[0] - cells, dims[1] - cells, dims[2] - cells);
+  data.view.boxMargin = data.cellData ? 0.5 : 0.0;
   if (hv::isFloatingPoint(data.view.type))
   {
     // The range of the finite values (non-finite voxels add nothing), and how many others.
@@ -340,7 +365,7 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
     {
       const double d = direction->GetElement(row, col) * spacing[col];
       data.indexToData[col][row] = d;
-      offset += d * extent[2 * col];
+      offset += d * (extent[2 * col] + (data.cellData ? 0.5 : 0.0));
     }
     data.indexToData[3][row] = offset;
   }

@@ -32,7 +32,8 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
- * one-component point scalars of any numeric type (scalarTypeOf), composite blending (and
+ * one-component point or cell scalars of any numeric type (scalarTypeOf; the mapper's scalar mode
+ * and array selection pick them; cell data needs 2 cells per axis), composite blending (and
  * iso-surface blending with at least one iso value, where `allowIsoSurface`), no cropping, no
  * clipping planes, 1D transfer functions (RGB or gray colour), no gradient opacity.
  */
@@ -44,13 +45,19 @@ struct VolumeData
 {
   hv::VolumeView view;
   double scalarRange[2] = { 0.0, 1.0 };
-  /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)).
+  /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)),
+  /// plus half a cell for cell data (its samples sit at the cell centres).
   glm::dmat4 indexToData{ 1.0 };
+  /// The scalars are cell data: view.dims are the image's cells, view.boxMargin 1/2.
+  bool cellData = false;
   /// Voxels whose value is NaN or infinite (float and double data); scalarRange is that of the
   /// others.
   long long nonFiniteCount = 0;
 };
 VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
+
+/// Whether `scalars` (found by findInputProblem) are cell data of `image`: one per cell.
+bool isCellData(vtkImageData* image, vtkDataArray* scalars);
 
 /// Voxel index space to world (the volume's matrix included).
 glm::dmat4 indexToWorld(vtkVolume* volume, const VolumeData& data);

@@ -93,8 +93,8 @@ std::string vtkHybridVolumeSlicePass::UploadTextures(
       {
         for (std::size_t i = 0; i < count; ++i)
         {
-          normalized[i] =
-            static_cast<std::uint16_t>(std::lround((static_cast<double>(values[i]) - low) * toUnit));
+          const double value = static_cast<double>(values[i]);
+          normalized[i] = static_cast<std::uint16_t>(std::lround((value - low) * toUnit));
         }
       };
       if (v.type == hv::ScalarType::Int16)
@@ -228,6 +228,7 @@ std::string vtkHybridVolumeSlicePass::DrawSlices(vtkOpenGLRenderWindow* window, 
   program->SetUniformi("stackAxis", axis);
   program->SetUniformf("firstSlice", static_cast<float>(first));
   program->SetUniformf("sliceStep", static_cast<float>(step));
+  program->SetUniformf("boxMargin", static_cast<float>(voxels.view.boxMargin));
   this->ScalarTexture->Activate();
   this->TransferTexture->Activate();
   program->SetUniformi("scalars", this->ScalarTexture->GetTextureUnit());

@@ -224,7 +224,7 @@ std::vector<std::uint8_t> brickVisibility(
 }
 
 std::vector<float> visibleBrickFaces(const BrickLevel& level, const glm::ivec3& dims,
-  const std::vector<std::uint8_t>& visible, double margin)
+  const std::vector<std::uint8_t>& visible, double margin, double boxMargin)
 {
   std::vector<float> triangles;
   if (visible.size() != level.count())
@@ -251,8 +251,11 @@ std::vector<float> visibleBrickFaces(const BrickLevel& level, const glm::ivec3& 
         glm::dvec3 lo;
         glm::dvec3 hi;
         level.box(brick, dims, lo, hi);
-        lo -= margin;
-        hi += margin;
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          lo[axis] -= margin + (brick[axis] == 0 ? boxMargin : 0.0);
+          hi[axis] += margin + (brick[axis] == n[axis] - 1 ? boxMargin : 0.0);
+        }
         for (int axis = 0; axis < 3; ++axis)
         {
           for (int side = 0; side < 2; ++side)

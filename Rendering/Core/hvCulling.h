@@ -115,9 +115,12 @@ HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> brickVisibility(
  * visible bricks is left out), as triangles: 9 floats (three index-space vertices) each, every
  * brick box grown by `margin` index units so that a pixel whose ray grazes the region is
  * covered. The first and last face a ray meets are where it enters and leaves visible material.
+ * Where the volume's box reaches `boxMargin` beyond its outermost samples (VolumeView::boxMargin,
+ * cell data), the bricks at the grid's border reach as far: the clamped rim is theirs.
  */
 HVRENDERINGCORE_EXPORT std::vector<float> visibleBrickFaces(const BrickLevel& level,
-  const glm::ivec3& dims, const std::vector<std::uint8_t>& visible, double margin);
+  const glm::ivec3& dims, const std::vector<std::uint8_t>& visible, double margin,
+  double boxMargin = 0.0);
 
 /**
  * For each pair (lowBin <= highBin), the largest of binMaxOpacity[lowBin..highBin]: the largest

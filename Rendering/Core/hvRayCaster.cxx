@@ -70,7 +70,8 @@ public:
     , View(frame.worldToNdc, frame.width, frame.height)
     , WorldToIndex(glm::inverse(frame.indexToWorld))
     , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
-    , BoxMax(glm::dvec3(frame.volume.dims - 1))
+    , BoxLow(frame.volume.boxLow())
+    , BoxMax(frame.volume.boxHigh())
     , Shading(frame.shading)
   {
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
@@ -84,7 +85,7 @@ public:
     indexDirection = glm::dmat3(this->WorldToIndex) * ray.direction;
     double tEnter = 0.0;
     double tExit = 0.0;
-    if (!clipSegmentToBox(indexOrigin, indexDirection, glm::dvec3(0.0), this->BoxMax, 0.0,
+    if (!clipSegmentToBox(indexOrigin, indexDirection, this->BoxLow, this->BoxMax, 0.0,
           ray.length, tEnter, tExit))
     {
       return false;
@@ -131,8 +132,8 @@ public:
       double grownEnter = 0.0;
       double grownExit = 0.0;
       const glm::dvec3 grow(b.faceMargin);
-      if (clipSegmentToBox(
-            origin, indexDirection, -grow, this->BoxMax + grow, 0.0, ray.length, grownEnter, grownExit))
+      if (clipSegmentToBox(origin, indexDirection, this->BoxLow - grow, this->BoxMax + grow, 0.0,
+            ray.length, grownEnter, grownExit))
       {
         nearOpen = nearOpen || grownEnter <= 0.0;
         farOpen = farOpen || grownExit >= ray.length;
@@ -249,8 +250,18 @@ public:
       return;
     }
     ++stats.raysCast;
+    // The cells' walk stays within the samples' box: where the box reaches beyond it (cell
+    // data), the clamped rim holds no surface.
+    double start = seg.start;
+    double stop = seg.stop;
+    if (this->Frame.volume.boxMargin > 0.0 &&
+      !clipSegmentToBox(origin, direction, glm::dvec3(0.0), glm::dvec3(field.dims() - 1),
+        seg.start, seg.stop, start, stop))
+    {
+      return;
+    }
     const IsoHit hit = firstIsoCrossing(
-      field, origin, direction, seg.start, seg.stop, this->Frame.isoValues, this->Frame.isoCount);
+      field, origin, direction, start, stop, this->Frame.isoValues, this->Frame.isoCount);
     stats.cellsVisited += hit.cells;
     if (!hit.found)
     {
@@ -554,6 +565,7 @@ private:
   ViewGeometry View;
   glm::dmat4 WorldToIndex;
   glm::mat3 GradientToWorld;
+  glm::dvec3 BoxLow; ///< the volume's box in index space (VolumeView::boxLow, boxHigh)
   glm::dvec3 BoxMax;
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
 };

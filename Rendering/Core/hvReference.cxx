@@ -26,7 +26,8 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
   const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld, double step,
   double minimumGradient, int py, float* rgb)
 {
-  const glm::dvec3 boxMax(frame.volume.dims - 1);
+  const glm::dvec3 boxLow = frame.volume.boxLow();
+  const glm::dvec3 boxMax = frame.volume.boxHigh();
   for (int px = 0; px < frame.width; ++px)
   {
     const std::size_t pixel = static_cast<std::size_t>(py) * frame.width + px;
@@ -37,7 +38,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
     double tEnter = 0.0;
     double tExit = 0.0;
     if (clipSegmentToBox(
-          origin, direction, glm::dvec3(0.0), boxMax, 0.0, ray.length, tEnter, tExit))
+          origin, direction, boxLow, boxMax, 0.0, ray.length, tEnter, tExit))
     {
       if (frame.sceneDepth && frame.sceneDepth[pixel] < 1.0f)
       {

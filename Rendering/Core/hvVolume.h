@@ -240,6 +240,14 @@ struct VolumeView
   const void* data = nullptr;
   ScalarType type = ScalarType::UInt8;
   glm::ivec3 dims{ 0 };
+  /// Index units by which the volume's box reaches beyond its outermost samples on every side;
+  /// the field there is that of the nearest point of the samples' box (Field clamps). 0: the box
+  /// is [0, dims - 1] (point data); 0.5 for cell data, whose samples sit at the cell centres and
+  /// whose box is the image's point bounds, [-1/2, dims - 1/2].
+  double boxMargin = 0.0;
+
+  glm::dvec3 boxLow() const { return glm::dvec3(-this->boxMargin); }
+  glm::dvec3 boxHigh() const { return glm::dvec3(this->dims - 1) + this->boxMargin; }
 };
 
 /**

@@ -10,6 +10,7 @@ uniform vec3 dims;         // voxel counts
 uniform int stackAxis;     // 0, 1 or 2
 uniform float firstSlice;  // index coordinate of instance 0 along the stack axis
 uniform float sliceStep;   // index distance between consecutive instances (signed: draw order)
+uniform float boxMargin;   // index units the volume's box reaches beyond the voxels (cell data)
 
 out vec3 textureCoord;
 out vec3 worldPosition;
@@ -24,8 +25,9 @@ void main()
   int axisV = (stackAxis + 2) - 3 * ((stackAxis + 2) / 3);
   vec3 p = vec3(0.0);
   p[stackAxis] = firstSlice + float(gl_InstanceID) * sliceStep;
-  p[axisU] = u * (dims[axisU] - 1.0);
-  p[axisV] = v * (dims[axisV] - 1.0);
+  // Across the whole box: beyond the voxels (cell data's outer half cells) the texture clamps.
+  p[axisU] = u * (dims[axisU] - 1.0 + 2.0 * boxMargin) - boxMargin;
+  p[axisV] = v * (dims[axisV] - 1.0 + 2.0 * boxMargin) - boxMargin;
   // Texel centres hold the voxels: index i sits at (i + 1/2) / n.
   textureCoord = (p + 0.5) / dims;
   worldPosition = (indexToWorld * vec4(p, 1.0)).xyz;

@@ -3,6 +3,7 @@
 # Xvfb (see the README).
 set(rendering_tests
   TestHybridVolumeBadInput
+  TestHybridVolumeCellData
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
   TestHybridVolumePassOneSampling
@@ -27,9 +28,10 @@ target_link_libraries(hvRenderingTests PRIVATE
   HybridVolume::Filters
   VTK::InteractionStyle
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
-  VTK::TestingRendering)
-vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::TestingCore VTK::TestingRendering)
+vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingVolumeOpenGL2)
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -65,6 +67,7 @@ hybridvolume_rendering_test(TestHybridVolumeSettings TestHybridVolumeSettings)
 hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
 hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
+hybridvolume_rendering_test(TestHybridVolumeCellData TestHybridVolumeCellData)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms

@@ -254,8 +254,8 @@ int TestHybridVolumeScalarTypes(int, char*[])
     const bool identical = sameBits(rd.image, rf.image);
     std::cout << "double with NaN and infinities, scale " << scale << ": " << rd.psnr
               << " dB against its reference, "
-              << (identical ? "bit-identical to" : "DIFFERENT from") << " float; warning: "
-              << warning << "\n";
+              << (identical ? "bit-identical to" : "DIFFERENT from")
+              << " float; warning: " << warning << "\n";
     if (!rd.error.empty() || rd.psnr < 40.0 || !identical ||
       warning.find("non-finite") == std::string::npos)
     {

@@ -55,10 +55,9 @@ int checkFastGradient(double scale)
     auto at = [&](int a, int b, int c)
     { return field.value(index[0] + a, index[1] + b, index[2] + c); };
     auto lerp = [](float a, float b, float t) { return a + t * (b - a); };
-    const float expected = lerp(lerp(lerp(at(0, 0, 0), at(1, 0, 0), w[0]),
-                                  lerp(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]),
-      lerp(lerp(at(0, 0, 1), at(1, 0, 1), w[0]), lerp(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]),
-      w[2]);
+    const float expected = lerp(
+      lerp(lerp(at(0, 0, 0), at(1, 0, 0), w[0]), lerp(at(0, 1, 0), at(1, 1, 0), w[0]), w[1]),
+      lerp(lerp(at(0, 0, 1), at(1, 0, 1), w[0]), lerp(at(0, 1, 1), at(1, 1, 1), w[0]), w[1]), w[2]);
     const float sampled = field.sample(p);
     HV_CHECK(std::memcmp(&sampled, &expected, sizeof(float)) == 0);
 
@@ -85,21 +84,21 @@ int checkType(double scale, double offset)
     voxels[n] = static_cast<T>(offset + scale * n);
   }
   const hv::VolumeView view{ voxels.data(), hv::scalarTypeFor<T>(), { 3, 2, 2 } };
-  const double at = hv::dispatchField(view,
-    [](const auto& f) { return static_cast<double>(f.value(2, 1, 1)); });
+  const double at =
+    hv::dispatchField(view, [](const auto& f) { return static_cast<double>(f.value(2, 1, 1)); });
   HV_CHECK_NEAR(at, static_cast<float>(offset + scale * 11), 0.0);
   // f = offset + scale (x + 3 y + 6 z): exact at (1.5, 0.5, 0.25) in double, within float
   // rounding in float.
   const double expected = offset + scale * (1.5 + 1.5 + 1.5);
-  const double inDouble = hv::dispatchField(
-    view, [](const auto& f) { return f.sample(glm::dvec3(1.5, 0.5, 0.25)); });
+  const double inDouble =
+    hv::dispatchField(view, [](const auto& f) { return f.sample(glm::dvec3(1.5, 0.5, 0.25)); });
   HV_CHECK_NEAR(inDouble, expected, 1e-12 * std::max(std::abs(expected), 1.0));
-  const double inFloat = hv::dispatchField(
-    view, [](const auto& f) { return static_cast<double>(f.sample(glm::vec3(1.5f, 0.5f, 0.25f))); });
+  const double inFloat = hv::dispatchField(view,
+    [](const auto& f) { return static_cast<double>(f.sample(glm::vec3(1.5f, 0.5f, 0.25f))); });
   HV_CHECK_NEAR(inFloat, expected, 1e-6 * (std::abs(offset) + 12 * scale));
   // The gradient is (1, 3, 6) scale everywhere (one-sided at the border).
-  const glm::vec3 g = hv::dispatchField(
-    view, [](const auto& f) { return f.gradient(glm::vec3(0.5f, 0.5f, 0.5f)); });
+  const glm::vec3 g =
+    hv::dispatchField(view, [](const auto& f) { return f.gradient(glm::vec3(0.5f, 0.5f, 0.5f)); });
   HV_CHECK_NEAR(g.x, scale, 1e-6 * scale);
   HV_CHECK_NEAR(g.y, 3.0 * scale, 3e-6 * scale);
   HV_CHECK_NEAR(g.z, 6.0 * scale, 6e-6 * scale);
@@ -124,7 +123,8 @@ int checkTypes()
   // away, survives sample<double>.
   std::vector<double> fine(8, 1.0);
   fine[1] = 1.0 + std::ldexp(1.0, -40);
-  const hv::Field<double> fineField(hv::VolumeView{ fine.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
+  const hv::Field<double> fineField(
+    hv::VolumeView{ fine.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
   HV_CHECK(fineField.sample(glm::dvec3(1.0, 0.0, 0.0)) == fine[1]);
   HV_CHECK(fineField.sample(glm::dvec3(0.5, 0.0, 0.0)) == 1.0 + std::ldexp(1.0, -41));
   HV_CHECK(fineField.sample(glm::vec3(1.0f, 0.0f, 0.0f)) == 1.0f);
@@ -132,13 +132,15 @@ int checkTypes()
   // Beyond float's range too (the mapper refuses such data; the reference reads it).
   std::vector<double> huge(8, 1e300);
   huge[1] = -1e300;
-  const hv::Field<double> hugeField(hv::VolumeView{ huge.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
+  const hv::Field<double> hugeField(
+    hv::VolumeView{ huge.data(), hv::ScalarType::Float64, { 2, 2, 2 } });
   HV_CHECK_NEAR(hugeField.sample(glm::dvec3(0.25, 0.0, 0.0)), 0.5e300, 1e285);
 
   // A 64-bit integer reads exactly in double up to 2^53 (float keeps 24 bits).
   std::vector<std::int64_t> big(8, 0);
   big[7] = (std::int64_t(1) << 53) - 1;
-  const hv::Field<std::int64_t> bigField(hv::VolumeView{ big.data(), hv::ScalarType::Int64, { 2, 2, 2 } });
+  const hv::Field<std::int64_t> bigField(
+    hv::VolumeView{ big.data(), hv::ScalarType::Int64, { 2, 2, 2 } });
   HV_CHECK(bigField.sample(glm::dvec3(1.0, 1.0, 1.0)) == static_cast<double>(big[7]));
 
   // NaN and infinities in double data read as such (the callers treat them as empty).
