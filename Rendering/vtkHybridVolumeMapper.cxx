@@ -106,6 +106,7 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
+  hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -280,15 +281,17 @@ bool lightsAreOneHeadlight(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scalars)
+void vtkHybridVolumeMapper::UpdateVolume(
+  vtkImageData* image, vtkDataArray* scalars, int mainComponent)
 {
   vtkInternals& in = *this->Internals;
   const vtkMTimeType inputTime = std::max(image->GetMTime(), scalars->GetMTime());
-  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime)
+  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime ||
+    in.Data.mainComponent != mainComponent)
   {
     in.Input = image;
     in.Scalars = scalars;
-    in.Data = hvvtk::describeVolume(image, scalars);
+    in.Data = hvvtk::describeVolume(image, scalars, mainComponent);
     in.SlicePass->ScalarsModified();
     in.VolumeBuilt.Modified();
     in.VolumeBuildTime = in.VolumeBuilt.GetMTime();
@@ -387,6 +390,17 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
+  if (in.Data.components == 2)
+  {
+    // Dependent components: the colour function over component 0's range (the table above gives
+    // the opacity of component 1; its colour is not used).
+    const double* range = in.Data.componentRanges[0];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> none(TransferTableSize, 0.0f);
+    in.ColorTable.build(colorFloat.data(), none.data(), TransferTableSize, range[0], range[1],
+      step, property->GetScalarOpacityUnitDistance(0));
+  }
 
   // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
   in.IsoValues.clear();
@@ -633,7 +647,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkVolumeProperty* property = vol->GetProperty();
   vtkInternals& in = *this->Internals;
 
-  this->UpdateVolume(image, scalars);
+  this->UpdateVolume(image, scalars, hvvtk::opacityComponent(scalars, property));
   const double largest =
     std::max(std::abs(in.Data.scalarRange[0]), std::abs(in.Data.scalarRange[1]));
   if (!(largest <= std::numeric_limits<float>::max()))
@@ -691,6 +705,21 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.width = width;
   frame.height = height;
   frame.table = &in.Table;
+  if (in.Data.components == 2)
+  {
+    frame.colorComponents = 1;
+    frame.colorVolumes[0] = in.Data.componentViews[0];
+    frame.colorTable = &in.ColorTable;
+  }
+  else if (in.Data.components == 4)
+  {
+    frame.colorComponents = 3;
+    for (int c = 0; c < 3; ++c)
+    {
+      frame.colorVolumes[c] = in.Data.componentViews[c];
+    }
+    frame.colorScale = 1.0f / 255.0f;
+  }
   frame.shading.enabled = property->GetShade(0) != 0;
   frame.shading.ambient = static_cast<float>(property->GetAmbient(0));
   frame.shading.diffuse = static_cast<float>(property->GetDiffuse(0));

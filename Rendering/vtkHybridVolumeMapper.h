@@ -40,7 +40,15 @@
  * outer half cells between the outermost centres and the image's point bounds, that of the
  * nearest point of the centres' box (clamped); the volume spans the point bounds. (Iso-surfaces
  * of cell data end at the outermost centres; the preview's slices span them along the stack
- * axis.) Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * axis.) Components: one, or dependent components (IndependentComponentsOff) as VTK defines
+ * them: 2 components, the colour from component 0 through the colour function, the opacity and
+ * the shading's gradient from component 1 through the scalar opacity; 4 components (unsigned
+ * char), RGB from components 0-2 (divided by 255), the opacity and gradient from component 3.
+ * Each component is copied into a contiguous volume of its own; pass 2 pre-integrates the opacity
+ * component's opacity and takes the colour at the middle of each step; pass 1 and the skipping
+ * work on the opacity component (lossless, as the opacity depends on it alone). The preview
+ * colours by the opacity component. Independent components are not supported yet (an error).
+ * Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
@@ -405,7 +413,7 @@ private:
   vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;
   void operator=(const vtkHybridVolumeMapper&) = delete;
 
-  void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
+  void UpdateVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
   void UpdateBrickVisibility();

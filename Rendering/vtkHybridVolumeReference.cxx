@@ -135,7 +135,8 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.green = rgb[1];
   frame.blue = rgb[2];
 
-  const hvvtk::VolumeData data = hvvtk::describeVolume(image, scalars);
+  const hvvtk::VolumeData data =
+    hvvtk::describeVolume(image, scalars, hvvtk::opacityComponent(scalars, property));
   int width = 0;
   int height = 0;
   int x0 = 0;
@@ -156,6 +157,22 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.scalarRange[1] = data.scalarRange[1];
   const double* background = renderer->GetBackground();
   frame.background = glm::dvec3(background[0], background[1], background[2]);
+  // Dependent components: colour by component 0 through the colour function (2 components), or
+  // RGB components 0-2 of unsigned char data (4 components).
+  if (data.components == 2)
+  {
+    frame.colorComponents = 1;
+    frame.colorVolumes[0] = data.componentViews[0];
+  }
+  else if (data.components == 4)
+  {
+    frame.colorComponents = 3;
+    for (int c = 0; c < 3; ++c)
+    {
+      frame.colorVolumes[c] = data.componentViews[c];
+    }
+    frame.colorScale = 1.0 / 255.0;
+  }
   frame.stepFraction = this->StepFraction;
   frame.threads = this->NumberOfThreads;
 

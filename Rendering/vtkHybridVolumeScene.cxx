@@ -201,12 +201,30 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
       << dims[2] - 1 << " cells: at least 2 along each axis are needed";
     return s.str();
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  const int components = scalars->GetNumberOfComponents();
+  vtkVolumeProperty* volumeProperty = volume ? volume->GetProperty() : nullptr;
+  const bool independent = !volumeProperty || volumeProperty->GetIndependentComponents();
+  if (components != 1 && (independent || (components != 2 && components != 4)))
   {
     std::ostringstream s;
     s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-      << scalars->GetNumberOfComponents() << " components: only one is supported";
+      << components << " components";
+    if (independent)
+    {
+      s << " with IndependentComponents on: independent components are not supported (one "
+           "component, or 2 or 4 dependent components with IndependentComponentsOff)";
+    }
+    else
+    {
+      s << ": dependent components must be 2 or 4";
+    }
     return s.str();
+  }
+  if (components == 4 && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+  {
+    return std::string("4 dependent components (RGBA) must be unsigned char, as VTK requires; "
+                       "these are ") +
+      scalars->GetDataTypeAsString();
   }
   hv::ScalarType type;
   if (!scalarTypeOf(scalars->GetDataType(), type))
@@ -274,6 +292,10 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "the volume has no property";
   }
+  if (isoSurface && components > 1)
+  {
+    return "ISOSURFACE_BLEND is not supported with multi-component scalars";
+  }
   if (isoSurface && property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
     return "ISOSURFACE_BLEND needs at least one iso value "
@@ -304,56 +326,87 @@ bool isCellData(vtkImageData* image, vtkDataArray* scalars)
     scalars->GetNumberOfTuples() == image->GetNumberOfCells();
 }
 
-VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
+int opacityComponent(vtkDataArray* scalars, vtkVolumeProperty* property)
+{
+  const int n = scalars ? scalars->GetNumberOfComponents() : 1;
+  return n > 1 && property && !property->GetIndependentComponents() ? n - 1 : 0;
+}
+
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent)
 {
   VolumeData data;
   int dims[3];
   image->GetDimensions(dims);
-  data.view.data = scalars->GetVoidPointer(0);
-  scalarTypeOf(scalars->GetDataType(), data.view.type);
+  hv::ScalarType type = hv::ScalarType::UInt8;
+  scalarTypeOf(scalars->GetDataType(), type);
   // Cell data: a sample at each cell centre, half a cell in from the points; the volume's box is
   // still the image's point bounds (the outer half cells clamped), as VTK's GPU mapper has it.
   data.cellData = isCellData(image, scalars);
   const int cells = data.cellData ? 1 : 0;
-  data.view.dims = glm::ivec3(dims[0] - cells, dims[1] - cells, dims[2] - cells);
-  data.view.boxMargin = data.cellData ? 0.5 : 0.0;
-  if (hv::isFloatingPoint(data.view.type))
+  const glm::ivec3 sampleDims(dims[0] - cells, dims[1] - cells, dims[2] - cells);
+  data.components = std::min(std::max(scalars->GetNumberOfComponents(), 1), 4);
+  data.mainComponent = std::min(std::max(mainComponent, 0), data.components - 1);
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  for (int c = 0; c < data.components; ++c)
   {
-    // The range of the finite values (non-finite voxels add nothing), and how many others.
-    auto finiteRange = [&](const auto* values)
+    hv::VolumeView& view = data.componentViews[c];
+    vtkDataArray* values = scalars;
+    if (data.components > 1)
     {
-      const vtkIdType count = scalars->GetNumberOfTuples();
-      double low = std::numeric_limits<double>::infinity();
-      double high = -low;
-      for (vtkIdType i = 0; i < count; ++i)
+      // Each component contiguous, so that every sampling path reads it as one scalar.
+      vtkSmartPointer<vtkDataArray> copy =
+        vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+      copy->SetNumberOfComponents(1);
+      copy->SetNumberOfTuples(count);
+      copy->CopyComponent(0, scalars, c);
+      data.componentCopies.push_back(copy);
+      values = copy;
+    }
+    view.data = values->GetVoidPointer(0);
+    view.type = type;
+    view.dims = sampleDims;
+    view.boxMargin = data.cellData ? 0.5 : 0.0;
+    double* range = data.componentRanges[c];
+    if (hv::isFloatingPoint(type))
+    {
+      // The range of the finite values (non-finite voxels add nothing), and how many others.
+      auto finiteRange = [&](const auto* v)
       {
-        const double v = static_cast<double>(values[i]);
-        if (std::isfinite(v))
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
+        for (vtkIdType i = 0; i < count; ++i)
         {
-          low = std::min(low, v);
-          high = std::max(high, v);
+          const double x = static_cast<double>(v[i]);
+          if (std::isfinite(x))
+          {
+            low = std::min(low, x);
+            high = std::max(high, x);
+          }
+          else
+          {
+            ++data.nonFiniteCount;
+          }
         }
-        else
-        {
-          ++data.nonFiniteCount;
-        }
+        range[0] = low <= high ? low : 0.0;
+        range[1] = low <= high ? high : 1.0;
+      };
+      if (type == hv::ScalarType::Float32)
+      {
+        finiteRange(static_cast<const float*>(view.data));
       }
-      data.scalarRange[0] = low <= high ? low : 0.0;
-      data.scalarRange[1] = low <= high ? high : 1.0;
-    };
-    if (data.view.type == hv::ScalarType::Float32)
-    {
-      finiteRange(static_cast<const float*>(data.view.data));
+      else
+      {
+        finiteRange(static_cast<const double*>(view.data));
+      }
     }
     else
     {
-      finiteRange(static_cast<const double*>(data.view.data));
+      values->GetRange(range, 0);
     }
   }
-  else
-  {
-    scalars->GetRange(data.scalarRange, 0);
-  }
+  data.view = data.componentViews[data.mainComponent];
+  data.scalarRange[0] = data.componentRanges[data.mainComponent][0];
+  data.scalarRange[1] = data.componentRanges[data.mainComponent][1];
   const double* origin = image->GetOrigin();
   const double* spacing = image->GetSpacing();
   const int* extent = image->GetExtent();

@@ -7,10 +7,13 @@
 
 #include <glm/glm.hpp>
 
+#include "vtkDataArray.h"    // For the component copies
+#include "vtkSmartPointer.h" // For the component copies
+
 #include <chrono>
 #include <string>
+#include <vector>
 
-class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkRenderer;
@@ -50,11 +53,26 @@ struct VolumeData
   glm::dmat4 indexToData{ 1.0 };
   /// The scalars are cell data: view.dims are the image's cells, view.boxMargin 1/2.
   bool cellData = false;
-  /// Voxels whose value is NaN or infinite (float and double data); scalarRange is that of the
-  /// others.
+  /// Voxels whose value is NaN or infinite (float and double data, all components);
+  /// scalarRange is that of the others.
   long long nonFiniteCount = 0;
+  /// Multi-component scalars: each component as a volume of its own (a contiguous copy; the
+  /// scalars themselves where there is one component) and its range (of the finite values).
+  /// `view` and `scalarRange` are those of mainComponent: the component that gives the opacity,
+  /// the gradients and the skipping (the last one of dependent components).
+  int components = 1;
+  int mainComponent = 0;
+  hv::VolumeView componentViews[4];
+  double componentRanges[4][2] = { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } };
+  std::vector<vtkSmartPointer<vtkDataArray>> componentCopies;
 };
-VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
+/// The voxels of `image`'s `scalars` (1 to 4 components), `mainComponent` as `view`.
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent = 0);
+
+/// The component that gives the opacity: the last one of dependent components (VTK's
+/// definition: 2 components colour by the first, opacity by the second; 4 components RGB and
+/// opacity), else the first.
+int opacityComponent(vtkDataArray* scalars, vtkVolumeProperty* property);
 
 /// Whether `scalars` (found by findInputProblem) are cell data of `image`: one per cell.
 bool isCellData(vtkImageData* image, vtkDataArray* scalars);

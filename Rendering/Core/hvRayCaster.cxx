@@ -225,7 +225,8 @@ public:
   glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p, const glm::vec4& classified,
     const glm::vec3& worldDirection) const
   {
-    const glm::vec3 color(classified);
+    const glm::vec3 color =
+      this->Frame.colorComponents > 0 ? this->dependentColor<T>(p) : glm::vec3(classified);
     const ShadingParameters& shading = this->Shading;
     if (!shading.enabled)
     {
@@ -237,6 +238,22 @@ public:
     return std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient
       ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
       : shadeFlat(color, shading);
+  }
+
+  /// The colour of dependent components at p (RayCastFrame::colorComponents).
+  template <typename T>
+  glm::vec3 dependentColor(const glm::vec3& p) const
+  {
+    if (this->Frame.colorComponents == 1)
+    {
+      return glm::vec3(this->Frame.colorTable->lookup(Field<T>(this->Frame.colorVolumes[0]).sample(p)));
+    }
+    glm::vec3 rgb;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = Field<T>(this->Frame.colorVolumes[c]).sample(p) * this->Frame.colorScale;
+    }
+    return glm::clamp(rgb, 0.0f, 1.0f);
   }
 
   /// Iso-surface mode: cell traversal from the segment's start to the first crossing.

@@ -77,6 +77,16 @@ struct RayCastFrame
   const glm::vec3* isoColors = nullptr;
   int isoCount = 0;
 
+  /// Dependent components (VTK's definition): the colour comes not from `table` (which gives
+  /// the opacity of `volume`, the opacity component) but from other components of the same
+  /// type and dims, sampled at the middle of each step. 0: from `table`; 1: colorTable at
+  /// colorVolumes[0] (2 components); 3: RGB = colorVolumes[0..2] times colorScale, clamped to
+  /// [0, 1] (4 components).
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  const TransferTable* colorTable = nullptr;
+  float colorScale = 1.0f / 255.0f;
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
   /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
   /// where there is none.

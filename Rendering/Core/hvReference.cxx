@@ -68,7 +68,25 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
           continue;
         }
         const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
-        glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
+        glm::dvec3 c;
+        if (frame.colorComponents == 1)
+        {
+          const double v0 = Field<T>(frame.colorVolumes[0]).sample(p);
+          c = std::isfinite(v0) ? glm::dvec3(frame.red(v0), frame.green(v0), frame.blue(v0))
+                                : glm::dvec3(0.0);
+        }
+        else if (frame.colorComponents == 3)
+        {
+          for (int channel = 0; channel < 3; ++channel)
+          {
+            c[channel] = std::min(std::max(Field<T>(frame.colorVolumes[channel]).sample(p) *
+                                      frame.colorScale, 0.0), 1.0);
+          }
+        }
+        else
+        {
+          c = glm::dvec3(frame.red(v), frame.green(v), frame.blue(v));
+        }
         if (frame.shading.enabled)
         {
           const glm::dvec3 g = gradientToWorld * field.centralDifference(p);

@@ -42,6 +42,12 @@ struct ReferenceFrame
   double stepFraction = 1.0 / 16.0; ///< step = smallest world spacing * stepFraction
   int threads = 0;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry (nullptr: none)
+  /// Dependent components: `volume` is the opacity component; the colour is red, green, blue at
+  /// colorVolumes[0] (colorComponents 1: 2 components), or colorVolumes[0..2] times colorScale,
+  /// clamped to [0, 1] (3: RGBA data); 0: red, green, blue at `volume`.
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  double colorScale = 1.0 / 255.0;
 };
 
 /**

@@ -4,6 +4,7 @@
 set(rendering_tests
   TestHybridVolumeBadInput
   TestHybridVolumeCellData
+  TestHybridVolumeComponents
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
   TestHybridVolumePassOneSampling
@@ -68,6 +69,7 @@ hybridvolume_rendering_test(TestHybridVolumeBadInput TestHybridVolumeBadInput)
 hybridvolume_rendering_test(TestHybridVolumeCulling TestHybridVolumeCulling)
 hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
 hybridvolume_rendering_test(TestHybridVolumeCellData TestHybridVolumeCellData)
+hybridvolume_rendering_test(TestHybridVolumeComponents TestHybridVolumeComponents)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms
