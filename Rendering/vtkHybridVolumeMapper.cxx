@@ -107,6 +107,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
   hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
+  std::vector<hv::TransferTable> ComponentTables; // independent components: one each
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -390,7 +391,20 @@ bool vtkHybridVolumeMapper::UpdateTables(vtkVolumeProperty* property, vtkVolume*
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
-  if (in.Data.components == 2)
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  in.ComponentTables.resize(independent ? in.Data.components : 0);
+  for (int c = 0; c < static_cast<int>(in.ComponentTables.size()); ++c)
+  {
+    // Independent components: each its own colour and opacity over its own range.
+    const double* range = in.Data.componentRanges[c];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data(), c);
+    property->GetScalarOpacity(c)->GetTable(range[0], range[1], TransferTableSize, alpha.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> opacityFloat(alpha.begin(), alpha.end());
+    in.ComponentTables[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
+      range[0], range[1], step, property->GetScalarOpacityUnitDistance(c));
+  }
+  if (in.Data.components == 2 && !independent)
   {
     // Dependent components: the colour function over component 0's range (the table above gives
     // the opacity of component 1; its colour is not used).
@@ -705,7 +719,25 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.width = width;
   frame.height = height;
   frame.table = &in.Table;
-  if (in.Data.components == 2)
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  if (independent)
+  {
+    frame.componentCount = in.Data.components;
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentVolumes[c] = in.Data.componentViews[c];
+      frame.componentTables[c] = &in.ComponentTables[c];
+      frame.componentWeights[c] = static_cast<float>(property->GetComponentWeight(c));
+      hv::ShadingParameters& shading = frame.componentShading[c];
+      shading.enabled = property->GetShade(c) != 0;
+      shading.ambient = static_cast<float>(property->GetAmbient(c));
+      shading.diffuse = static_cast<float>(property->GetDiffuse(c));
+      shading.specular = static_cast<float>(property->GetSpecular(c));
+      shading.specularPower = static_cast<float>(property->GetSpecularPower(c));
+      frame.shading.enabled = frame.shading.enabled || shading.enabled; // for the light check
+    }
+  }
+  else if (in.Data.components == 2)
   {
     frame.colorComponents = 1;
     frame.colorVolumes[0] = in.Data.componentViews[0];
@@ -733,7 +765,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
-  if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
+  if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && !independent)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
@@ -784,8 +816,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
-    if (this->UsePassOneBounds && passOneResolves(frame.worldToNdc * frame.indexToWorld,
-                                    in.Data.view.dims, std::max(width, height)))
+    // Independent components: pass 1 knows component 0's bricks only, and is skipped.
+    if (this->UsePassOneBounds && !independent &&
+      passOneResolves(
+        frame.worldToNdc * frame.indexToWorld, in.Data.view.dims, std::max(width, height)))
     {
       if (!this->RenderPassOne(renWin, ren, vol, width, height))
       {

@@ -47,12 +47,19 @@
  * Each component is copied into a contiguous volume of its own; pass 2 pre-integrates the opacity
  * component's opacity and takes the colour at the middle of each step; pass 1 and the skipping
  * work on the opacity component (lossless, as the opacity depends on it alone). The preview
- * colours by the opacity component. Independent components are not supported yet (an error).
- * Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
- * the property's iso values: from the first hit, cells are walked until one whose corners span an
- * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
- * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
+ * colours by the opacity component. Independent components (IndependentComponentsOn, 2 to 4):
+ * each component has its own colour, scalar opacity, unit distance, shading (Shade, Ambient,
+ * Diffuse, Specular, SpecularPower of its index) and GetComponentWeight; per step each is
+ * pre-integrated, and their extinctions and emissions add, weighted (the optical model; VTK's
+ * own mappers combine overlapping components by their own rule, and agree where components do
+ * not overlap). Independent components are cast entry to exit, without pass-1 bounds or
+ * empty-space leaping (both know one component's bricks), and without step refinement; the
+ * preview and the scalar slices show component 0. Blend modes: composite, and iso-surface
+ * (vtkVolumeMapper::ISOSURFACE_BLEND with the property's iso values, one component only: from
+ * the first hit, cells are walked until one whose corners span an iso value; the exact
+ * intersection of the ray with the trilinear surface there is shaded with the colour at the iso
+ * value and ends the ray, as in the paper's section 4 after Parker et al.; several values: the
+ * nearest crossing). Other blend modes, cropping and clipping planes are not
  * supported (each is reported as an error, and nothing is drawn).
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the

@@ -44,15 +44,15 @@ bool nodesOf(vtkPiecewiseFunction* f, hv::PiecewiseLinear& out)
   return true;
 }
 
-bool nodesOf(vtkVolumeProperty* property, hv::PiecewiseLinear rgb[3])
+bool nodesOf(vtkVolumeProperty* property, hv::PiecewiseLinear rgb[3], int component = 0)
 {
-  if (property->GetColorChannels(0) == 1)
+  if (property->GetColorChannels(component) == 1)
   {
-    const bool ok = nodesOf(property->GetGrayTransferFunction(0), rgb[0]);
+    const bool ok = nodesOf(property->GetGrayTransferFunction(component), rgb[0]);
     rgb[1] = rgb[2] = rgb[0];
     return ok;
   }
-  vtkColorTransferFunction* f = property->GetRGBTransferFunction(0);
+  vtkColorTransferFunction* f = property->GetRGBTransferFunction(component);
   if (f->GetColorSpace() != VTK_CTF_RGB)
   {
     return false;
@@ -159,12 +159,13 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.background = glm::dvec3(background[0], background[1], background[2]);
   // Dependent components: colour by component 0 through the colour function (2 components), or
   // RGB components 0-2 of unsigned char data (4 components).
-  if (data.components == 2)
+  const bool dependent = data.components > 1 && !property->GetIndependentComponents();
+  if (dependent && data.components == 2)
   {
     frame.colorComponents = 1;
     frame.colorVolumes[0] = data.componentViews[0];
   }
-  else if (data.components == 4)
+  else if (dependent && data.components == 4)
   {
     frame.colorComponents = 3;
     for (int c = 0; c < 3; ++c)
@@ -172,6 +173,36 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
       frame.colorVolumes[c] = data.componentViews[c];
     }
     frame.colorScale = 1.0 / 255.0;
+  }
+  if (data.components > 1 && property->GetIndependentComponents())
+  {
+    // Independent components: each with its own functions, weight and shading.
+    for (int c = 0; c < data.components; ++c)
+    {
+      hv::ReferenceComponent component;
+      hv::PiecewiseLinear crgb[3];
+      if (!nodesOf(property, crgb, c) || !nodesOf(property->GetScalarOpacity(c), component.opacity))
+      {
+        vtkErrorMacro(<< "Cannot compute the reference: the transfer functions of component " << c
+                      << " must be RGB (or gray) and piecewise linear (midpoint 0.5, sharpness 0 "
+                         "at every node).");
+        return false;
+      }
+      component.volume = data.componentViews[c];
+      component.red = crgb[0];
+      component.green = crgb[1];
+      component.blue = crgb[2];
+      component.unitDistance = property->GetScalarOpacityUnitDistance(c);
+      component.weight = property->GetComponentWeight(c);
+      component.shading.enabled = property->GetShade(c) != 0;
+      component.shading.ambient = property->GetAmbient(c);
+      component.shading.diffuse = property->GetDiffuse(c);
+      component.shading.specular = property->GetSpecular(c);
+      component.shading.specularPower = property->GetSpecularPower(c);
+      component.scalarRange[0] = data.componentRanges[c][0];
+      component.scalarRange[1] = data.componentRanges[c][1];
+      frame.components.push_back(component);
+    }
   }
   frame.stepFraction = this->StepFraction;
   frame.threads = this->NumberOfThreads;

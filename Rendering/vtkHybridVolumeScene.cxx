@@ -204,23 +204,16 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   const int components = scalars->GetNumberOfComponents();
   vtkVolumeProperty* volumeProperty = volume ? volume->GetProperty() : nullptr;
   const bool independent = !volumeProperty || volumeProperty->GetIndependentComponents();
-  if (components != 1 && (independent || (components != 2 && components != 4)))
+  if (components > 4 || (!independent && components != 1 && components != 2 && components != 4))
   {
     std::ostringstream s;
     s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-      << components << " components";
-    if (independent)
-    {
-      s << " with IndependentComponents on: independent components are not supported (one "
-           "component, or 2 or 4 dependent components with IndependentComponentsOff)";
-    }
-    else
-    {
-      s << ": dependent components must be 2 or 4";
-    }
+      << components << " components: "
+      << (independent ? "at most 4 independent components are supported"
+                      : "dependent components must be 2 or 4");
     return s.str();
   }
-  if (components == 4 && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+  if (!independent && components == 4 && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
   {
     return std::string("4 dependent components (RGBA) must be unsigned char, as VTK requires; "
                        "these are ") +
@@ -309,10 +302,20 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
   }
-  if (!(property->GetScalarOpacityUnitDistance(0) > 0.0) ||
-    !std::isfinite(property->GetScalarOpacityUnitDistance(0)))
+  for (int c = 1; c < (independent ? components : 1); ++c)
   {
-    return "the property's ScalarOpacityUnitDistance must be positive and finite";
+    if (property->HasGradientOpacity(c) && !property->GetDisableGradientOpacity(c))
+    {
+      return "gradient opacity is not supported: remove it or DisableGradientOpacityOn()";
+    }
+  }
+  for (int c = 0; c < (independent ? components : 1); ++c)
+  {
+    if (!(property->GetScalarOpacityUnitDistance(c) > 0.0) ||
+      !std::isfinite(property->GetScalarOpacityUnitDistance(c)))
+    {
+      return "the property's ScalarOpacityUnitDistance must be positive and finite";
+    }
   }
   return std::string();
 }
@@ -460,15 +463,16 @@ std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume)
   return std::string();
 }
 
-void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb)
+void sampleColor(
+  vtkVolumeProperty* property, double low, double high, int count, double* rgb, int component)
 {
-  if (property->GetColorChannels(0) == 3)
+  if (property->GetColorChannels(component) == 3)
   {
-    property->GetRGBTransferFunction(0)->GetTable(low, high, count, rgb);
+    property->GetRGBTransferFunction(component)->GetTable(low, high, count, rgb);
     return;
   }
   std::vector<double> gray(count);
-  property->GetGrayTransferFunction(0)->GetTable(low, high, count, gray.data());
+  property->GetGrayTransferFunction(component)->GetTable(low, high, count, gray.data());
   for (int i = 0; i < count; ++i)
   {
     rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];

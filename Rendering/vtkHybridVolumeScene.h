@@ -93,10 +93,11 @@ glm::dvec4 eyeDepthPlane(vtkRenderer* renderer);
 std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume);
 
 /**
- * The property's colour as RGB samples: 3 * count values over [low, high], from its
- * vtkColorTransferFunction or, for a gray property, its gray vtkPiecewiseFunction.
+ * The property's colour (of `component`) as RGB samples: 3 * count values over [low, high],
+ * from its vtkColorTransferFunction or, for a gray property, its gray vtkPiecewiseFunction.
  */
-void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb);
+void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb,
+  int component = 0);
 
 /// The colour of the property at one scalar value (RGB or gray).
 void colorAt(vtkVolumeProperty* property, double value, double rgb[3]);

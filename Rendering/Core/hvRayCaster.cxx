@@ -75,6 +75,14 @@ public:
     , Shading(frame.shading)
   {
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
+    for (int c = 0; c < std::min(frame.componentCount, 4); ++c)
+    {
+      this->ComponentShading[c] = frame.componentShading[c];
+      this->ComponentShading[c].integerPower =
+        integerSpecularPower(this->ComponentShading[c].specularPower);
+      this->ComponentGradientToWorld[c] =
+        normalizedGradientToWorld(frame.indexToWorld, *frame.componentTables[c]);
+    }
   }
 
   /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
@@ -212,6 +220,10 @@ public:
         {
           this->castIsoRay(field, ray, origin, direction, seg, out, hitDistance, stats);
         }
+        else if (this->Frame.componentCount > 1)
+        {
+          this->castComponentsRay<T>(ray, origin, direction, seg, out, hitDistance, stats);
+        }
         else
         {
           this->castRay(field, ray, origin, direction, seg, out, hitDistance, stats);
@@ -246,7 +258,8 @@ public:
   {
     if (this->Frame.colorComponents == 1)
     {
-      return glm::vec3(this->Frame.colorTable->lookup(Field<T>(this->Frame.colorVolumes[0]).sample(p)));
+      const float v = Field<T>(this->Frame.colorVolumes[0]).sample(p);
+      return glm::vec3(this->Frame.colorTable->lookup(v));
     }
     glm::vec3 rgb;
     for (int c = 0; c < 3; ++c)
@@ -577,6 +590,144 @@ public:
     out[3] = acc.alpha;
   }
 
+  /**
+   * Independent components: steps between samples as castRay takes them (no leaping, no
+   * refinement), each pre-integrated per component and shaded with that component's gradient
+   * and shading; the step's extinction is the weighted sum of the components' (-ln(1 - alpha)),
+   * its colour the extinction-weighted mean of theirs.
+   */
+  template <typename T>
+  void castComponentsRay(const Ray& ray, const glm::dvec3& origin, const glm::dvec3& direction,
+    const Segment& seg, float* out, float* hitDistance, RayCastStatistics& stats) const
+  {
+    const double step = this->Frame.sampleDistance;
+    long firstSample = 0;
+    long endSample = 0;
+    const bool sampled =
+      sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
+    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
+    if (!sampled && !shortRay)
+    {
+      return;
+    }
+    ++stats.raysCast;
+    const int count = std::min(this->Frame.componentCount, 4);
+    const Field<T> fields[4] = { Field<T>(this->Frame.componentVolumes[0]),
+      Field<T>(this->Frame.componentVolumes[count > 1 ? 1 : 0]),
+      Field<T>(this->Frame.componentVolumes[count > 2 ? 2 : 0]),
+      Field<T>(this->Frame.componentVolumes[count > 3 ? 3 : 0]) };
+    const glm::vec3 worldDirection(ray.direction);
+    const glm::dvec3 entryPoint(origin + seg.entry * direction);
+    const glm::dvec3 delta(step * direction);
+    auto position = [&](double m) { return glm::vec3(entryPoint + (m + 0.5) * delta); };
+    struct Point
+    {
+      float x[4] = { -1.0f, -1.0f, -1.0f, -1.0f };
+      double e[4] = { 0.0, 0.0, 0.0, 0.0 };
+    };
+    long long samples = 0;
+    auto classify = [&](double m)
+    {
+      ++samples;
+      Point q;
+      const glm::vec3 p = position(m);
+      for (int c = 0; c < count; ++c)
+      {
+        const TransferTable& table = *this->Frame.componentTables[c];
+        q.x[c] = table.coordinate(fields[c].sample(p));
+        q.e[c] = q.x[c] < 0.0f ? 0.0 : table.extinctionIntegral(q.x[c]);
+      }
+      return q;
+    };
+    Accumulator acc;
+    long long firstVisible = -1;
+    auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
+    {
+      const double length = step * (mb - ma);
+      const glm::vec3 p = position(0.5 * (ma + mb));
+      double extinction = 0.0;
+      glm::dvec3 emission(0.0);
+      for (int c = 0; c < count; ++c)
+      {
+        const TransferTable& table = *this->Frame.componentTables[c];
+        glm::vec4 classified(0.0f);
+        if (a.x[c] >= 0.0f && b.x[c] >= 0.0f)
+        {
+          if (a.e[c] == b.e[c] && (a.x[c] != b.x[c] || table.entry(a.x[c]).a <= 0.0f))
+          {
+            continue; // transparent between the two values
+          }
+          classified = table.integrate(a.x[c], b.x[c], a.e[c], b.e[c], length);
+        }
+        else if (a.x[c] >= 0.0f || b.x[c] >= 0.0f)
+        {
+          // One end not finite: the half next to the finite end.
+          const float x = a.x[c] >= 0.0f ? a.x[c] : b.x[c];
+          const double e = a.x[c] >= 0.0f ? a.e[c] : b.e[c];
+          classified = table.integrate(x, x, e, e, 0.5 * length);
+        }
+        if (!(classified.a > 0.0f))
+        {
+          continue;
+        }
+        glm::vec3 color(classified);
+        const ShadingParameters& shading = this->ComponentShading[c];
+        if (shading.enabled)
+        {
+          const glm::vec3 g = this->ComponentGradientToWorld[c] * fields[c].gradient(p);
+          const float magnitude = glm::length(g);
+          color = std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient
+            ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
+            : shadeFlat(color, shading);
+        }
+        const double tau = this->Frame.componentWeights[c] *
+          -std::log1p(-std::min(static_cast<double>(classified.a), 1.0 - 1e-7));
+        extinction += tau;
+        emission += tau * glm::dvec3(color);
+      }
+      if (!(extinction > 0.0))
+      {
+        return;
+      }
+      const float alpha = static_cast<float>(-std::expm1(-extinction));
+      acc.add(glm::vec3(emission / extinction), alpha);
+      firstVisible = firstVisible < 0 ? m : firstVisible;
+    };
+    const float termination = this->Frame.earlyTerminationOpacity;
+    const double endParameter = (seg.stop - seg.entry) / step - 0.5;
+    if (shortRay)
+    {
+      integrateStep(classify(-0.5), classify(endParameter), -0.5, endParameter, 0);
+      endSample = 0;
+    }
+    Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
+    if (firstSample == 0 && !shortRay)
+    {
+      integrateStep(classify(-0.5), current, -0.5, 0.0, 0);
+    }
+    for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+    {
+      const double sm = static_cast<double>(m);
+      const double mNext = m + 1 >= endSample ? std::min(endParameter, sm + 1.0) : sm + 1.0;
+      if (!(mNext > sm))
+      {
+        break;
+      }
+      const Point next = classify(mNext);
+      integrateStep(current, next, sm, mNext, m);
+      current = next;
+    }
+    stats.samples += samples;
+    if (hitDistance && firstVisible >= 0)
+    {
+      *hitDistance = static_cast<float>(seg.entry + (firstVisible + 0.5) * step);
+    }
+    out[0] = acc.color.r;
+    out[1] = acc.color.g;
+    out[2] = acc.color.b;
+    out[3] = acc.alpha;
+  }
+
 private:
   const RayCastFrame& Frame;
   ViewGeometry View;
@@ -585,6 +736,8 @@ private:
   glm::dvec3 BoxLow; ///< the volume's box in index space (VolumeView::boxLow, boxHigh)
   glm::dvec3 BoxMax;
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
+  ShadingParameters ComponentShading[4];   ///< independent components: theirs, likewise
+  glm::mat3 ComponentGradientToWorld[4];   ///< independent components: each by its own range
 };
 }
 

@@ -87,6 +87,16 @@ struct RayCastFrame
   const TransferTable* colorTable = nullptr;
   float colorScale = 1.0f / 255.0f;
 
+  /// Independent components (2 to 4; 0: one component): component i's volume (same type and
+  /// dims as `volume`, which is component 0), its table (built for sampleDistance), weight and
+  /// shading. Each step is pre-integrated per component; the extinctions and emissions add,
+  /// weighted (optical model, "Components"). No empty-space leaping (bricks are ignored).
+  int componentCount = 0;
+  VolumeView componentVolumes[4];
+  const TransferTable* componentTables[4] = { nullptr, nullptr, nullptr, nullptr };
+  float componentWeights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+  ShadingParameters componentShading[4];
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
   /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
   /// where there is none.

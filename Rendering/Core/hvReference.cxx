@@ -57,6 +57,48 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         const double segmentLength = std::min(step, tExit - segmentStart);
         const double t = segmentStart + 0.5 * segmentLength;
         const glm::dvec3 p = origin + t * direction;
+        if (!frame.components.empty())
+        {
+          // Independent components: extinctions and emissions add, weighted.
+          double extinction = 0.0;
+          glm::dvec3 emission(0.0);
+          for (std::size_t c = 0; c < frame.components.size(); ++c)
+          {
+            const ReferenceComponent& component = frame.components[c];
+            const Field<T> f(component.volume);
+            const double vc = f.sample(p);
+            if (!std::isfinite(vc))
+            {
+              continue;
+            }
+            const double a = std::min(component.opacity(vc), 1.0 - 1e-6);
+            if (!(a > 0.0))
+            {
+              continue;
+            }
+            const double sigma = -std::log1p(-a) / component.unitDistance;
+            glm::dvec3 cc(component.red(vc), component.green(vc), component.blue(vc));
+            if (component.shading.enabled)
+            {
+              const double threshold =
+                minimumGradient / std::max(frame.scalarRange[1] - frame.scalarRange[0], 1e-300) *
+                (component.scalarRange[1] - component.scalarRange[0]);
+              const glm::dvec3 g = gradientToWorld * f.centralDifference(p);
+              const double magnitude = glm::length(g);
+              cc = std::isfinite(magnitude) && magnitude > threshold
+                ? shadeHeadlight(cc, std::abs(glm::dot(g, ray.direction)) / magnitude,
+                    component.shading)
+                : shadeFlat(cc, component.shading);
+            }
+            extinction += component.weight * sigma;
+            emission += component.weight * sigma * cc;
+          }
+          if (extinction > 0.0)
+          {
+            acc.add(emission / extinction, -std::expm1(-extinction * segmentLength));
+          }
+          continue;
+        }
         const double v = field.sample(p);
         if (!std::isfinite(v))
         {

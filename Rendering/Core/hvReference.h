@@ -25,6 +25,17 @@ struct HVRENDERINGCORE_EXPORT PiecewiseLinear
   double operator()(double v) const;
 };
 
+/// One of several independent components: its volume, functions, weight and shading.
+struct ReferenceComponent
+{
+  VolumeView volume;
+  PiecewiseLinear red, green, blue, opacity;
+  double unitDistance = 1.0;
+  double weight = 1.0;
+  BasicShading<double> shading;
+  double scalarRange[2] = { 0.0, 1.0 };
+};
+
 /// Everything one reference image depends on. Pixels are bottom-up, x fastest.
 struct ReferenceFrame
 {
@@ -48,6 +59,10 @@ struct ReferenceFrame
   int colorComponents = 0;
   VolumeView colorVolumes[3];
   double colorScale = 1.0 / 255.0;
+  /// Independent components (2 to 4; empty: one component, the fields above): at each sample
+  /// their extinctions sigma_i = -ln(1 - a_i(v_i)) / u_i and emissions sigma_i c_i (shaded with
+  /// their own gradients) add, weighted; `volume` must be component 0's.
+  std::vector<ReferenceComponent> components;
 };
 
 /**

@@ -82,8 +82,8 @@ int TestHybridVolumeBadInput(int, char*[])
     vtkSmartPointer<vtkImageData> image; // null: no input at all
     const char* expected;                // words the error message must contain
   };
-  vtkNew<vtkUnsignedCharArray> threeComponents;
-  threeComponents->SetNumberOfComponents(3);
+  vtkNew<vtkUnsignedCharArray> fiveComponents;
+  fiveComponents->SetNumberOfComponents(5);
   vtkNew<vtkBitArray> bits;
   vtkNew<vtkUnsignedCharArray> flat;
   auto empty = vtkSmartPointer<vtkImageData>::New();
@@ -93,7 +93,7 @@ int TestHybridVolumeBadInput(int, char*[])
     { "no scalars", makeImage(8, 8, 8, nullptr), "no scalars" },
     { "empty extent", empty, "empty extent" },
     { "one slice", makeImage(8, 8, 1, flat), "at least 2" },
-    { "three components", makeImage(8, 8, 8, threeComponents), "3 components" },
+    { "five components", makeImage(8, 8, 8, fiveComponents), "5 components" },
     { "bit scalars", makeImage(8, 8, 8, bits), "type bit" },
   };
   for (const Case& c : cases)

@@ -10,6 +10,7 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkFloatArray.h"
 #include "vtkHybridVolumeImageCompare.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkShortArray.h"
@@ -58,6 +59,162 @@ double psnr(vtkImageData* a, vtkImageData* b)
   hvtest::compare(a, b, compare);
   return compare->GetPSNR();
 }
+}
+
+double slab(int i, int j, int)
+{
+  return std::abs(i - 0.5 * j - 5.0) < 2.5 ? 150.0 : 10.0;
+}
+
+double ring(int i, int j, int k)
+{
+  const double r = std::sqrt((i - 11.5) * (i - 11.5) + (j - 10.5) * (j - 10.5));
+  return std::round(
+    200.0 * std::exp(-(r - 7.0) * (r - 7.0) / 4.0) * std::exp(-(k - 9.5) * (k - 9.5) / 20.0));
+}
+
+/// Component c's functions: its own colours and opacities.
+void setComponent(vtkVolumeProperty* property, int c, double weight, bool shade)
+{
+  static const double colors[4][2][4] = { { { 0, 1, .2, .1 }, { 200, 1, .9, .5 } },
+    { { 0, .1, .3, 1 }, { 150, .3, .8, 1 } }, { { 0, .1, 1, .2 }, { 200, .9, 1, .2 } },
+    { { 0, 1, 0, 1 }, { 100, 1, 1, 1 } } };
+  static const double opacities[4][3][2] = { { { 0, 0 }, { 40, 0 }, { 200, .6 } },
+    { { 0, 0 }, { 100, 0 }, { 150, .4 } }, { { 0, 0 }, { 60, 0 }, { 200, .8 } },
+    { { 0, 0 }, { 50, 0 }, { 100, .2 } } };
+  vtkNew<vtkColorTransferFunction> color;
+  for (const auto& node : colors[c])
+  {
+    color->AddRGBPoint(node[0], node[1], node[2], node[3]);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (const auto& node : opacities[c])
+  {
+    opacity->AddPoint(node[0], node[1]);
+  }
+  property->SetColor(c, color);
+  property->SetScalarOpacity(c, opacity);
+  property->SetScalarOpacityUnitDistance(c, 1.5);
+  property->SetComponentWeight(c, weight);
+  property->SetShade(c, shade ? 1 : 0);
+  property->SetDisableGradientOpacity(c, 1);
+}
+
+/// Independent components: each with its own functions, weight and shading; extinctions and
+/// emissions add, weighted (optical model, "Components").
+int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVolume* volume,
+  vtkHybridVolumeMapper* mapper, vtkTest::ErrorObserver* errors)
+{
+  int failures = 0;
+  vtkNew<vtkVolumeProperty> property;
+  property->SetInterpolationTypeToLinear();
+  property->IndependentComponentsOn();
+  vtkSmartPointer<vtkVolumeProperty> saved = volume->GetProperty();
+  volume->SetProperty(property);
+  const std::function<double(int, int, int)> fields[4] = { ball, slab, ring,
+    [](int, int, int k) { return 5.0 * k; } };
+  auto render = [&](vtkImageData* image, double& againstReference)
+  {
+    mapper->SetInputData(image);
+    errors->Clear();
+    window->Render();
+    vtkSmartPointer<vtkImageData> ours = hvtest::grabImage(window);
+    vtkNew<vtkHybridVolumeReference> reference;
+    againstReference = !errors->GetError() && reference->Compute(renderer, volume)
+      ? psnr(ours, reference->GetOutput())
+      : 0.0;
+    return ours;
+  };
+
+  // 2, 3 and 4 components (short, float, unsigned char), weights below 1, odd ones shaded.
+  vtkNew<vtkShortArray> twoValues;
+  vtkNew<vtkFloatArray> threeValues;
+  vtkNew<vtkUnsignedCharArray> fourValues;
+  vtkDataArray* arrays[3] = { twoValues, threeValues, fourValues };
+  for (int n = 2; n <= 4; ++n)
+  {
+    std::vector<std::function<double(int, int, int)>> components(fields, fields + n);
+    vtkSmartPointer<vtkImageData> image = makeImage(arrays[n - 2], components);
+    for (int c = 0; c < n; ++c)
+    {
+      setComponent(property, c, c == 1 ? 0.6 : (c == 3 ? 0.5 : 1.0), c % 2 == 1);
+    }
+    double againstReference = 0.0;
+    render(image, againstReference);
+    hvtest::BoundedAndFull frames;
+    hvtest::renderBoundedAndFull(window, mapper, frames);
+    std::cout << n << " independent components (" << arrays[n - 2]->GetDataTypeAsString()
+              << "): " << againstReference << " dB against the reference, skipping "
+              << (frames.identical() ? "lossless" : "NOT LOSSLESS") << "\n";
+    if (againstReference < 40.0 || !frames.identical())
+    {
+      ++failures;
+    }
+  }
+
+  // Weight 0 removes a component: as the other one alone (one component, its functions).
+  vtkNew<vtkShortArray> pairValues;
+  vtkSmartPointer<vtkImageData> pair = makeImage(pairValues, { ball, slab });
+  setComponent(property, 0, 1.0, true);
+  setComponent(property, 1, 0.0, true);
+  double pairAgainstReference = 0.0;
+  vtkSmartPointer<vtkImageData> weighted = render(pair, pairAgainstReference);
+  vtkNew<vtkShortArray> aloneValues;
+  vtkSmartPointer<vtkImageData> alone = makeImage(aloneValues, { ball });
+  double aloneAgainstReference = 0.0;
+  vtkSmartPointer<vtkImageData> single = render(alone, aloneAgainstReference);
+  const double weightZero = psnr(weighted, single);
+  std::cout << "component 1 weighted 0: " << weightZero << " dB against component 0 alone ("
+            << pairAgainstReference << " and " << aloneAgainstReference
+            << " dB against the references)\n";
+  if (weightZero < 45.0 || pairAgainstReference < 40.0)
+  {
+    ++failures;
+  }
+
+  // VTK's fixed-point mapper combines overlapping components its own way (colour the sum of
+  // w a c, opacity the sum of (w a)^2 over the sum of w a, per sample), not as the model's added
+  // extinctions; where no sample holds two components (the ball and the far slab apart) it is
+  // the model too. Unshaded, weight 1: apart it must agree with ours within its known departures
+  // from the model (36 dB: 46-48 dB on the dependent scenes above, less on these steeper
+  // opacities), and overlapping it must agree clearly less (its rule, not ours, differs).
+  auto againstFixed = [&](vtkImageData* image, double& againstReference)
+  {
+    vtkSmartPointer<vtkImageData> ours = render(image, againstReference);
+    vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
+    fixed->SetInputData(image);
+    fixed->SetAutoAdjustSampleDistances(0);
+    fixed->SetLockSampleDistanceToInputSpacing(0);
+    fixed->SetSampleDistance(0.1);
+    fixed->SetImageSampleDistance(1.0);
+    volume->SetMapper(fixed);
+    window->Render();
+    vtkSmartPointer<vtkImageData> vtkImage = hvtest::grabImage(window);
+    volume->SetMapper(mapper);
+    return psnr(ours, vtkImage);
+  };
+  setComponent(property, 0, 1.0, false);
+  setComponent(property, 1, 1.0, false);
+  vtkNew<vtkShortArray> apartValues;
+  vtkSmartPointer<vtkImageData> apart = makeImage(apartValues,
+    { [](int i, int j, int k) { return i < 14 ? ball(i, j, k) : 0.0; },
+      [](int i, int, int) { return i > 18 ? 150.0 : 10.0; } });
+  double apartAgainstReference = 0.0;
+  const double apartFixed = againstFixed(apart, apartAgainstReference);
+  double overlapAgainstReference = 0.0;
+  const double overlapFixed = againstFixed(pair, overlapAgainstReference);
+  std::cout << "components apart: " << apartAgainstReference
+            << " dB against the reference, vtkFixedPointVolumeRayCastMapper against ours "
+            << apartFixed << " dB; overlapping: " << overlapAgainstReference
+            << " dB against the reference, the fixed-point mapper against ours " << overlapFixed
+            << " dB\n";
+  if (apartAgainstReference < 40.0 || overlapAgainstReference < 40.0 || apartFixed < 36.0 ||
+    !(overlapFixed < apartFixed - 6.0))
+  {
+    ++failures;
+  }
+  volume->SetProperty(saved);
+  return failures;
 }
 
 int TestHybridVolumeComponents(int, char*[])
@@ -159,9 +316,11 @@ int TestHybridVolumeComponents(int, char*[])
     }
   }
   property->ShadeOff();
+  failures += independentComponents(window, renderer, volume, mapper, errors);
 
   // What is not supported is an error, nothing drawn.
   vtkNew<vtkShortArray> fourShorts;
+  vtkNew<vtkShortArray> fiveValues;
   vtkNew<vtkUnsignedCharArray> threeValues;
   const struct
   {
@@ -170,7 +329,8 @@ int TestHybridVolumeComponents(int, char*[])
     bool independent;
     const char* expected;
   } cases[] = {
-    { "independent components", two, true, "independent components are not supported" },
+    { "5 independent components", makeImage(fiveValues, { ball, ball, ball, ball, ball }), true,
+      "at most 4 independent components" },
     { "3 dependent components", makeImage(threeValues, { ball, ball, ball }), false,
       "must be 2 or 4" },
     { "4 short components", makeImage(fourShorts, { ball, ball, ball, ball }), false,
