@@ -96,6 +96,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   // the visibility of its bricks for pass 2 (exactly as the table classifies) and for pass 1
   // (the culling function, the alpha test or the iso values), rebuilt with either, in O(bricks).
   hv::BrickGrid Bricks;
+  std::vector<hv::BrickGrid> ComponentBricks; // independent components 1, 2, 3
   vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
@@ -312,6 +313,15 @@ void vtkHybridVolumeMapper::UpdateVolume(
     in.Bricks = hv::computeBrickGrid(in.Data.view,
       hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
       this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads);
+    // Independent components (component 0 is the view): the others' bricks, for pass 1.
+    in.ComponentBricks.clear();
+    for (int c = 1; in.Data.mainComponent == 0 && c < in.Data.components; ++c)
+    {
+      const double* range = in.Data.componentRanges[c];
+      in.ComponentBricks.push_back(hv::computeBrickGrid(in.Data.componentViews[c],
+        hv::ValueBins(range[0], range[1]), this->BrickSize,
+        this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads));
+    }
     in.BricksBuilt.Modified();
     in.BricksBuildTime = in.BricksBuilt.GetMTime();
   }
@@ -341,6 +351,23 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   }
   in.PassOneVisible = hv::brickVisibility(
     in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
+  if (in.ComponentTables.size() > 1 && in.ComponentBricks.size() + 1 == in.ComponentTables.size())
+  {
+    // Independent components: a brick is visible where any component's table makes it so
+    // (the culling function and the alpha test apply to one component only).
+    in.PassOneVisible = hv::brickVisibility(
+      in.Bricks.coarse, hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]));
+    for (std::size_t c = 1; c < in.ComponentTables.size(); ++c)
+    {
+      const hv::BrickGrid& grid = in.ComponentBricks[c - 1];
+      const std::vector<std::uint8_t> visible = hv::brickVisibility(
+        grid.coarse, hv::rangeVisibility(grid.bins, in.ComponentTables[c]));
+      for (std::size_t b = 0; b < visible.size() && b < in.PassOneVisible.size(); ++b)
+      {
+        in.PassOneVisible[b] = in.PassOneVisible[b] || visible[b] ? 1 : 0;
+      }
+    }
+  }
   in.PassOne->SetBrickFaces(
     hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin,
       in.Data.view.boxMargin));
@@ -816,8 +843,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
-    // Independent components: pass 1 knows component 0's bricks only, and is skipped.
-    if (this->UsePassOneBounds && !independent &&
+    // Independent components: pass 1's brick faces bound every component's bricks; its scalar
+    // slices know component 0 only, and are skipped.
+    if (this->UsePassOneBounds && (!independent || this->PassOneMode != SCALAR_SLICES) &&
       passOneResolves(
         frame.worldToNdc * frame.indexToWorld, in.Data.view.dims, std::max(width, height)))
     {

@@ -52,15 +52,18 @@
  * Diffuse, Specular, SpecularPower of its index) and GetComponentWeight; per step each is
  * pre-integrated, and their extinctions and emissions add, weighted (the optical model; VTK's
  * own mappers combine overlapping components by their own rule, and agree where components do
- * not overlap). Independent components are cast entry to exit, without pass-1 bounds or
- * empty-space leaping (both know one component's bricks), and without step refinement; the
- * preview and the scalar slices show component 0. Blend modes: composite, and iso-surface
- * (vtkVolumeMapper::ISOSURFACE_BLEND with the property's iso values, one component only: from
- * the first hit, cells are walked until one whose corners span an iso value; the exact
- * intersection of the ray with the trilinear surface there is shaded with the colour at the iso
- * value and ends the ray, as in the paper's section 4 after Parker et al.; several values: the
- * nearest crossing). Other blend modes, cropping and clipping planes are not
- * supported (each is reported as an error, and nothing is drawn).
+ * not overlap). For independent components pass 1's brick faces bound the bricks where any
+ * component is visible (lossless; the CullingFunction and AlphaTestThreshold apply to
+ * one-component data only); pass 2 does no empty-space leaping and no step refinement;
+ * SCALAR_SLICES bounds are not used (they know component 0 only) and the preview shows
+ * component 0.
+ *
+ * Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with the property's
+ * iso values, one component only: from the first hit, cells are walked until one whose corners
+ * span an iso value; the exact intersection of the ray with the trilinear surface there is shaded
+ * with the colour at the iso value and ends the ray, as in the paper's section 4 after Parker et
+ * al.; several values: the nearest crossing). Other blend modes, cropping and clipping planes are
+ * not supported (each is reported as an error, and nothing is drawn).
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.

@@ -145,8 +145,11 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
     hvtest::renderBoundedAndFull(window, mapper, frames);
     std::cout << n << " independent components (" << arrays[n - 2]->GetDataTypeAsString()
               << "): " << againstReference << " dB against the reference, skipping "
-              << (frames.identical() ? "lossless" : "NOT LOSSLESS") << "\n";
-    if (againstReference < 40.0 || !frames.identical())
+              << (frames.identical() ? "lossless" : "NOT LOSSLESS")
+              << " (pass-1 bounds: " << frames.boundedSamples << " samples, " << frames.fullSamples
+              << " entry to exit)\n";
+    if (againstReference < 40.0 || !frames.identical() ||
+      (n < 4 && !(frames.boundedSamples < frames.fullSamples))) // component 3 fills the box
     {
       ++failures;
     }
