@@ -246,6 +246,18 @@ const char* typeName(hv::ScalarType type)
       return "int16";
     case hv::ScalarType::UInt16:
       return "uint16";
+    case hv::ScalarType::Int8:
+      return "int8";
+    case hv::ScalarType::Int32:
+      return "int32";
+    case hv::ScalarType::UInt32:
+      return "uint32";
+    case hv::ScalarType::Int64:
+      return "int64";
+    case hv::ScalarType::UInt64:
+      return "uint64";
+    case hv::ScalarType::Float64:
+      return "float64";
     case hv::ScalarType::Float32:
     default:
       return "float32";
@@ -263,6 +275,12 @@ struct Volume
   std::vector<std::int16_t> i16;
   std::vector<std::uint16_t> u16;
   std::vector<float> f32;
+  std::vector<std::int8_t> i8;
+  std::vector<std::int32_t> i32;
+  std::vector<std::uint32_t> u32;
+  std::vector<std::int64_t> i64;
+  std::vector<std::uint64_t> u64;
+  std::vector<double> f64;
   double finiteLow = 0.0;
   double finiteHigh = 0.0;
   bool anyFinite = false;
@@ -286,6 +304,24 @@ struct Volume
         break;
       case hv::ScalarType::Float32:
         v.data = this->f32.data();
+        break;
+      case hv::ScalarType::Int8:
+        v.data = this->i8.data();
+        break;
+      case hv::ScalarType::Int32:
+        v.data = this->i32.data();
+        break;
+      case hv::ScalarType::UInt32:
+        v.data = this->u32.data();
+        break;
+      case hv::ScalarType::Int64:
+        v.data = this->i64.data();
+        break;
+      case hv::ScalarType::UInt64:
+        v.data = this->u64.data();
+        break;
+      case hv::ScalarType::Float64:
+        v.data = this->f64.data();
         break;
     }
     return v;
@@ -360,8 +396,12 @@ template <typename T>
 void storeInteger(Random& r, const std::vector<double>& n, std::vector<T>& out,
   std::vector<double>& values, std::ostream& log)
 {
-  const double typeLow = std::numeric_limits<T>::lowest();
-  const double typeHigh = std::numeric_limits<T>::max();
+  // The largest doubles that convert to T (2^63 and 2^64, the doubles of the 64-bit types'
+  // limits, would overflow).
+  const double typeLow = static_cast<double>(std::numeric_limits<T>::lowest());
+  const double typeHigh = sizeof(T) < 8
+    ? static_cast<double>(std::numeric_limits<T>::max())
+    : std::nextafter(static_cast<double>(std::numeric_limits<T>::max()), 0.0);
   double lo = typeLow;
   double hi = typeHigh;
   if (r.chance(0.6))
@@ -458,7 +498,7 @@ void storeFloat(Random& r, Random& special, const Options& options, const std::v
 Volume makeVolume(Random& r, Random& special, const Options& options, std::ostream& log)
 {
   Volume volume;
-  volume.type = static_cast<hv::ScalarType>(r.integer(0, 3));
+  volume.type = static_cast<hv::ScalarType>(r.integer(0, 9));
   volume.dims = glm::ivec3(r.integer(2, 24), r.integer(2, 24), r.integer(2, 24));
   log << typeName(volume.type) << " " << volume.dims.x << "x" << volume.dims.y << "x"
       << volume.dims.z << " ";
@@ -476,6 +516,28 @@ Volume makeVolume(Random& r, Random& special, const Options& options, std::ostre
       break;
     case hv::ScalarType::Float32:
       storeFloat(r, special, options, n, volume, log);
+      break;
+    case hv::ScalarType::Int8:
+      storeInteger(r, n, volume.i8, volume.values, log);
+      break;
+    case hv::ScalarType::Int32:
+      storeInteger(r, n, volume.i32, volume.values, log);
+      break;
+    case hv::ScalarType::UInt32:
+      storeInteger(r, n, volume.u32, volume.values, log);
+      break;
+    case hv::ScalarType::Int64:
+      storeInteger(r, n, volume.i64, volume.values, log);
+      break;
+    case hv::ScalarType::UInt64:
+      storeInteger(r, n, volume.u64, volume.values, log);
+      break;
+    case hv::ScalarType::Float64:
+      // The float cases' values (special ones included), stored as doubles.
+      storeFloat(r, special, options, n, volume, log);
+      volume.f64.assign(volume.f32.begin(), volume.f32.end());
+      volume.f32.clear();
+      volume.f32.shrink_to_fit();
       break;
   }
   volume.finiteLow = std::numeric_limits<double>::infinity();
