@@ -689,8 +689,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkInternals& in = *this->Internals;
 
   this->UpdateVolume(image, scalars, hvvtk::opacityComponent(scalars, property));
-  const double largest =
-    std::max(std::abs(in.Data.scalarRange[0]), std::abs(in.Data.scalarRange[1]));
+  double largest = 0.0;
+  for (int c = 0; c < in.Data.components; ++c)
+  {
+    const double* range = in.Data.componentRanges[c];
+    largest = std::max({ largest, std::abs(range[0]), std::abs(range[1]) });
+  }
   if (!(largest <= std::numeric_limits<float>::max()))
   {
     // The ray caster samples in float: such values would read as infinite.
