@@ -97,6 +97,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   // (the culling function, the alpha test or the iso values), rebuilt with either, in O(bricks).
   hv::BrickGrid Bricks;
   std::vector<hv::BrickGrid> ComponentBricks; // independent components 1, 2, 3
+  std::vector<std::vector<std::uint8_t>> ComponentLeapVisible; // per component, as LeapVisible
   vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
@@ -355,13 +356,15 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility()
   {
     // Independent components: a brick is visible where any component's table makes it so
     // (the culling function and the alpha test apply to one component only).
-    in.PassOneVisible = hv::brickVisibility(
-      in.Bricks.coarse, hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]));
+    in.ComponentLeapVisible.resize(in.ComponentTables.size());
+    in.ComponentLeapVisible[0] = hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]);
+    in.PassOneVisible = hv::brickVisibility(in.Bricks.coarse, in.ComponentLeapVisible[0]);
     for (std::size_t c = 1; c < in.ComponentTables.size(); ++c)
     {
       const hv::BrickGrid& grid = in.ComponentBricks[c - 1];
-      const std::vector<std::uint8_t> visible = hv::brickVisibility(
-        grid.coarse, hv::rangeVisibility(grid.bins, in.ComponentTables[c]));
+      in.ComponentLeapVisible[c] = hv::rangeVisibility(grid.bins, in.ComponentTables[c]);
+      const std::vector<std::uint8_t> visible =
+        hv::brickVisibility(grid.coarse, in.ComponentLeapVisible[c]);
       for (std::size_t b = 0; b < visible.size() && b < in.PassOneVisible.size(); ++b)
       {
         in.PassOneVisible[b] = in.PassOneVisible[b] || visible[b] ? 1 : 0;
@@ -796,6 +799,16 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
+  if (this->UseEmptySpaceLeaping && independent &&
+    in.ComponentLeapVisible.size() == static_cast<std::size_t>(in.Data.components) &&
+    in.ComponentBricks.size() + 1 == in.ComponentLeapVisible.size())
+  {
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentBricks[c] = c == 0 ? &in.Bricks : &in.ComponentBricks[c - 1];
+      frame.componentRangeVisible[c] = in.ComponentLeapVisible[c].data();
+    }
+  }
   if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && !independent)
   {
     frame.bricks = &in.Bricks;

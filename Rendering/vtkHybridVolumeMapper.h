@@ -54,7 +54,8 @@
  * own mappers combine overlapping components by their own rule, and agree where components do
  * not overlap). For independent components pass 1's brick faces bound the bricks where any
  * component is visible (lossless; the CullingFunction and AlphaTestThreshold apply to
- * one-component data only); pass 2 does no empty-space leaping and no step refinement;
+ * one-component data only); pass 2 leaps over the bricks where every component is invisible
+ * (lossless too) and does no step refinement;
  * SCALAR_SLICES bounds are not used (they know component 0 only) and the preview shows
  * component 0.
  *

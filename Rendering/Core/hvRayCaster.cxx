@@ -705,8 +705,64 @@ public:
     {
       integrateStep(classify(-0.5), current, -0.5, 0.0, 0);
     }
+    // Empty-space leaping: where sample m lies in a brick that is invisible for every
+    // component, every step between two of the brick's samples is transparent for each (their
+    // values lie in its ranges): the ray lands on the brick's last sample. Positions come from
+    // the sample index, so the samples taken are those taken without leaping.
+    const bool leap = this->Frame.componentBricks[0] != nullptr;
+    BrickWalk walk;
+    walk.origin = origin;
+    walk.inverseDirection = 1.0 / direction;
+    walk.entry = seg.entry;
+    walk.step = step;
+    // The landing sample (m itself where some component is visible there), and the first
+    // sample after the visible brick examined, where to look again.
+    auto leapFrom = [&](long m, long& nextCheck)
+    {
+      const glm::vec3 p = position(static_cast<double>(m));
+      for (int level = 0; level < 2; ++level)
+      {
+        bool anyVisible = false;
+        long last = std::numeric_limits<long>::max();
+        for (int c = 0; c < count; ++c)
+        {
+          walk.grid = this->Frame.componentBricks[c];
+          walk.rangeVisible = this->Frame.componentRangeVisible[c];
+          bool visible = true;
+          last = std::min(last,
+            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible));
+          anyVisible = anyVisible || visible;
+        }
+        if (last < m)
+        {
+          nextCheck = m + 1; // a sample the brick's box disowns
+          return m;
+        }
+        if (!anyVisible)
+        {
+          ++stats.bricksLeapt;
+          nextCheck = last + 1;
+          return std::min(last, endSample - 1);
+        }
+        if (level == 1)
+        {
+          nextCheck = last + 1;
+        }
+      }
+      return m;
+    };
+    long nextCheck = firstSample;
     for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
     {
+      if (leap && m >= nextCheck)
+      {
+        const long land = leapFrom(m, nextCheck);
+        if (land > m)
+        {
+          m = land;
+          current = classify(static_cast<double>(m));
+        }
+      }
       const double sm = static_cast<double>(m);
       const double mNext = m + 1 >= endSample ? std::min(endParameter, sm + 1.0) : sm + 1.0;
       if (!(mNext > sm))

@@ -90,12 +90,17 @@ struct RayCastFrame
   /// Independent components (2 to 4; 0: one component): component i's volume (same type and
   /// dims as `volume`, which is component 0), its table (built for sampleDistance), weight and
   /// shading. Each step is pre-integrated per component; the extinctions and emissions add,
-  /// weighted (optical model, "Components"). No empty-space leaping (bricks are ignored).
+  /// weighted (optical model, "Components"); `bricks` is ignored (see componentBricks).
   int componentCount = 0;
   VolumeView componentVolumes[4];
   const TransferTable* componentTables[4] = { nullptr, nullptr, nullptr, nullptr };
   float componentWeights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
   ShadingParameters componentShading[4];
+  /// Independent components' empty-space leaping: each component's brick grid (same dims and
+  /// brick sizes) and range visibility for its table; a ray leaps over a brick where every
+  /// component's is invisible. nullptr (componentBricks[0]): no leaping.
+  const BrickGrid* componentBricks[4] = { nullptr, nullptr, nullptr, nullptr };
+  const std::uint8_t* componentRangeVisible[4] = { nullptr, nullptr, nullptr, nullptr };
 
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
   /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1

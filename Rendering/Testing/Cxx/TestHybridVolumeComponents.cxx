@@ -147,9 +147,10 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
               << "): " << againstReference << " dB against the reference, skipping "
               << (frames.identical() ? "lossless" : "NOT LOSSLESS")
               << " (pass-1 bounds: " << frames.boundedSamples << " samples, " << frames.fullSamples
-              << " entry to exit)\n";
+              << " entry to exit, " << mapper->GetLastBricksLeapt() << " bricks leapt)\n";
     if (againstReference < 40.0 || !frames.identical() ||
-      (n < 4 && !(frames.boundedSamples < frames.fullSamples))) // component 3 fills the box
+      (n < 4 && !(frames.boundedSamples < frames.fullSamples)) || // component 3 fills the box
+      mapper->GetLastBricksLeapt() == 0)
     {
       ++failures;
     }
