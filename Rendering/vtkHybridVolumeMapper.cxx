@@ -151,6 +151,8 @@ struct vtkHybridVolumeMapper::vtkInternals
   // the visibility of its bricks for pass 2 (exactly as the table classifies) and for pass 1
   // (the culling function, the alpha test or the iso values), rebuilt with either, in O(bricks).
   hv::BrickGrid Bricks;
+  std::vector<hv::BrickGrid> ComponentBricks; // independent components 1, 2, 3
+  std::vector<std::vector<std::uint8_t>> ComponentLeapVisible; // per component, as LeapVisible
   vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
@@ -166,6 +168,8 @@ struct vtkHybridVolumeMapper::vtkInternals
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
   hv::IntensityTable Intensity; // the intensity blend modes' c(v), a(v) and f' a(v)
+  hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
+  std::vector<hv::TransferTable> ComponentTables; // independent components: one each
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -323,15 +327,17 @@ std::string findContextProblem(vtkRenderWindow* window)
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scalars)
+void vtkHybridVolumeMapper::UpdateVolume(
+  vtkImageData* image, vtkDataArray* scalars, int mainComponent)
 {
   vtkInternals& in = *this->Internals;
   const vtkMTimeType inputTime = std::max(image->GetMTime(), scalars->GetMTime());
-  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime)
+  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime ||
+    in.Data.mainComponent != mainComponent)
   {
     in.Input = image;
     in.Scalars = scalars;
-    in.Data = hvvtk::describeVolume(image, scalars);
+    in.Data = hvvtk::describeVolume(image, scalars, mainComponent);
     in.SlicePass->ScalarsModified();
     in.VolumeBuilt.Modified();
     in.VolumeBuildTime = in.VolumeBuilt.GetMTime();
@@ -351,6 +357,15 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
     in.Bricks = hv::computeBrickGrid(in.Data.view,
       hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
       this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads);
+    // Independent components (component 0 is the view): the others' bricks, for pass 1.
+    in.ComponentBricks.clear();
+    for (int c = 1; in.Data.mainComponent == 0 && c < in.Data.components; ++c)
+    {
+      const double* range = in.Data.componentRanges[c];
+      in.ComponentBricks.push_back(hv::computeBrickGrid(in.Data.componentViews[c],
+        hv::ValueBins(range[0], range[1]), this->BrickSize,
+        this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads));
+    }
     in.BricksBuilt.Modified();
     in.BricksBuildTime = in.BricksBuilt.GetMTime();
   }
@@ -416,6 +431,25 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
   }
   in.PassOneVisible = hv::brickVisibility(
     in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
+  if (in.ComponentTables.size() > 1 && in.ComponentBricks.size() + 1 == in.ComponentTables.size())
+  {
+    // Independent components: a brick is visible where any component's table makes it so
+    // (the culling function and the alpha test apply to one component only).
+    in.ComponentLeapVisible.resize(in.ComponentTables.size());
+    in.ComponentLeapVisible[0] = hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]);
+    in.PassOneVisible = hv::brickVisibility(in.Bricks.coarse, in.ComponentLeapVisible[0]);
+    for (std::size_t c = 1; c < in.ComponentTables.size(); ++c)
+    {
+      const hv::BrickGrid& grid = in.ComponentBricks[c - 1];
+      in.ComponentLeapVisible[c] = hv::rangeVisibility(grid.bins, in.ComponentTables[c]);
+      const std::vector<std::uint8_t> visible =
+        hv::brickVisibility(grid.coarse, in.ComponentLeapVisible[c]);
+      for (std::size_t b = 0; b < visible.size() && b < in.PassOneVisible.size(); ++b)
+      {
+        in.PassOneVisible[b] = in.PassOneVisible[b] || visible[b] ? 1 : 0;
+      }
+    }
+  }
   // Cropping and clipping planes: a brick with no kept point adds nothing (its faces are not
   // drawn); one partly kept stays visible, so that the faces still bound the kept material. The
   // box tested is the drawn one, grown by the faces' margin.
@@ -442,7 +476,8 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
     }
   }
   in.PassOne->SetBrickFaces(
-    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin));
+    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin,
+      in.Data.view.boxMargin));
   in.VisibilityTableTime = in.TableBuildTime;
   in.VisibilityBricksTime = in.BricksBuildTime;
   in.VisibilityKept = std::move(keptKey);
@@ -480,7 +515,7 @@ bool vtkHybridVolumeMapper::UpdateTables(
   // No ray through the volume is longer than its diagonal: a step of diagonal / maximum keeps
   // every ray within MaximumSamplesPerRay.
   const double diagonal =
-    glm::length(glm::dmat3(indexToWorld) * glm::dvec3(in.Data.view.dims - 1));
+    glm::length(glm::dmat3(indexToWorld) * (in.Data.view.boxHigh() - in.Data.view.boxLow()));
   const double step = std::max(requested, diagonal / this->MaximumSamplesPerRay);
   if (step > requested && requested != this->WarnedSampleDistance)
   {
@@ -545,6 +580,30 @@ bool vtkHybridVolumeMapper::UpdateTables(
   in.Intensity.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high,
     property->GetScalarOpacityUnitDistance(0), this->AverageIPScalarRange[0],
     this->AverageIPScalarRange[1]);
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  in.ComponentTables.resize(independent ? in.Data.components : 0);
+  for (int c = 0; c < static_cast<int>(in.ComponentTables.size()); ++c)
+  {
+    // Independent components: each its own colour and opacity over its own range.
+    const double* range = in.Data.componentRanges[c];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data(), c);
+    property->GetScalarOpacity(c)->GetTable(range[0], range[1], TransferTableSize, alpha.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> opacityFloat(alpha.begin(), alpha.end());
+    in.ComponentTables[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
+      range[0], range[1], step, property->GetScalarOpacityUnitDistance(c));
+  }
+  if (in.Data.components == 2 && !independent)
+  {
+    // Dependent components: the colour function over component 0's range (the table above gives
+    // the opacity of component 1; its colour is not used).
+    const double* range = in.Data.componentRanges[0];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> none(TransferTableSize, 0.0f);
+    in.ColorTable.build(colorFloat.data(), none.data(), TransferTableSize, range[0], range[1],
+      step, property->GetScalarOpacityUnitDistance(0));
+  }
 
   // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
   in.IsoValues.clear();
@@ -857,7 +916,23 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkVolumeProperty* property = vol->GetProperty();
   vtkInternals& in = *this->Internals;
 
-  this->UpdateVolume(image, scalars);
+  this->UpdateVolume(image, scalars, hvvtk::opacityComponent(scalars, property));
+  double largest = 0.0;
+  for (int c = 0; c < in.Data.components; ++c)
+  {
+    const double* range = in.Data.componentRanges[c];
+    largest = std::max({ largest, std::abs(range[0]), std::abs(range[1]) });
+  }
+  if (!(largest <= std::numeric_limits<float>::max()))
+  {
+    // The ray caster samples in float: such values would read as infinite.
+    vtkErrorMacro(<< "Cannot render: the scalars '"
+                  << (scalars->GetName() ? scalars->GetName() : "") << "' reach " << largest
+                  << ", beyond the range of float ("
+                  << std::numeric_limits<float>::max()
+                  << ") in which the ray caster samples: rescale them.");
+    return;
+  }
   this->CheckShaderProperty(vol);
   // Interactive frames (InteractiveUpdateRate) that adjust their sample distances take the
   // interactive sample distance and an image sample distance fitted to their allocated time.
@@ -927,6 +1002,39 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.width = rayWidth;
   frame.height = rayHeight;
   frame.table = &in.Table;
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  if (independent)
+  {
+    frame.componentCount = in.Data.components;
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentVolumes[c] = in.Data.componentViews[c];
+      frame.componentTables[c] = &in.ComponentTables[c];
+      frame.componentWeights[c] = static_cast<float>(property->GetComponentWeight(c));
+      hv::ShadingParameters& shading = frame.componentShading[c];
+      shading.enabled = property->GetShade(c) != 0;
+      shading.ambient = static_cast<float>(property->GetAmbient(c));
+      shading.diffuse = static_cast<float>(property->GetDiffuse(c));
+      shading.specular = static_cast<float>(property->GetSpecular(c));
+      shading.specularPower = static_cast<float>(property->GetSpecularPower(c));
+      frame.shading.enabled = frame.shading.enabled || shading.enabled; // for the light check
+    }
+  }
+  else if (in.Data.components == 2)
+  {
+    frame.colorComponents = 1;
+    frame.colorVolumes[0] = in.Data.componentViews[0];
+    frame.colorTable = &in.ColorTable;
+  }
+  else if (in.Data.components == 4)
+  {
+    frame.colorComponents = 3;
+    for (int c = 0; c < 3; ++c)
+    {
+      frame.colorVolumes[c] = in.Data.componentViews[c];
+    }
+    frame.colorScale = 1.0f / 255.0f;
+  }
   frame.shading.enabled = property->GetShade(0) != 0;
   frame.shading.ambient = static_cast<float>(property->GetAmbient(0));
   frame.shading.diffuse = static_cast<float>(property->GetDiffuse(0));
@@ -944,7 +1052,18 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.kept = hvvtk::keptRegion(this, in.Data);
   hvvtk::blendModeOf(this->BlendMode, frame.blendMode);
   frame.intensity = &in.Intensity;
-  if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && in.IntensityLeapUseful)
+  if (this->UseEmptySpaceLeaping && independent &&
+    in.ComponentLeapVisible.size() == static_cast<std::size_t>(in.Data.components) &&
+    in.ComponentBricks.size() + 1 == in.ComponentLeapVisible.size())
+  {
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentBricks[c] = c == 0 ? &in.Bricks : &in.ComponentBricks[c - 1];
+      frame.componentRangeVisible[c] = in.ComponentLeapVisible[c].data();
+    }
+  }
+  if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && !independent &&
+    in.IntensityLeapUseful)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
@@ -1032,9 +1151,12 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
-    // The scalar slices classify by opacity: exact bounds for composite and additive only.
+    // The scalar slices classify by opacity: exact bounds for composite and additive only; for
+    // independent components they know component 0 only, and are skipped (pass 1's brick faces
+    // bound every component's bricks).
     const bool slicesExact = this->PassOneMode != SCALAR_SLICES ||
-      frame.blendMode == hv::BlendMode::Composite || frame.blendMode == hv::BlendMode::Additive;
+      ((frame.blendMode == hv::BlendMode::Composite || frame.blendMode == hv::BlendMode::Additive) &&
+        !independent);
     if (this->UsePassOneBounds && slicesExact &&
       passOneResolves(
         frame.worldToNdc * frame.indexToWorld, in.Data.view.dims, std::max(rayWidth, rayHeight)))

@@ -112,7 +112,8 @@ public:
     , View(frame.worldToNdc, frame.width, frame.height)
     , WorldToIndex(glm::inverse(frame.indexToWorld))
     , GradientToWorld(normalizedGradientToWorld(frame.indexToWorld, *frame.table))
-    , BoxMax(glm::dvec3(frame.volume.dims - 1))
+    , BoxLow(frame.volume.boxLow())
+    , BoxMax(frame.volume.boxHigh())
     , Kept(frame.kept, frame.indexToWorld)
     , Shading(frame.shading)
     , Lights(frame.lighting && !frame.lighting->oneWhiteHeadlight() ? frame.lighting : nullptr)
@@ -163,6 +164,14 @@ public:
             this->CoarseBest[coarse.index(c)] = best;
           }
     }
+    for (int c = 0; c < std::min(frame.componentCount, 4); ++c)
+    {
+      this->ComponentShading[c] = frame.componentShading[c];
+      this->ComponentShading[c].integerPower =
+        integerSpecularPower(this->ComponentShading[c].specularPower);
+      this->ComponentGradientToWorld[c] =
+        normalizedGradientToWorld(frame.indexToWorld, *frame.componentTables[c]);
+    }
   }
 
   /// Decides the traversed segment of pixel (px, py); false when no ray is needed.
@@ -173,7 +182,7 @@ public:
     indexDirection = glm::dmat3(this->WorldToIndex) * ray.direction;
     double tEnter = 0.0;
     double tExit = 0.0;
-    if (!clipSegmentToBox(indexOrigin, indexDirection, glm::dvec3(0.0), this->BoxMax, 0.0,
+    if (!clipSegmentToBox(indexOrigin, indexDirection, this->BoxLow, this->BoxMax, 0.0,
           ray.length, tEnter, tExit))
     {
       return false;
@@ -242,8 +251,8 @@ public:
       double grownEnter = 0.0;
       double grownExit = 0.0;
       const glm::dvec3 grow(b.faceMargin);
-      if (clipSegmentToBox(
-            origin, indexDirection, -grow, this->BoxMax + grow, 0.0, ray.length, grownEnter, grownExit))
+      if (clipSegmentToBox(origin, indexDirection, this->BoxLow - grow, this->BoxMax + grow, 0.0,
+            ray.length, grownEnter, grownExit))
       {
         nearOpen = nearOpen || grownEnter <= 0.0;
         farOpen = farOpen || grownExit >= ray.length;
@@ -327,6 +336,10 @@ public:
         {
           this->castIsoRay(field, ray, origin, direction, seg, out, hitDistance, stats);
         }
+        else if (this->Frame.componentCount > 1)
+        {
+          this->castComponentsRay<T>(ray, origin, direction, seg, out, hitDistance, stats);
+        }
         else
         {
           this->castRay(field, ray, origin, direction, seg, out, hitDistance, stats);
@@ -357,13 +370,21 @@ public:
   glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p, const glm::vec4& classified,
     const glm::vec3& worldDirection, const glm::vec3* gradient = nullptr) const
   {
-    const glm::vec3 color(classified);
+    const glm::vec3 color =
+      this->Frame.colorComponents > 0 ? this->dependentColor<T>(p) : glm::vec3(classified);
     const ShadingParameters& shading = this->Shading;
     if (!shading.enabled)
     {
       return color;
     }
-    const glm::vec3 g = gradient ? *gradient : this->normalizedGradient(field, p);
+    return this->shade(
+      color, gradient ? *gradient : this->normalizedGradient(field, p), p, worldDirection, shading);
+  }
+
+  /// `color` shaded with the normalised gradient g at index-space p under the frame's lights.
+  glm::vec3 shade(const glm::vec3& color, const glm::vec3& g, const glm::vec3& p,
+    const glm::vec3& worldDirection, const ShadingParameters& shading) const
+  {
     const float magnitude = glm::length(g);
     // A gradient that is not finite (next to a non-finite voxel) counts as zero (optical model).
     const bool shaded = std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient;
@@ -378,6 +399,23 @@ public:
                   : shadeFlatLights(color, this->worldPosition(p), shading, *this->Lights);
   }
 
+  /// The colour of dependent components at p (RayCastFrame::colorComponents).
+  template <typename T>
+  glm::vec3 dependentColor(const glm::vec3& p) const
+  {
+    if (this->Frame.colorComponents == 1)
+    {
+      const float v = Field<T>(this->Frame.colorVolumes[0]).sample(p);
+      return glm::vec3(this->Frame.colorTable->lookup(v));
+    }
+    glm::vec3 rgb;
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[c] = Field<T>(this->Frame.colorVolumes[c]).sample(p) * this->Frame.colorScale;
+    }
+    return glm::clamp(rgb, 0.0f, 1.0f);
+  }
+
   /// Iso-surface mode: cell traversal from the segment's start to the first crossing.
   template <typename T>
   void castIsoRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
@@ -390,11 +428,21 @@ public:
     }
     ++stats.raysCast;
     // The nearest crossing inside the kept region: the pieces in order, the first that holds one.
+    // The cells' walk stays within the samples' box: where the box reaches beyond it (cell
+    // data), the clamped rim holds no surface.
     IsoHit hit;
     for (int i = 0; i < seg.pieceCount && !hit.found; ++i)
     {
-      hit = firstIsoCrossing(field, origin, direction, std::max(seg.pieces[i].start, seg.start),
-        seg.pieces[i].stop, this->Frame.isoValues, this->Frame.isoCount);
+      double start = std::max(seg.pieces[i].start, seg.start);
+      double stop = seg.pieces[i].stop;
+      if (this->Frame.volume.boxMargin > 0.0 &&
+        !clipSegmentToBox(origin, direction, glm::dvec3(0.0), glm::dvec3(field.dims() - 1), start,
+          stop, start, stop))
+      {
+        continue;
+      }
+      hit = firstIsoCrossing(
+        field, origin, direction, start, stop, this->Frame.isoValues, this->Frame.isoCount);
       stats.cellsVisited += hit.cells;
     }
     if (!hit.found)
@@ -1219,11 +1267,212 @@ public:
     out[0] = out[1] = out[2] = out[3] = g;
   }
 
+  /**
+   * Independent components: steps between samples as castRay takes them (no leaping, no
+   * refinement), each pre-integrated per component and shaded with that component's gradient
+   * and shading; the step's extinction is the weighted sum of the components' (-ln(1 - alpha)),
+   * its colour the extinction-weighted mean of theirs.
+   */
+  template <typename T>
+  void castComponentsRay(const Ray& ray, const glm::dvec3& origin, const glm::dvec3& direction,
+    const Segment& seg, float* out, float* hitDistance, RayCastStatistics& stats) const
+  {
+    const double step = this->Frame.sampleDistance;
+    PieceSteps steps[IndexKeptRegion::MaxIntervals];
+    const int stepped = this->keptSteps(seg, steps, stats);
+    if (stepped == 0)
+    {
+      return;
+    }
+    ++stats.raysCast;
+    const int count = std::min(this->Frame.componentCount, 4);
+    const Field<T> fields[4] = { Field<T>(this->Frame.componentVolumes[0]),
+      Field<T>(this->Frame.componentVolumes[count > 1 ? 1 : 0]),
+      Field<T>(this->Frame.componentVolumes[count > 2 ? 2 : 0]),
+      Field<T>(this->Frame.componentVolumes[count > 3 ? 3 : 0]) };
+    const glm::vec3 worldDirection(ray.direction);
+    const glm::dvec3 entryPoint(origin + seg.entry * direction);
+    const glm::dvec3 delta(step * direction);
+    const double shift = seg.shift;
+    auto position = [&](double m) { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
+    struct Point
+    {
+      float x[4] = { -1.0f, -1.0f, -1.0f, -1.0f };
+      double e[4] = { 0.0, 0.0, 0.0, 0.0 };
+    };
+    long long samples = 0;
+    auto classify = [&](double m)
+    {
+      ++samples;
+      Point q;
+      const glm::vec3 p = position(m);
+      for (int c = 0; c < count; ++c)
+      {
+        const TransferTable& table = *this->Frame.componentTables[c];
+        q.x[c] = table.coordinate(fields[c].sample(p));
+        q.e[c] = q.x[c] < 0.0f ? 0.0 : table.extinctionIntegral(q.x[c]);
+      }
+      return q;
+    };
+    Accumulator acc;
+    long long firstVisible = -1;
+    auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
+    {
+      const double length = step * (mb - ma);
+      const glm::vec3 p = position(0.5 * (ma + mb));
+      double extinction = 0.0;
+      glm::dvec3 emission(0.0);
+      for (int c = 0; c < count; ++c)
+      {
+        const TransferTable& table = *this->Frame.componentTables[c];
+        glm::vec4 classified(0.0f);
+        if (a.x[c] >= 0.0f && b.x[c] >= 0.0f)
+        {
+          if (a.e[c] == b.e[c] && (a.x[c] != b.x[c] || table.entry(a.x[c]).a <= 0.0f))
+          {
+            continue; // transparent between the two values
+          }
+          classified = table.integrate(a.x[c], b.x[c], a.e[c], b.e[c], length);
+        }
+        else if (a.x[c] >= 0.0f || b.x[c] >= 0.0f)
+        {
+          // One end not finite: the half next to the finite end.
+          const float x = a.x[c] >= 0.0f ? a.x[c] : b.x[c];
+          const double e = a.x[c] >= 0.0f ? a.e[c] : b.e[c];
+          classified = table.integrate(x, x, e, e, 0.5 * length);
+        }
+        if (!(classified.a > 0.0f))
+        {
+          continue;
+        }
+        glm::vec3 color(classified);
+        const ShadingParameters& shading = this->ComponentShading[c];
+        if (shading.enabled)
+        {
+          const glm::vec3 g = this->ComponentGradientToWorld[c] * fields[c].gradient(p);
+          color = this->shade(color, g, p, worldDirection, shading);
+        }
+        const double tau = this->Frame.componentWeights[c] *
+          -std::log1p(-std::min(static_cast<double>(classified.a), 1.0 - 1e-7));
+        extinction += tau;
+        emission += tau * glm::dvec3(color);
+      }
+      if (!(extinction > 0.0))
+      {
+        return;
+      }
+      const float alpha = static_cast<float>(-std::expm1(-extinction));
+      acc.add(glm::vec3(emission / extinction), alpha);
+      firstVisible = firstVisible < 0 ? m : firstVisible;
+    };
+    const float termination = this->Frame.earlyTerminationOpacity;
+    // Empty-space leaping: where sample m lies in a brick that is invisible for every
+    // component, every step between two of the brick's samples is transparent for each (their
+    // values lie in its ranges): the ray lands on the brick's last sample. Positions come from
+    // the sample index, so the samples taken are those taken without leaping.
+    const bool leap = this->Frame.componentBricks[0] != nullptr;
+    BrickWalk walk;
+    walk.origin = origin;
+    walk.inverseDirection = 1.0 / direction;
+    walk.entry = seg.entry;
+    walk.step = step;
+    walk.shift = shift;
+    long endSample = 0; // of the current piece
+    // The landing sample (m itself where some component is visible there), and the first
+    // sample after the visible brick examined, where to look again.
+    auto leapFrom = [&](long m, long& nextCheck)
+    {
+      const glm::vec3 p = position(static_cast<double>(m));
+      for (int level = 0; level < 2; ++level)
+      {
+        bool anyVisible = false;
+        long last = std::numeric_limits<long>::max();
+        for (int c = 0; c < count; ++c)
+        {
+          walk.grid = this->Frame.componentBricks[c];
+          walk.rangeVisible = this->Frame.componentRangeVisible[c];
+          bool visible = true;
+          last = std::min(last,
+            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible));
+          anyVisible = anyVisible || visible;
+        }
+        if (last < m)
+        {
+          nextCheck = m + 1; // a sample the brick's box disowns
+          return m;
+        }
+        if (!anyVisible)
+        {
+          ++stats.bricksLeapt;
+          nextCheck = last + 1;
+          return std::min(last, endSample - 1);
+        }
+        if (level == 1)
+        {
+          nextCheck = last + 1;
+        }
+      }
+      return m;
+    };
+    for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
+    {
+    // A piece's ends are points of their own, as in castRay.
+    const long firstSample = steps[piece].firstSample;
+    endSample = steps[piece].endSample;
+    const double startParameter = steps[piece].startParameter;
+    const double endParameter = steps[piece].endParameter;
+    if (!steps[piece].hasSamples())
+    {
+      integrateStep(classify(startParameter), classify(endParameter), startParameter,
+        endParameter, firstSample);
+      continue;
+    }
+    Point current = classify(static_cast<double>(firstSample));
+    if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
+    {
+      integrateStep(classify(startParameter), current, startParameter,
+        static_cast<double>(firstSample), firstSample);
+    }
+    long nextCheck = firstSample;
+    for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+    {
+      if (leap && m >= nextCheck)
+      {
+        const long land = leapFrom(m, nextCheck);
+        if (land > m)
+        {
+          m = land;
+          current = classify(static_cast<double>(m));
+        }
+      }
+      const double sm = static_cast<double>(m);
+      const double mNext = m + 1 >= endSample ? std::min(endParameter, sm + 1.0) : sm + 1.0;
+      if (!(mNext > sm))
+      {
+        break;
+      }
+      const Point next = classify(mNext);
+      integrateStep(current, next, sm, mNext, m);
+      current = next;
+    }
+    }
+    stats.samples += samples;
+    if (hitDistance && firstVisible >= 0)
+    {
+      *hitDistance = static_cast<float>(seg.entry + ((firstVisible + 0.5) + shift) * step);
+    }
+    out[0] = acc.color.r;
+    out[1] = acc.color.g;
+    out[2] = acc.color.b;
+    out[3] = acc.alpha;
+  }
+
 private:
   const RayCastFrame& Frame;
   ViewGeometry View;
   glm::dmat4 WorldToIndex;
   glm::mat3 GradientToWorld;
+  glm::dvec3 BoxLow; ///< the volume's box in index space (VolumeView::boxLow, boxHigh)
   glm::dvec3 BoxMax;
   IndexKeptRegion Kept; ///< frame.kept in index space
   ShadingParameters Shading; ///< the frame's, with the specular power as a whole number
@@ -1234,6 +1483,8 @@ private:
   /// Maximum / minimum intensity with bricks: per coarse brick, its most leapable fine brick's
   /// top (bottom) bin.
   std::vector<std::uint8_t> CoarseBest;
+  ShadingParameters ComponentShading[4];   ///< independent components: theirs, likewise
+  glm::mat3 ComponentGradientToWorld[4];   ///< independent components: each by its own range
 };
 }
 

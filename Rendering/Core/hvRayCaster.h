@@ -106,6 +106,31 @@ struct RayCastFrame
   BlendMode blendMode = BlendMode::Composite;
   const IntensityTable* intensity = nullptr;
 
+  /// Dependent components (VTK's definition): the colour comes not from `table` (which gives
+  /// the opacity of `volume`, the opacity component) but from other components of the same
+  /// type and dims, sampled at the middle of each step. 0: from `table`; 1: colorTable at
+  /// colorVolumes[0] (2 components); 3: RGB = colorVolumes[0..2] times colorScale, clamped to
+  /// [0, 1] (4 components).
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  const TransferTable* colorTable = nullptr;
+  float colorScale = 1.0f / 255.0f;
+
+  /// Independent components (2 to 4; 0: one component): component i's volume (same type and
+  /// dims as `volume`, which is component 0), its table (built for sampleDistance), weight and
+  /// shading. Each step is pre-integrated per component; the extinctions and emissions add,
+  /// weighted (optical model, "Components"); `bricks` is ignored (see componentBricks).
+  int componentCount = 0;
+  VolumeView componentVolumes[4];
+  const TransferTable* componentTables[4] = { nullptr, nullptr, nullptr, nullptr };
+  float componentWeights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+  ShadingParameters componentShading[4];
+  /// Independent components' empty-space leaping: each component's brick grid (same dims and
+  /// brick sizes) and range visibility for its table; a ray leaps over a brick where every
+  /// component's is invisible. nullptr (componentBricks[0]): no leaping.
+  const BrickGrid* componentBricks[4] = { nullptr, nullptr, nullptr, nullptr };
+  const std::uint8_t* componentRangeVisible[4] = { nullptr, nullptr, nullptr, nullptr };
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
   /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing, or
   /// (maximum / minimum intensity) of the extremum where its opacity is not zero; -1 where there

@@ -117,7 +117,8 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
   const IndexKeptRegion& kept, const glm::dmat4& worldToIndex, const glm::dmat3& gradientToWorld,
   double step, double minimumGradient, int py, float* rgb)
 {
-  const glm::dvec3 boxMax(frame.volume.dims - 1);
+  const glm::dvec3 boxLow = frame.volume.boxLow();
+  const glm::dvec3 boxMax = frame.volume.boxHigh();
   for (int px = 0; px < frame.width; ++px)
   {
     const std::size_t pixel = static_cast<std::size_t>(py) * frame.width + px;
@@ -128,7 +129,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
     double tEnter = 0.0;
     double tExit = 0.0;
     if (clipSegmentToBox(
-          origin, direction, glm::dvec3(0.0), boxMax, 0.0, ray.length, tEnter, tExit))
+          origin, direction, boxLow, boxMax, 0.0, ray.length, tEnter, tExit))
     {
       if (frame.sceneDepth && frame.sceneDepth[pixel] < 1.0f)
       {
@@ -167,6 +168,48 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
           const double segmentLength = segmentStop - segmentStart;
           const double t = segmentStart + 0.5 * segmentLength;
           const glm::dvec3 p = origin + t * direction;
+          const glm::dvec3 x = ray.origin + t * ray.direction;
+          if (!frame.components.empty())
+          {
+            // Independent components: extinctions and emissions add, weighted.
+            double extinction = 0.0;
+            glm::dvec3 emission(0.0);
+            for (std::size_t c = 0; c < frame.components.size(); ++c)
+            {
+              const ReferenceComponent& component = frame.components[c];
+              const Field<T> f(component.volume);
+              const double vc = f.sample(p);
+              if (!std::isfinite(vc))
+              {
+                continue;
+              }
+              const double ac = std::min(component.opacity(vc), 1.0 - 1e-6);
+              if (!(ac > 0.0))
+              {
+                continue;
+              }
+              const double sigma = -std::log1p(-ac) / component.unitDistance;
+              glm::dvec3 cc(component.red(vc), component.green(vc), component.blue(vc));
+              if (component.shading.enabled)
+              {
+                const double threshold = minimumGradient /
+                  std::max(frame.scalarRange[1] - frame.scalarRange[0], 1e-300) *
+                  (component.scalarRange[1] - component.scalarRange[0]);
+                const glm::dvec3 gc = gradientToWorld * f.centralDifference(p);
+                const double mc = glm::length(gc);
+                cc = std::isfinite(mc) && mc > threshold
+                  ? shadeLights(cc, gc / mc, -ray.direction, x, component.shading, frame.lighting)
+                  : shadeFlatLights(cc, x, component.shading, frame.lighting);
+              }
+              extinction += component.weight * sigma;
+              emission += component.weight * sigma * cc;
+            }
+            if (extinction > 0.0)
+            {
+              acc.add(emission / extinction, -std::expm1(-extinction * segmentLength));
+            }
+            continue;
+          }
           const double v = field.sample(p);
           if (!std::isfinite(v))
           {
@@ -196,10 +239,30 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
             }
           }
           const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
-          glm::dvec3 c(frame.red(v), frame.green(v), frame.blue(v));
+          glm::dvec3 c;
+          if (frame.colorComponents == 1)
+          {
+            // Dependent components: the colour of component 0 through the colour function.
+            const double v0 = Field<T>(frame.colorVolumes[0]).sample(p);
+            c = std::isfinite(v0) ? glm::dvec3(frame.red(v0), frame.green(v0), frame.blue(v0))
+                                  : glm::dvec3(0.0);
+          }
+          else if (frame.colorComponents == 3)
+          {
+            // Dependent RGBA: the colour of components 0-2.
+            for (int channel = 0; channel < 3; ++channel)
+            {
+              c[channel] = std::min(
+                std::max(Field<T>(frame.colorVolumes[channel]).sample(p) * frame.colorScale, 0.0),
+                1.0);
+            }
+          }
+          else
+          {
+            c = glm::dvec3(frame.red(v), frame.green(v), frame.blue(v));
+          }
           if (frame.shading.enabled)
           {
-            const glm::dvec3 x = ray.origin + t * ray.direction;
             const bool shaded = std::isfinite(magnitude) && magnitude > minimumGradient;
             c = shaded
               ? shadeLights(c, g / magnitude, -ray.direction, x, frame.shading, frame.lighting)

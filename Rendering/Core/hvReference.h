@@ -29,6 +29,17 @@ struct HVRENDERINGCORE_EXPORT PiecewiseLinear
   double operator()(double v) const;
 };
 
+/// One of several independent components: its volume, functions, weight and shading.
+struct ReferenceComponent
+{
+  VolumeView volume;
+  PiecewiseLinear red, green, blue, opacity;
+  double unitDistance = 1.0;
+  double weight = 1.0;
+  BasicShading<double> shading;
+  double scalarRange[2] = { 0.0, 1.0 };
+};
+
 /// Everything one reference image depends on. Pixels are bottom-up, x fastest.
 struct ReferenceFrame
 {
@@ -58,6 +69,16 @@ struct ReferenceFrame
   /// AverageIPScalarRange: average mode averages over the part of the ray where f lies in it.
   double averageRange[2] = { -std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
+  /// Dependent components: `volume` is the opacity component; the colour is red, green, blue at
+  /// colorVolumes[0] (colorComponents 1: 2 components), or colorVolumes[0..2] times colorScale,
+  /// clamped to [0, 1] (3: RGBA data); 0: red, green, blue at `volume`.
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  double colorScale = 1.0 / 255.0;
+  /// Independent components (2 to 4; empty: one component, the fields above): at each sample
+  /// their extinctions sigma_i = -ln(1 - a_i(v_i)) / u_i and emissions sigma_i c_i (shaded with
+  /// their own gradients) add, weighted; `volume` must be component 0's.
+  std::vector<ReferenceComponent> components;
 };
 
 /**

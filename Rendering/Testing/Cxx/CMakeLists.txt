@@ -4,6 +4,8 @@
 set(rendering_tests
   TestHybridVolumeBadInput
   TestHybridVolumeBlendModes
+  TestHybridVolumeCellData
+  TestHybridVolumeComponents
   TestHybridVolumeCropping
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
@@ -13,6 +15,7 @@ set(rendering_tests
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
   TestHybridVolumeRealData
+  TestHybridVolumeScalarTypes
   TestHybridVolumeSettings
   TestHybridVolumeViewports)
 set(rendering_test_sources)
@@ -80,6 +83,9 @@ endforeach ()
 if (TARGET VTK::RenderingVolumeOpenGL2)
   hybridvolume_rendering_test(TestHybridVolumeCropping_vtk TestHybridVolumeCropping --case vtk)
 endif ()
+hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
+hybridvolume_rendering_test(TestHybridVolumeCellData TestHybridVolumeCellData)
+hybridvolume_rendering_test(TestHybridVolumeComponents TestHybridVolumeComponents)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms
