@@ -16,7 +16,8 @@ hybridvolume_dropin_test(TestDropInShading)
 
 # Complete VTK programs (Programs/), run unedited but for the mapper's import line, against their
 # baselines (Baseline/), the reference and VTK's GPU mapper.
-foreach (program IN ITEMS medical_ct_preset two_volumes crop_and_pick)
+foreach (program IN ITEMS medical_ct_preset two_volumes crop_and_pick mip_angiography rgba_volume
+    two_components)
   add_test(NAME "DropIn.Program.${program}"
     COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDropInPrograms.py"
       -D "${HYBRIDVOLUME_DATA_DIR}" --program ${program})

@@ -6,9 +6,8 @@ A VTK volume program as users write them; the mapper is chosen on the one import
 import os
 
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkImagingCore import vtkImageThreshold
+from vtkmodules.vtkImagingCore import vtkImageAppendComponents, vtkImageThreshold
 from vtkmodules.vtkImagingGeneral import vtkImageGaussianSmooth
-from vtkmodules.vtkFiltersCore import vtkImageAppendComponents
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
                                          vtkRenderWindowInteractor, vtkVolume, vtkVolumeProperty)
