@@ -70,6 +70,19 @@ add_test(NAME Benchmarks.Smoke
 set_tests_properties(Benchmarks.Smoke PROPERTIES LABELS "HybridVolume;benchmark" TIMEOUT 300
   PASS_REGULAR_EXPRESSION "Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
   FAIL_REGULAR_EXPRESSION "PROBLEM")
+# The features mode (blend modes, cropping, two components), a tiny run likewise.
+add_test(NAME Benchmarks.SmokeFeatures
+  COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/benchmark.py" --build-dir "${CMAKE_BINARY_DIR}"
+    --features --datasets aneurism engine-2c --sample-distances 1 --size 32 --frames 1
+    --rounds 1 --renderers hybrid-s1 pip-fixed-point --no-fresh-process-memory
+    --peer-python "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    --cache-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-cache"
+    --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-smoke-features")
+set_tests_properties(Benchmarks.SmokeFeatures PROPERTIES LABELS "HybridVolume;benchmark"
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "aneurism/mip/oblique.*aneurism/crop/oblique.*engine-2c/smooth/oblique.*Done in"
+  FAIL_REGULAR_EXPRESSION "PROBLEM")
 add_test(NAME Benchmarks.Remake
   COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
     "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/benchmark.py"
