@@ -507,6 +507,51 @@ public:
       return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
                            : std::numeric_limits<long>::max() - 1;
     }
+
+    /**
+     * The last sample of the run of invisible bricks (coarse, then fine inside a visible coarse
+     * one) that holds sample m, or m itself where its brick is visible: every step between two
+     * samples of the run is transparent, and so is one into a touching invisible brick
+     * (`bricksTouch`: no step reaches beyond a touching brick). `position(m)` gives sample m;
+     * samples before coarseEnd lie in a visible coarse brick, nextCheck is where to look again;
+     * `leapt` counts the bricks leapt over.
+     */
+    template <typename Position>
+    long leap(long m, long endSample, bool bricksTouch, const Position& position,
+      long& coarseEnd, long& nextCheck, long long& leapt) const
+    {
+      long target = m; // the sample being examined
+      long land = m;   // the last sample of the run of invisible bricks so far
+      for (;;)
+      {
+        const glm::vec3 p = position(static_cast<double>(target));
+        bool visible = true;
+        long lastInside = 0;
+        if (target >= coarseEnd)
+        {
+          lastInside = this->examine(this->grid->coarse, p, visible);
+          coarseEnd = visible ? lastInside + 1 : target;
+        }
+        if (visible)
+        {
+          lastInside = this->examine(this->grid->fine, p, visible);
+        }
+        if (visible || lastInside < target)
+        {
+          // Material (or a sample the brick's box disowns): sample from here on.
+          nextCheck = std::max(lastInside, target) + 1;
+          return target > m ? target - 1 : m;
+        }
+        ++leapt;
+        land = std::min(lastInside, endSample - 1);
+        nextCheck = land + 1;
+        if (!bricksTouch || lastInside + 1 >= endSample)
+        {
+          return land; // the next sample may lie in a brick that does not touch this one
+        }
+        target = lastInside + 1;
+      }
+    }
   };
 
   template <typename T>
@@ -710,40 +755,8 @@ public:
       {
         if (leap && m >= nextCheck)
         {
-          long target = m; // the sample being examined
-          long land = m;   // the last sample of the run of invisible bricks so far
-          for (;;)
-          {
-            // The coarse brick first (unless the sample is known to lie in a visible one);
-            // inside a visible one, the fine brick.
-            const glm::vec3 p = position(static_cast<double>(target));
-            bool visible = true;
-            long lastInside = 0;
-            if (target >= coarseEnd)
-            {
-              lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
-              coarseEnd = visible ? lastInside + 1 : target;
-            }
-            if (visible)
-            {
-              lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
-            }
-            if (visible || lastInside < target)
-            {
-              // Material (or a sample the brick's box disowns): sample from here on.
-              land = target > m ? target - 1 : m;
-              nextCheck = std::max(lastInside, target) + 1;
-              break;
-            }
-            ++stats.bricksLeapt;
-            land = std::min(lastInside, endSample - 1);
-            nextCheck = land + 1;
-            if (!bricksTouch || lastInside + 1 >= endSample)
-            {
-              break; // the next sample may lie in a brick that does not touch this one
-            }
-            target = lastInside + 1;
-          }
+          const long land = walk.leap(
+            m, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
           if (land > m)
           {
             m = land;
@@ -1187,37 +1200,8 @@ public:
     {
       if (leap && j >= firstSample && j >= nextCheck && j < endSample)
       {
-        long target = j;
-        long land = j;
-        for (;;)
-        {
-          const glm::vec3 p = position(static_cast<double>(target));
-          bool visible = true;
-          long lastInside = 0;
-          if (target >= coarseEnd)
-          {
-            lastInside = walk.examine(this->Frame.bricks->coarse, p, visible);
-            coarseEnd = visible ? lastInside + 1 : target;
-          }
-          if (visible)
-          {
-            lastInside = walk.examine(this->Frame.bricks->fine, p, visible);
-          }
-          if (visible || lastInside < target)
-          {
-            land = target > j ? target - 1 : j;
-            nextCheck = std::max(lastInside, target) + 1;
-            break;
-          }
-          ++stats.bricksLeapt;
-          land = std::min(lastInside, endSample - 1);
-          nextCheck = land + 1;
-          if (!bricksTouch || lastInside + 1 >= endSample)
-          {
-            break;
-          }
-          target = lastInside + 1;
-        }
+        const long land = walk.leap(
+          j, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
         j = std::max(j, land);
       }
       const float xa = table->coordinate(value(j));
