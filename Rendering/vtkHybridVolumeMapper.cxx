@@ -174,6 +174,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
   hv::SampledFunction GradientOpacity; // empty: none, or a constant folded into the table
+  hv::SampledFunction ComponentGradientOpacity[4]; // independent components', likewise
   vtkMTimeType TableBuildTime = 0;
   double TableSampleDistance = -1.0;
 
@@ -484,6 +485,40 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/**
+ * Gradient opacity for pass 2: a constant (the identity included) is returned, to scale the
+ * opacity table, and costs nothing per sample; any other function is sampled over its nodes
+ * into `table` (values clamped into [0, 1], the ends beyond them as its clamping says), and pass
+ * 2 takes the gradient of every visible step to look it up. No function: 1, `table` empty.
+ */
+double sampleGradientOpacity(vtkPiecewiseFunction* f, hv::SampledFunction& table)
+{
+  table = hv::SampledFunction();
+  double constant = 1.0;
+  if (!f || hvvtk::isConstantFunction(f, constant))
+  {
+    return constant;
+  }
+  constexpr int size = 1024;
+  const double* range = f->GetRange();
+  std::vector<double> values(size);
+  f->GetTable(range[0], range[1], size, values.data());
+  for (double v : values)
+  {
+    table.values.push_back(static_cast<float>(std::min(std::max(v, 0.0), 1.0)));
+  }
+  table.low = static_cast<float>(range[0]);
+  table.high = static_cast<float>(range[1]);
+  const bool clamp = f->GetClamping() != 0;
+  table.below = clamp ? table.values.front() : 0.0f;
+  table.above = clamp ? table.values.back() : 0.0f;
+  return 1.0;
+}
+}
+
+//------------------------------------------------------------------------------
 bool vtkHybridVolumeMapper::UpdateTables(
   vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep)
 {
@@ -545,28 +580,8 @@ bool vtkHybridVolumeMapper::UpdateTables(
   std::vector<double> alpha(TransferTableSize);
   hvvtk::sampleColor(property, low, high, TransferTableSize, rgb.data());
   opacity->GetTable(low, high, TransferTableSize, alpha.data());
-  // Gradient opacity: a constant (the identity included) scales the opacity table and costs
-  // nothing per sample; any other function is sampled over its nodes, and pass 2 takes the
-  // gradient of every visible step to look it up (composite mode).
-  in.GradientOpacity = hv::SampledFunction();
-  double constantFactor = 1.0;
-  if (gradientOpacity && !hvvtk::isConstantFunction(gradientOpacity, constantFactor))
-  {
-    constexpr int size = 1024;
-    const double* range = gradientOpacity->GetRange();
-    std::vector<double> values(size);
-    gradientOpacity->GetTable(range[0], range[1], size, values.data());
-    auto unit = [](double v) { return static_cast<float>(std::min(std::max(v, 0.0), 1.0)); };
-    for (double v : values)
-    {
-      in.GradientOpacity.values.push_back(unit(v));
-    }
-    in.GradientOpacity.low = static_cast<float>(range[0]);
-    in.GradientOpacity.high = static_cast<float>(range[1]);
-    const bool clamp = gradientOpacity->GetClamping() != 0;
-    in.GradientOpacity.below = clamp ? in.GradientOpacity.values.front() : 0.0f;
-    in.GradientOpacity.above = clamp ? in.GradientOpacity.values.back() : 0.0f;
-  }
+  // Gradient opacity (composite mode; sampleGradientOpacity).
+  const double constantFactor = sampleGradientOpacity(gradientOpacity, in.GradientOpacity);
   for (double& a : alpha)
   {
     a *= constantFactor;
@@ -588,6 +603,12 @@ bool vtkHybridVolumeMapper::UpdateTables(
     const double* range = in.Data.componentRanges[c];
     hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data(), c);
     property->GetScalarOpacity(c)->GetTable(range[0], range[1], TransferTableSize, alpha.data());
+    const double factor =
+      sampleGradientOpacity(hvvtk::gradientOpacityOf(property, c), in.ComponentGradientOpacity[c]);
+    for (double& a : alpha)
+    {
+      a *= factor;
+    }
     const std::vector<float> colorFloat(rgb.begin(), rgb.end());
     const std::vector<float> opacityFloat(alpha.begin(), alpha.end());
     in.ComponentTables[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
@@ -1011,6 +1032,9 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.componentVolumes[c] = in.Data.componentViews[c];
       frame.componentTables[c] = &in.ComponentTables[c];
       frame.componentWeights[c] = static_cast<float>(property->GetComponentWeight(c));
+      frame.componentGradientOpacity[c] =
+        in.ComponentGradientOpacity[c].empty() ? nullptr : &in.ComponentGradientOpacity[c];
+      frame.componentUnitDistance[c] = property->GetScalarOpacityUnitDistance(c);
       hv::ShadingParameters& shading = frame.componentShading[c];
       shading.enabled = property->GetShade(c) != 0;
       shading.ambient = static_cast<float>(property->GetAmbient(c));

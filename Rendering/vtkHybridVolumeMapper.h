@@ -28,7 +28,8 @@
  *    disabled) multiplies the opacity by its value at |grad f| (scalar units per world unit):
  *    a constant function (the identity included) only scales the opacity table and costs
  *    nothing; any other makes pass 2 take the gradient of every visible step. It can only lower
- *    opacities, so the skipping stays lossless. The interaction preview ignores it.
+ *    opacities, so the skipping stays lossless. The interaction preview ignores it; the
+ *    intensity and iso-surface modes take a constant one only (any other is an error).
  * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
  *    blending, one texel per pixel (stretched with bilinear filtering where ImageSampleDistance
  *    is not 1), so it mixes with the opaque props drawn before it.
@@ -58,8 +59,9 @@
  * component's opacity and takes the colour at the middle of each step; pass 1 and the skipping
  * work on the opacity component (lossless, as the opacity depends on it alone). The preview
  * colours by the opacity component. Independent components (IndependentComponentsOn, 2 to 4):
- * each component has its own colour, scalar opacity, unit distance, shading (Shade, Ambient,
- * Diffuse, Specular, SpecularPower of its index) and GetComponentWeight; per step each is
+ * each component has its own colour, scalar opacity, gradient opacity (over its own gradient),
+ * unit distance, shading (Shade, Ambient, Diffuse, Specular, SpecularPower of its index) and
+ * GetComponentWeight; per step each is
  * pre-integrated, and their extinctions and emissions add, weighted (the optical model; VTK's
  * own mappers combine overlapping components by their own rule, and agree where components do
  * not overlap). For independent components pass 1's brick faces bound the bricks where any

@@ -44,6 +44,29 @@ bool nodesOf(vtkPiecewiseFunction* f, hv::PiecewiseLinear& out)
   return true;
 }
 
+/// The gradient opacity of `component` as nodes, and whether one applies; false where its nodes
+/// bend their segments (a constant, which no midpoint bends, is always exact).
+bool gradientOpacityNodes(
+  vtkVolumeProperty* property, int component, hv::PiecewiseLinear& out, bool& used)
+{
+  used = false;
+  vtkPiecewiseFunction* gradientOpacity = hvvtk::gradientOpacityOf(property, component);
+  if (!gradientOpacity)
+  {
+    return true;
+  }
+  used = true;
+  double constant = 1.0;
+  if (hvvtk::isConstantFunction(gradientOpacity, constant))
+  {
+    out.x = { 0.0 };
+    out.y = { constant };
+    out.clamp = true;
+    return true;
+  }
+  return nodesOf(gradientOpacity, out);
+}
+
 bool nodesOf(vtkVolumeProperty* property, hv::PiecewiseLinear rgb[3], int component = 0)
 {
   if (property->GetColorChannels(component) == 1)
@@ -134,23 +157,11 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   frame.red = rgb[0];
   frame.green = rgb[1];
   frame.blue = rgb[2];
-  if (vtkPiecewiseFunction* gradientOpacity = hvvtk::gradientOpacityOf(property))
+  if (!gradientOpacityNodes(property, 0, frame.gradientOpacity, frame.useGradientOpacity))
   {
-    double constant = 1.0;
-    if (hvvtk::isConstantFunction(gradientOpacity, constant))
-    {
-      // Midpoints and sharpness cannot bend a constant function.
-      frame.gradientOpacity.x = { 0.0 };
-      frame.gradientOpacity.y = { constant };
-      frame.gradientOpacity.clamp = true;
-    }
-    else if (!nodesOf(gradientOpacity, frame.gradientOpacity))
-    {
-      vtkErrorMacro(<< "Cannot compute the reference: the gradient-opacity function must be "
-                       "piecewise linear (midpoint 0.5, sharpness 0 at every node).");
-      return false;
-    }
-    frame.useGradientOpacity = true;
+    vtkErrorMacro(<< "Cannot compute the reference: the gradient-opacity function must be "
+                     "piecewise linear (midpoint 0.5, sharpness 0 at every node).");
+    return false;
   }
   frame.lighting = hvvtk::lightsOf(renderer);
 
@@ -223,6 +234,15 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
       component.shading.specularPower = property->GetSpecularPower(c);
       component.scalarRange[0] = data.componentRanges[c][0];
       component.scalarRange[1] = data.componentRanges[c][1];
+      if (!gradientOpacityNodes(
+            property, c, component.gradientOpacity, component.useGradientOpacity))
+      {
+        vtkErrorMacro(<< "Cannot compute the reference: the gradient-opacity function of "
+                         "component "
+                      << c << " must be piecewise linear (midpoint 0.5, sharpness 0 at every "
+                      << "node).");
+        return false;
+      }
       frame.components.push_back(component);
     }
   }

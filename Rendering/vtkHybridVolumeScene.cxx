@@ -367,21 +367,6 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
   }
-  // Gradient opacity applies to one component and to dependent components (through the opacity
-  // component's gradient); independent components take only a constant 1 (the function VTK's
-  // mappers give every property they render), which changes nothing.
-  for (int c = 0; c < (independent && components > 1 ? components : 0); ++c)
-  {
-    double constant = 0.0;
-    vtkPiecewiseFunction* gradientOpacity = gradientOpacityOf(property, c);
-    if (gradientOpacity && !(isConstantFunction(gradientOpacity, constant) && constant == 1.0))
-    {
-      std::ostringstream s;
-      s << "gradient opacity (component " << c << ") is not supported with independent "
-        << "components: remove it or DisableGradientOpacityOn(" << c << ")";
-      return s.str();
-    }
-  }
   // The intensity blend modes classify single values and iso-surfaces are opaque: a gradient
   // opacity that is not a constant (which scales the opacity) is composite blending's only.
   double gradientConstant = 0.0;

@@ -45,7 +45,7 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * intensity and additive blending (and iso-surface blending with at least one iso value, where
  * `allowIsoSurface`; SLICE_BLEND is not supported), finite cropping planes and clipping planes
  * with finite, non-zero normals, 1D transfer functions (RGB or gray colour), gradient opacity
- * except on independent components (a constant 1 there).
+ * (any component) in composite blending, a constant one in the other modes.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);

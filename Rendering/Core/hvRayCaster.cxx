@@ -171,6 +171,10 @@ public:
         integerSpecularPower(this->ComponentShading[c].specularPower);
       this->ComponentGradientToWorld[c] =
         normalizedGradientToWorld(frame.indexToWorld, *frame.componentTables[c]);
+      const double componentRange =
+        frame.componentTables[c]->high() - frame.componentTables[c]->low();
+      this->ComponentGradientScale[c] = static_cast<float>(
+        componentRange > 0.0 && spacing > 0.0 ? componentRange / spacing : 1.0);
     }
   }
 
@@ -1310,6 +1314,7 @@ public:
       {
         const TransferTable& table = *this->Frame.componentTables[c];
         glm::vec4 classified(0.0f);
+        double stepLength = length;
         if (a.x[c] >= 0.0f && b.x[c] >= 0.0f)
         {
           if (a.e[c] == b.e[c] && (a.x[c] != b.x[c] || table.entry(a.x[c]).a <= 0.0f))
@@ -1323,17 +1328,39 @@ public:
           // One end not finite: the half next to the finite end.
           const float x = a.x[c] >= 0.0f ? a.x[c] : b.x[c];
           const double e = a.x[c] >= 0.0f ? a.e[c] : b.e[c];
-          classified = table.integrate(x, x, e, e, 0.5 * length);
+          stepLength = 0.5 * length;
+          classified = table.integrate(x, x, e, e, stepLength);
         }
         if (!(classified.a > 0.0f))
         {
           continue;
         }
-        glm::vec3 color(classified);
+        const SampledFunction* gradientOpacity = this->Frame.componentGradientOpacity[c];
         const ShadingParameters& shading = this->ComponentShading[c];
+        glm::vec3 g(0.0f);
+        if (shading.enabled || gradientOpacity)
+        {
+          g = this->ComponentGradientToWorld[c] * fields[c].gradient(p);
+        }
+        if (gradientOpacity)
+        {
+          // As castRay's gradient opacity, over this component's own gradient.
+          const float magnitude = glm::length(g);
+          const float factor = std::min(std::max((*gradientOpacity)(std::isfinite(magnitude)
+                                                   ? magnitude * this->ComponentGradientScale[c]
+                                                   : 0.0f),
+                                          0.0f),
+            1.0f);
+          classified.a = scaleStepOpacity(
+            classified.a, factor, stepLength, this->Frame.componentUnitDistance[c]);
+          if (!(classified.a > 0.0f))
+          {
+            continue;
+          }
+        }
+        glm::vec3 color(classified);
         if (shading.enabled)
         {
-          const glm::vec3 g = this->ComponentGradientToWorld[c] * fields[c].gradient(p);
           color = this->shade(color, g, p, worldDirection, shading);
         }
         const double tau = this->Frame.componentWeights[c] *
@@ -1469,6 +1496,7 @@ private:
   std::vector<std::uint8_t> CoarseBest;
   ShadingParameters ComponentShading[4];   ///< independent components: theirs, likewise
   glm::mat3 ComponentGradientToWorld[4];   ///< independent components: each by its own range
+  float ComponentGradientScale[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; ///< as GradientMagnitudeScale
 };
 }
 

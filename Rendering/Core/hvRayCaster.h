@@ -125,6 +125,10 @@ struct RayCastFrame
   const TransferTable* componentTables[4] = { nullptr, nullptr, nullptr, nullptr };
   float componentWeights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
   ShadingParameters componentShading[4];
+  /// Independent components' gradient opacity (as gradientOpacity, each over its own component's
+  /// gradient; nullptr: none) and unit distances.
+  const SampledFunction* componentGradientOpacity[4] = { nullptr, nullptr, nullptr, nullptr };
+  double componentUnitDistance[4] = { 1.0, 1.0, 1.0, 1.0 };
   /// Independent components' empty-space leaping: each component's brick grid (same dims and
   /// brick sizes) and range visibility for its table; a ray leaps over a brick where every
   /// component's is invisible. nullptr (componentBricks[0]): no leaping.

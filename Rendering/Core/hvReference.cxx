@@ -183,10 +183,26 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
               {
                 continue;
               }
-              const double ac = std::min(component.opacity(vc), 1.0 - 1e-6);
+              double ac = std::min(component.opacity(vc), 1.0 - 1e-6);
               if (!(ac > 0.0))
               {
                 continue;
+              }
+              glm::dvec3 gc(0.0);
+              double mc = 0.0;
+              if (component.shading.enabled || component.useGradientOpacity)
+              {
+                gc = gradientToWorld * f.centralDifference(p);
+                mc = glm::length(gc);
+              }
+              if (component.useGradientOpacity)
+              {
+                ac *= std::min(
+                  std::max(component.gradientOpacity(std::isfinite(mc) ? mc : 0.0), 0.0), 1.0);
+                if (!(ac > 0.0))
+                {
+                  continue;
+                }
               }
               const double sigma = -std::log1p(-ac) / component.unitDistance;
               glm::dvec3 cc(component.red(vc), component.green(vc), component.blue(vc));
@@ -195,8 +211,6 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
                 const double threshold = minimumGradient /
                   std::max(frame.scalarRange[1] - frame.scalarRange[0], 1e-300) *
                   (component.scalarRange[1] - component.scalarRange[0]);
-                const glm::dvec3 gc = gradientToWorld * f.centralDifference(p);
-                const double mc = glm::length(gc);
                 cc = std::isfinite(mc) && mc > threshold
                   ? shadeLights(cc, gc / mc, -ray.direction, x, component.shading, frame.lighting)
                   : shadeFlatLights(cc, x, component.shading, frame.lighting);

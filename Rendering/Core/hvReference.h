@@ -38,6 +38,10 @@ struct ReferenceComponent
   double weight = 1.0;
   BasicShading<double> shading;
   double scalarRange[2] = { 0.0, 1.0 };
+  /// Gradient opacity over |grad f_i| (scalar units per world unit), clamped to [0, 1],
+  /// multiplying this component's opacity where useGradientOpacity is set.
+  PiecewiseLinear gradientOpacity;
+  bool useGradientOpacity = false;
 };
 
 /// Everything one reference image depends on. Pixels are bottom-up, x fastest.

@@ -192,5 +192,44 @@ checks.check(np.array_equal(ours(), headlight), "DisableGradientOpacityOn: the i
 scene.property.DisableGradientOpacityOff()
 checks.check(not np.array_equal(ours(), headlight), "DisableGradientOpacityOff: the ramp again")
 
+# Independent components, each with its own gradient opacity: the protein and its mirror image,
+# a ramp on the second component only.
+both = vtk.vtkImageAppendComponents()
+flip = vtk.vtkImageFlip()
+flip.SetInputData(scene.image)
+flip.SetFilteredAxis(0)
+both.AddInputData(scene.image)
+both.AddInputConnection(flip.GetOutputPort())
+both.Update()
+two = vtk.vtkImageData()
+two.DeepCopy(both.GetOutput())
+scene.mapper.SetInputData(two)
+gpu.SetInputData(two)
+prop = scene.property
+prop.IndependentComponentsOn()
+prop.DisableGradientOpacityOn()
+for c in (0, 1):
+    prop.SetScalarOpacity(c, saved)
+    prop.SetColor(c, prop.GetRGBTransferFunction(0) if c == 0 else vtk.vtkColorTransferFunction())
+second = prop.GetRGBTransferFunction(1)
+second.AddRGBPoint(0, 0.2, 0.5, 1.0)
+second.AddRGBPoint(255, 0.6, 0.9, 1.0)
+prop.ShadeOn(1)
+plain = against_reference("two independent components, no gradient opacity")
+prop.SetGradientOpacity(1, ramp)
+prop.DisableGradientOpacityOff(1)
+component_ramp = against_reference("two independent components, a ramp on component 1")
+checks.check(psnr(component_ramp, plain) < 40.0,
+             "two components: the ramp on component 1 changes the image (%.1f dB)"
+             % psnr(component_ramp, plain))
+on = scene.float_image()
+scene.mapper.UsePassOneBoundsOff()
+scene.mapper.UseEmptySpaceLeapingOff()
+ours()
+checks.check(np.array_equal(on, scene.float_image()),
+             "two components with gradient opacity: every skip off gives the same float image")
+scene.mapper.UsePassOneBoundsOn()
+scene.mapper.UseEmptySpaceLeapingOn()
+
 checks.check(not scene.errors, "no errors (%s)" % scene.errors)
 sys.exit(checks.finish())
