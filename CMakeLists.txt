@@ -135,6 +135,53 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${hybridvolume_cmake_destination}/HybridVolumeConfigVersion.cmake"
   DESTINATION "${hybridvolume_cmake_destination}")
 
+# The ParaView plugin (Plugin/), where ParaView's CMake package is found (Debian's paraview-dev).
+option(HYBRIDVOLUME_BUILD_PARAVIEW_PLUGIN
+  "Build the ParaView plugin HybridVolume (representation \"Hybrid Volume\") where ParaView is found"
+  ON)
+set(HYBRIDVOLUME_HAS_PARAVIEW_PLUGIN OFF)
+if (HYBRIDVOLUME_BUILD_PARAVIEW_PLUGIN)
+  # Only what the plugin needs: asking for all of ParaView would ask for every VTK module (HDF5...).
+  find_package(ParaView QUIET COMPONENTS RemotingViews)
+  if (ParaView_FOUND AND COMMAND paraview_plugin_scan)
+    set("_paraview_plugin_default_HybridVolume" ON)
+    paraview_plugin_scan(
+      PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+      PROVIDES_PLUGINS hybridvolume_plugins
+      REQUIRES_MODULES hybridvolume_plugin_required_modules)
+    set(hybridvolume_plugin_missing)
+    foreach (module IN LISTS hybridvolume_plugin_required_modules)
+      if (NOT TARGET "${module}")
+        list(APPEND hybridvolume_plugin_missing "${module}")
+      endif ()
+    endforeach ()
+    if (hybridvolume_plugin_missing)
+      message(STATUS "HybridVolume: no ParaView plugin (missing ${hybridvolume_plugin_missing})")
+    else ()
+      # paraview_plugin_build builds the plugin's modules as a package named after the plugin,
+      # HybridVolume, the name this project's own modules were built under above; vtkModule.cmake
+      # refuses a second set under one name. The plugin's set installs nothing under that name
+      # (its CMake files go to a folder of their own, its module is linked into the plugin), so
+      # the flag is cleared for it and set again after.
+      set_property(GLOBAL PROPERTY "_vtk_module_package_HybridVolume")
+      paraview_plugin_build(
+        RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+        LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+        LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
+        CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/HybridVolumeParaViewPlugin"
+        PLUGINS ${hybridvolume_plugins}
+        TARGET HybridVolume::ParaViewPlugins)
+      set_property(GLOBAL PROPERTY "_vtk_module_package_HybridVolume" "ON")
+      set(HYBRIDVOLUME_HAS_PARAVIEW_PLUGIN ON)
+      set(HYBRIDVOLUME_PARAVIEW_PLUGIN_FILE
+        "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${PARAVIEW_PLUGIN_SUBDIR}/HybridVolume/HybridVolume.so")
+      message(STATUS "HybridVolume: ParaView ${ParaView_VERSION} plugin HybridVolume")
+    endif ()
+  else ()
+    message(STATUS "HybridVolume: ParaView not found, no ParaView plugin")
+  endif ()
+endif ()
+
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
