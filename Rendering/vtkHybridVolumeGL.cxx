@@ -15,6 +15,10 @@ namespace
 void setUpTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int filter)
 {
   texture->SetContext(window);
+  // vtkTextureObject keeps the formats of its first creation: a texture re-created for another
+  // scalar type (the user picked another array) would keep the old internal format and read the
+  // new data wrongly (float values in an 8-bit texture: every slice empty).
+  texture->ResetFormatAndType();
   texture->SetMinificationFilter(filter);
   texture->SetMagnificationFilter(filter);
   texture->SetWrapS(vtkTextureObject::ClampToEdge);
