@@ -4,6 +4,7 @@
 #include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 
 vtkStandardNewMacro(vtkHybridVolumeRepresentation);
@@ -46,6 +47,13 @@ bool vtkHybridVolumeRepresentation::AddToView(vtkView* view)
 bool vtkHybridVolumeRepresentation::RemoveFromView(vtkView* view)
 {
   vtkPVRenderView* rview = vtkPVRenderView::SafeDownCast(view);
+  if (rview && rview->GetRenderWindow())
+  {
+    // The mapper's textures, buffers and framebuffer belong to this window's context: freed now,
+    // while it exists (a mapper that outlives the view, held by a script, would otherwise free
+    // them in a context destroyed with the window: GLXBadContext at exit).
+    this->VolumeMapper->ReleaseGraphicsResources(rview->GetRenderWindow());
+  }
   if (rview && this->ObservedRenderer == rview->GetRenderer())
   {
     this->ObservedRenderer->RemoveObserver(this->RendererObserver);

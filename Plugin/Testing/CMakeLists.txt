@@ -1,0 +1,24 @@
+# Tests of the ParaView plugin: pvpython / pvbatch on scripts (plain add_test: ParaView's own test
+# functions need its build tree). Debian's ParaView is built -O0 and starts slowly: small data,
+# several checks per script.
+find_program(HYBRIDVOLUME_PVPYTHON NAMES pvpython pvpython-pv5.11 DOC "ParaView's pvpython")
+find_program(HYBRIDVOLUME_PVBATCH NAMES pvbatch pvbatch-pv5.11 DOC "ParaView's pvbatch")
+set(hybridvolume_plugin_test_environment
+  "PYTHONPATH=${HYBRIDVOLUME_PYTHON_BUILD_DIR}"
+  # The ray caster on all cores (ParaView's VTK defaults vtkSMPTools to Sequential).
+  "VTK_SMP_BACKEND_IN_USE=STDThread")
+
+if (HYBRIDVOLUME_PVPYTHON)
+  add_test(NAME Plugin.ParaView
+    COMMAND "${HYBRIDVOLUME_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestHybridVolumeParaView.py"
+      --plugin "${HYBRIDVOLUME_PARAVIEW_PLUGIN_FILE}"
+      --data "${HYBRIDVOLUME_DATA_DIR}"
+      --baseline "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+  set_tests_properties(Plugin.ParaView PROPERTIES
+    LABELS "HybridVolume;paraview"
+    ENVIRONMENT "${hybridvolume_plugin_test_environment}"
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback"
+    PASS_REGULAR_EXPRESSION "0 failed checks"
+    TIMEOUT 300)
+endif ()
