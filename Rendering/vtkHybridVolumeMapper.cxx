@@ -720,6 +720,29 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.lighting = &lighting;
   frame.gradientOpacity = in.GradientOpacity.empty() ? nullptr : &in.GradientOpacity;
   frame.unitDistance = property->GetScalarOpacityUnitDistance(0);
+  // One piece of a larger data set: its own box, the whole one's sample lattice.
+  {
+    const int* input = image->GetExtent();
+    auto valid = [](const int* e) { return e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5]; };
+    auto same = [&](const int* e) { return std::equal(e, e + 6, input); };
+    const bool piece = valid(this->PieceExtent) && !same(this->PieceExtent);
+    const bool whole = valid(this->WholeExtent) && !same(this->WholeExtent);
+    if (piece || whole)
+    {
+      frame.piece.enabled = true;
+      const int* owned = piece ? this->PieceExtent : input;
+      const int* all = whole ? this->WholeExtent : input;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double last = static_cast<double>(input[2 * a + 1] - input[2 * a]);
+        frame.piece.ownedLow[a] = std::min(std::max(double(owned[2 * a] - input[2 * a]), 0.0), last);
+        frame.piece.ownedHigh[a] =
+          std::min(std::max(double(owned[2 * a + 1] - input[2 * a]), 0.0), last);
+        frame.piece.wholeLow[a] = double(all[2 * a] - input[2 * a]);
+        frame.piece.wholeHigh[a] = double(all[2 * a + 1] - input[2 * a]);
+      }
+    }
+  }
 
   // Depth of the opaque geometry already in the window: rays end there.
   hvvtk::Clock::time_point start = hvvtk::Clock::now();
@@ -930,6 +953,14 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UsePassOneBounds: " << (this->UsePassOneBounds ? "On" : "Off") << "\n";
   os << indent << "ReuseUnchangedFrames: " << (this->ReuseUnchangedFrames ? "On" : "Off") << "\n";
   os << indent << "LastFrameReused: " << (this->LastFrameReused ? "yes" : "no") << "\n";
+  auto printExtent = [&](const char* name, const int* e)
+  {
+    os << indent << name << ": " << e[0] << " " << e[1] << " " << e[2] << " " << e[3] << " "
+       << e[4] << " " << e[5]
+       << (e[0] > e[1] || e[2] > e[3] || e[4] > e[5] ? " (empty: the input's)" : "") << "\n";
+  };
+  printExtent("PieceExtent", this->PieceExtent);
+  printExtent("WholeExtent", this->WholeExtent);
   os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "LastPassOneTime: " << this->LastPassOneTime << " s\n";
   os << indent << "LastReadBackTime: " << this->LastReadBackTime << " s\n";

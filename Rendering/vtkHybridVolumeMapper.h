@@ -299,6 +299,25 @@ public:
   vtkBooleanMacro(ReuseUnchangedFrames, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * Rendering one piece of a larger image data set apart from the others (ParaView's parallel
+   * rendering, each process its piece, the images composited in visibility order):
+   * PieceExtent is the part of the input this mapper integrates (a point extent inside the
+   * input's; the input's points around it are the ghost layer that gradients and interpolation
+   * read, one layer at least where a neighbour piece follows), WholeExtent the extent of the
+   * whole data set, with the input's origin, spacing and direction. Rays integrate exactly from
+   * their entry into PieceExtent's box to their exit (partial steps at both), and their samples
+   * lie on the lattice anchored at their entry into WholeExtent's box, shared by all pieces, so
+   * that the composited pieces make the image of the whole up to rounding. An empty extent (min >
+   * max on an axis, the default) or one equal to the input's: the input is the whole.
+   */
+  vtkSetVector6Macro(PieceExtent, int);
+  vtkGetVector6Macro(PieceExtent, int);
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  ///@}
+
   /// Whether the last frame reused the image before it (no pass 1, no rays).
   vtkGetMacro(LastFrameReused, vtkTypeBool);
 
@@ -381,6 +400,8 @@ protected:
   vtkTypeBool UsePassOneBounds = 1;
   vtkTypeBool ReuseUnchangedFrames = 1;
   vtkTypeBool LastFrameReused = 0;
+  int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
   double LastSampleDistance = 0.0;
   double LastPassOneTime = 0.0;

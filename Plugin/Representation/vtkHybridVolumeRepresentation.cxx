@@ -2,6 +2,12 @@
 
 #include "vtkHybridVolumeMapper.h"
 #include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkPVLODVolume.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderWindow.h"
@@ -96,6 +102,81 @@ void vtkHybridVolumeRepresentation::UpdateMapperParameters()
   // Array, scalar mode, cropping planes, the actor's mapper and visibility (hidden until a
   // colour array is chosen), the property's component mode.
   this->Superclass::UpdateMapperParameters();
+  if (!this->HasPiece)
+  {
+    // A process without data (more processes than pieces) draws nothing: no error, no image.
+    this->Actor->SetVisibility(false);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkHybridVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+    {
+      for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+      {
+        inputVector[port]->GetInformationObject(i)->Set(
+          vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), this->GhostLevels);
+      }
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkHybridVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestData(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  vtkHybridVolumeMapper* mapper = this->GetHybridVolumeMapper();
+  const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+  mapper->SetPieceExtent(empty);
+  mapper->SetWholeExtent(empty);
+  this->HasPiece = false;
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  vtkImageData* cropped = vtkImageData::SafeDownCast(this->Cache);
+  if (!input || !cropped)
+  {
+    return 1;
+  }
+  int owned[6];
+  cropped->GetExtent(owned);
+  const int* full = input->GetExtent();
+  this->HasPiece = owned[0] < owned[1] && owned[2] < owned[3] && owned[4] < owned[5];
+  if (!std::equal(owned, owned + 6, full))
+  {
+    // The ghost layer cropped away by the superclass: the mapper gets it back, and integrates
+    // only the piece's own part.
+    vtkNew<vtkImageData> withGhosts;
+    withGhosts->ShallowCopy(input);
+    if (this->UseSeparateOpacityArray)
+    {
+      this->AppendOpacityComponent(withGhosts);
+    }
+    this->VolumeMapper->SetInputData(withGhosts);
+    this->Cache = withGhosts.GetPointer();
+    mapper->SetPieceExtent(owned);
+  }
+  if (this->WholeExtent[0] <= this->WholeExtent[1] && this->WholeExtent[2] <= this->WholeExtent[3] &&
+    this->WholeExtent[4] <= this->WholeExtent[5])
+  {
+    mapper->SetWholeExtent(this->WholeExtent);
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------

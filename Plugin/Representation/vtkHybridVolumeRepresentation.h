@@ -34,6 +34,10 @@ public:
   /// The mapper that draws the volume (for its statistics and settings).
   vtkHybridVolumeMapper* GetHybridVolumeMapper();
 
+  /// The ghost layers asked for around each piece in parallel rendering (default 1).
+  vtkSetClampMacro(GhostLevels, int, 0, 4);
+  vtkGetMacro(GhostLevels, int);
+
   ///@{
   /// Forwarded to vtkHybridVolumeMapper (see its documentation for each).
   void SetHybridVolumeSampleDistance(double distance);
@@ -75,6 +79,26 @@ protected:
   ~vtkHybridVolumeRepresentation() override;
 
   void UpdateMapperParameters() override;
+
+  /**
+   * Parallel rendering: asks for one ghost layer around each process's piece (ParaView asks for
+   * none), which the gradients and the interpolation at the piece's faces read.
+   */
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /**
+   * The superclass's, which crops the ghost layer away (its bounds, the piece's own, are those
+   * ParaView orders the pieces by); the mapper gets the piece with its ghost layer instead, and
+   * the extents of the piece's own part and of the whole data set (vtkHybridVolumeMapper's
+   * PieceExtent and WholeExtent).
+   */
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /// Whether this process holds volume data to draw (an empty piece draws nothing).
+  bool HasPiece = false;
+
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
 
@@ -96,6 +120,7 @@ protected:
     int FrameWasPreview = 0;
   };
   Statistics Kept;
+  int GhostLevels = 1;
   unsigned long RendererObserver = 0;
   vtkRenderer* ObservedRenderer = nullptr;
 

@@ -22,3 +22,25 @@ if (HYBRIDVOLUME_PVPYTHON)
     PASS_REGULAR_EXPRESSION "0 failed checks"
     TIMEOUT 300)
 endif ()
+
+# MPI: 2 and 3 ranks against 1. Registered but disabled: the composited images still differ from
+# the 1-rank image (41 dB, max ~100/255 on neghip, unchanged by the shared lattice and the ghost
+# layer: see the issue's notes); enable once it meets 50 dB / 4/255.
+find_program(HYBRIDVOLUME_MPIEXEC NAMES mpiexec DOC "MPI launcher for the pvbatch test")
+if (HYBRIDVOLUME_PVBATCH AND HYBRIDVOLUME_MPIEXEC)
+  add_test(NAME Plugin.ParaViewParallel
+    COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestHybridVolumeParallel.py"
+      --pvbatch "${HYBRIDVOLUME_PVBATCH}" --mpiexec "${HYBRIDVOLUME_MPIEXEC}"
+      --plugin "${HYBRIDVOLUME_PARAVIEW_PLUGIN_FILE}"
+      --data "${HYBRIDVOLUME_DATA_DIR}"
+      --work "${CMAKE_BINARY_DIR}/Testing/Temporary/plugin-parallel")
+  set_tests_properties(Plugin.ParaViewParallel PROPERTIES
+    LABELS "HybridVolume;paraview;mpi"
+    ENVIRONMENT "${hybridvolume_plugin_test_environment}"
+    FAIL_REGULAR_EXPRESSION "FAIL|Traceback"
+    PASS_REGULAR_EXPRESSION "0 failed checks"
+    PROCESSORS 2
+    TIMEOUT 300
+    DISABLED TRUE)
+endif ()

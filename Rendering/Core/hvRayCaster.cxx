@@ -19,6 +19,10 @@ constexpr int TileSize = 16;
 struct Segment
 {
   double entry = 0.0; ///< where the ray enters the volume (anchor of the sample grid)
+  /// Where the ray enters the box it integrates (the volume's, or a piece's own): integration
+  /// starts no earlier, with a partial step from there to the first sample. Equal to `entry`
+  /// unless the frame is a piece of a larger volume (RayCastFrame::piece).
+  double boxEntry = 0.0;
   double start = 0.0; ///< first distance that must be covered by samples
   double stop = 0.0;  ///< last distance that must be covered by samples
 };
@@ -99,13 +103,34 @@ public:
       return false;
     }
     const std::size_t pixel = static_cast<std::size_t>(py) * this->Frame.width + px;
-    double tEnd = tExit;
+    double anchor = tEnter;
+    double ownEnter = tEnter;
+    double ownExit = tExit;
+    const RayCastFrame::Piece& piece = this->Frame.piece;
+    if (piece.enabled)
+    {
+      // Only the piece's own part of the ray; samples on the whole data set's lattice.
+      if (!clipSegmentToBox(indexOrigin, indexDirection, piece.ownedLow, piece.ownedHigh, 0.0,
+            ray.length, ownEnter, ownExit))
+      {
+        return false;
+      }
+      double wholeExit = 0.0;
+      if (!clipSegmentToBox(indexOrigin, indexDirection, piece.wholeLow, piece.wholeHigh, 0.0,
+            ray.length, anchor, wholeExit))
+      {
+        anchor = ownEnter;
+      }
+      anchor = std::min(anchor, ownEnter);
+    }
+    double tEnd = ownExit;
     if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
     {
       tEnd = std::min(tEnd, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
     }
-    seg.entry = tEnter;
-    seg.start = tEnter;
+    seg.entry = anchor;
+    seg.boxEntry = ownEnter;
+    seg.start = ownEnter;
     seg.stop = tEnd;
     if (this->Frame.usePassOneBounds)
     {
@@ -358,11 +383,23 @@ public:
     // so that a ray that skips takes bit-identical samples to one that does not.
     long firstSample = 0;
     long endSample = 0;
-    const bool sampled =
+    bool sampled =
       sampleRange(seg, step, this->Frame.maxSamplesPerRay, firstSample, endSample, stats);
+    // The first sample at or after the box's entry (0 where the box is the volume): samples
+    // before it belong to another piece. The ray integrates from the box's entry (sample
+    // parameter boxStart) where its first sample is not after that one.
+    const double boxStart = (seg.boxEntry - seg.entry) / step - 0.5;
+    const long boxFirst = step > 0.0 ? static_cast<long>(std::max(0.0, std::ceil(boxStart))) : 0;
+    const bool fromBox = sampled && firstSample <= boxFirst;
+    if (fromBox)
+    {
+      firstSample = boxFirst;
+      sampled = firstSample < endSample;
+    }
     // A ray that crosses the volume for less than half a step (near a silhouette edge) holds no
     // sample of the lattice; it still holds material: one step from its entry to its exit.
-    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.entry && seg.stop > seg.entry;
+    const bool shortRay = !sampled && step > 0.0 && seg.start <= seg.boxEntry &&
+      seg.stop > seg.boxEntry;
     if (!sampled && !shortRay)
     {
       return;
@@ -508,13 +545,14 @@ public:
     const double endParameter = (seg.stop - seg.entry) / step - 0.5;
     if (shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, classify(endParameter), endParameter, 0);
-      endSample = 0;
+      integrateStep(classify(boxStart), boxStart, classify(endParameter), endParameter, 0);
+      firstSample = endSample = 0;
     }
     Point current = shortRay ? Point() : classify(static_cast<double>(firstSample));
-    if (firstSample == 0 && !shortRay)
+    if (fromBox && !shortRay)
     {
-      integrateStep(classify(-0.5), -0.5, current, 0.0, 0);
+      integrateStep(
+        classify(boxStart), boxStart, current, static_cast<double>(firstSample), firstSample);
     }
     // Empty-space leaping: where sample m lies in an invisible brick, every step to another
     // sample in it is transparent; so is a step to a sample in a touching invisible brick (their

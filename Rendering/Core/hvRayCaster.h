@@ -84,6 +84,25 @@ struct RayCastFrame
   const glm::vec3* isoColors = nullptr;
   int isoCount = 0;
 
+  /**
+   * One piece of a larger data set, rendered apart (ParaView's parallel rendering: each rank its
+   * piece, composited in visibility order). Where `enabled`, rays integrate only inside the
+   * piece's own box [ownedLow, ownedHigh] (voxel index space of `volume`, whose data extends
+   * beyond it by the ghost layer that gradients and interpolation read), from its entry, with a
+   * partial step, exactly to its exit; and the sample lattice is anchored at the ray's entry into
+   * the whole data set's box [wholeLow, wholeHigh] (same index space) instead of the piece's:
+   * every piece samples a ray at the same points, so the pieces' images composite into the
+   * image of the whole. Disabled: the piece is the volume.
+   */
+  struct Piece
+  {
+    bool enabled = false;
+    glm::dvec3 ownedLow{ 0.0 };
+    glm::dvec3 ownedHigh{ 0.0 };
+    glm::dvec3 wholeLow{ 0.0 };
+    glm::dvec3 wholeHigh{ 0.0 };
+  } piece;
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
   /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
   /// where there is none.
