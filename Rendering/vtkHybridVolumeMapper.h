@@ -14,9 +14,10 @@
  *    visible material (section 3.1, in a single pass). The depths are read back once per frame.
  *    A ray started at the first face and stopped at the last misses no material: the skipping is
  *    lossless. PassOneMode SCALAR_SLICES draws the paper's own slices instead.
- * 2. Pass 2, on the CPU on all cores: per pixel a ray through the pixel centre, traversed only
- *    between those depths (and the depth of opaque geometry already drawn), leaping over the
- *    invisible bricks between them (UseEmptySpaceLeaping), with trilinear
+ * 2. Pass 2, on the CPU on all cores: per pixel (of the ray image: ImageSampleDistance) a ray
+ *    through the pixel centre, traversed only between those depths (and the depth of opaque
+ *    geometry already drawn), leaping over the invisible bricks between them
+ *    (UseEmptySpaceLeaping), with trilinear
  *    interpolation, post-classification, opacity correction for the step, on-the-fly
  *    central-difference gradients, Phong shading, opacity-weighted front-to-back compositing
  *    and early ray termination (section 3.2). Shading uses every switched-on light of the
@@ -29,7 +30,8 @@
  *    nothing; any other makes pass 2 take the gradient of every visible step. It can only lower
  *    opacities, so the skipping stays lossless. The interaction preview ignores it.
  * 3. Hand-back: the premultiplied image is drawn over the viewport with (ONE, ONE_MINUS_SRC_ALPHA)
- *    blending, one texel per pixel, so it mixes with the opaque props drawn before it.
+ *    blending, one texel per pixel (stretched with bilinear filtering where ImageSampleDistance
+ *    is not 1), so it mixes with the opaque props drawn before it.
  *
  * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
  * short or float. NaN and infinite float voxels add nothing (they are counted, and a warning says
@@ -37,8 +39,54 @@
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing). Other blend modes, cropping and clipping planes are not
- * supported (each is reported as an error, and nothing is drawn).
+ * several values: the nearest crossing). Other blend modes are not supported (reported as an
+ * error, and nothing is drawn).
+ *
+ * Cropping and clipping planes (vtkVolumeMapper::SetCropping, SetCroppingRegionPlanes,
+ * SetCroppingRegionFlags and its presets, AddClippingPlane / SetClippingPlanes, any number): the
+ * volume exists only inside the kept region, elsewhere it is empty, and each ray is integrated
+ * over its kept pieces exactly, from the boundary where it enters to the one where it leaves
+ * (the partial steps at both ends included; the samples stay on the lattice anchored at the
+ * volume's entry, so cropping moves none). The cropping planes are in the image's data
+ * coordinates (origin, spacing and direction matrix applied, before the vtkVolume's matrix:
+ * they move with the volume) and split space into 27 regions, kept where their bit of
+ * CroppingRegionFlags is set (region x + 3 y + 9 z, as vtkVolumeMapper numbers them; along an
+ * axis a value below the min plane is region 0, from min up to the max plane region 1, from the
+ * max plane on region 2). Clipping planes are in world coordinates and keep the side their
+ * normal points to, as VTK's ray casters do (a vtkPlane's own Transform is not applied, as in
+ * VTK's mappers). Pass 1 leaves out the bricks that hold no kept point, so the rays skip what is
+ * cropped; PassOneMode SCALAR_SLICES keeps a slice fragment where a kept point lies within its
+ * slab, and the interaction preview shows the kept region only (the first 16 clipping planes;
+ * further ones are left out of the slices). Iso-surface mode finds the nearest crossing inside
+ * the kept region. The vtkPlane objects may be edited between frames: the frame is cast again.
+ *
+ * The common interface of VTK's ray casters (vtkFixedPointVolumeRayCastMapper,
+ * vtkGPUVolumeRayCastMapper, vtkSmartVolumeMapper), so that programs written for them run with
+ * this mapper swapped in:
+ * - ImageSampleDistance (one ray per that many pixels each way; pass 1 and the scene's depth at
+ *   the rays' resolution, the image stretched over the viewport with bilinear filtering; each
+ *   ray stops at the nearest opaque geometry of the pixels its texel reaches, so that no pixel of
+ *   geometry in front of the volume shows the volume behind it), Minimum/MaximumImageSampleDistance.
+ * - AutoAdjustSampleDistances (default on, as in VTK): the image sample distance fitted to the
+ *   volume's allocated render time as vtkFixedPointVolumeRayCastMapper fits it, and
+ *   InteractiveSampleDistance along the rays of interactive frames; still frames (the window's
+ *   StillUpdateRate) are cast at full resolution and the still sample distance.
+ *   InteractiveAdjustSampleDistances (vtkSmartVolumeMapper's): adjust exactly in interactive
+ *   frames. InteractiveUpdateRate says which frames are interactive, for the preview and for
+ *   the adjustment alike (vtkSmartVolumeMapper's setting of that name means the same).
+ * - LockSampleDistanceToInputSpacing (vtkVolumeMapper's spacing-adjusted distance), UseJittering
+ *   (a hashed per-pixel phase of each ray's sample lattice: deterministic, lossless skipping),
+ *   IntermixIntersectingGeometry, FinalColorWindow / FinalColorLevel (on the hand-back),
+ *   IsRenderSupported, GetLastUsedRenderMode and TimeToDraw (the frame's time, which vtkVolume
+ *   takes as its estimated render time).
+ * - Accepted without effect, each warning once when set away from its default:
+ *   SetRequestedRenderMode (one method here), MaxMemoryInBytes, MaxMemoryFraction, UseDepthPass
+ *   (pass 1 already bounds every ray), GlobalIlluminationReach, VolumetricScatteringBlending (no
+ *   scattering), InterpolationMode and LowResMode (no resampling), Partitions.
+ * - A vtkShaderProperty on the volume with user shader code or replacements is not used; a
+ *   warning says so once per shader property.
+ * Not provided: vtkGPUVolumeRayCastMapper's RenderToImage (GetColorImage, GetDepthImage), masks
+ * (SetMaskInput), 2D transfer functions and its per-function range types.
  *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.
@@ -53,11 +101,14 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkContourValues;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
 class vtkOpenGLRenderWindow;
 class vtkPiecewiseFunction;
+class vtkRenderWindow;
+class vtkShaderProperty;
 class vtkVolumeProperty;
 
 class HVRENDERING_EXPORT vtkHybridVolumeMapper : public vtkVolumeMapper
@@ -78,6 +129,215 @@ public:
 
   /// The sample distance used by the last frame (world units).
   vtkGetMacro(LastSampleDistance, double);
+
+  ///@{
+  /**
+   * The sample distance of interactive frames (world units), used where the frame adjusts its
+   * sample distances (AutoAdjustSampleDistances, InteractiveAdjustSampleDistances) and is
+   * interactive (see InteractiveUpdateRate), as vtkFixedPointVolumeRayCastMapper does. 0 (the
+   * default) is twice the still frame's distance (vtkFixedPointVolumeRayCastMapper's default is
+   * 2, twice its default SampleDistance of 1).
+   */
+  vtkSetClampMacro(InteractiveSampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(InteractiveSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The still frames' sample distance follows the input's spacing as vtkVolumeMapper's
+   * SpacingAdjustedSampleDistance defines it (half the average voxel edge, less for volumes of
+   * fewer than 100 cells along an average edge: 1/200 of the edge for 2 cells), from the voxel
+   * edges in world space (the volume's matrix included), instead of SampleDistance; interactive
+   * frames that adjust take twice that (vtkFixedPointVolumeRayCastMapper's rule). Default off.
+   * vtkGPUVolumeRayCastMapper applies it only while AutoAdjustSampleDistances is off; here it
+   * applies to every frame.
+   */
+  vtkSetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkGetMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  vtkBooleanMacro(LockSampleDistanceToInputSpacing, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Rays are cast on a grid of one ray per ImageSampleDistance pixels along each axis of the
+   * viewport (through the centres of the cells of a floor(width / ImageSampleDistance) x
+   * floor(height / ImageSampleDistance) grid over the same viewport) and the image is drawn
+   * stretched over the viewport with bilinear filtering; pass 1 and the opaque scene's depth
+   * work at that resolution too. 1 (the default): one ray per pixel, the image drawn texel for
+   * pixel; 2: a quarter of the rays; 0.5: four rays per pixel, averaged. In [0.1, 100].
+   */
+  vtkSetClampMacro(ImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * The range of the image sample distance of frames that adjust it (AutoAdjustSampleDistances),
+   * default [1, 10] as in VTK's ray casters; each in [0.1, 100]. Where the minimum exceeds the
+   * maximum, the maximum wins.
+   */
+  vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MinimumImageSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether frames adjust their image sample distance to the render time the vtkVolume was
+   * allocated (VTK divides 1 / the window's DesiredUpdateRate among the props), as
+   * vtkFixedPointVolumeRayCastMapper does: the frame's image sample distance is
+   * sqrt(full-resolution time / allocated time), where the full-resolution time is that of the
+   * last ray-cast frame of the same kind (interactive or still) times the square of its image
+   * sample distance, and at least ImageSampleDistance, within [MinimumImageSampleDistance,
+   * MaximumImageSampleDistance]; interactive frames (see InteractiveUpdateRate) also take
+   * InteractiveSampleDistance along the rays. Default on, as in VTK. A still frame (the window's
+   * StillUpdateRate, 0.0001 frames per second: 10000 s) is cast at ImageSampleDistance and the
+   * still sample distance: today's image. Before any ray-cast frame has been timed, frames use
+   * ImageSampleDistance (within the range). vtkFixedPointVolumeRayCastMapper overwrites
+   * ImageSampleDistance with the adjusted value; this mapper keeps the setting and reports the
+   * adjusted one as LastImageSampleDistance. One timing is kept per mapper, whichever renderer
+   * or volume it draws.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * vtkSmartVolumeMapper's switch: on, frames adjust their sample distances exactly when they
+   * are interactive (the window's DesiredUpdateRate at or above InteractiveUpdateRate, or the
+   * volume's allocated time below its inverse), whatever AutoAdjustSampleDistances says; off
+   * (the default here; vtkSmartVolumeMapper's default is on), AutoAdjustSampleDistances decides.
+   */
+  vtkSetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(InteractiveAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The image sample distance of the last ray-cast frame, and the size of its ray image.
+  vtkGetMacro(LastImageSampleDistance, double);
+  vtkGetVector2Macro(LastImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * As vtkGPUVolumeRayCastMapper's: each ray's samples are offset by a fraction of the step
+   * that varies from ray to ray, so that the sample lattices of neighbouring rays do not line up
+   * and wood-grain artefacts turn into fine noise. Here sample m of a ray lies at entry + (m + o)
+   * step from its entry into the volume, with o in (0, 1] from a hash of the ray's pixel
+   * (0.5 without jittering): deterministic, the same in every frame. Every skip (pass 1's
+   * bounds, empty-space leaping) lands on the ray's own jittered lattice, so the skipping stays
+   * lossless. Iso-surface mode finds exact crossings and is unaffected. Default off.
+   */
+  vtkSetMacro(UseJittering, vtkTypeBool);
+  vtkGetMacro(UseJittering, vtkTypeBool);
+  vtkBooleanMacro(UseJittering, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * As vtkFixedPointVolumeRayCastMapper's: on (the default), rays end at the depth of the opaque
+   * geometry already drawn; off, the depth buffer is not read and the volume is drawn whole over
+   * that geometry.
+   */
+  vtkSetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkBooleanMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Window / level of the final colour, as VTK's mappers define it: with scale = 1 / window and
+   * bias = 0.5 - level / window, a premultiplied pixel (R, G, B, A) is drawn as (R scale + bias A,
+   * G scale + bias A, B scale + bias A, A). Defaults 1 and 0.5 change nothing. Applied when the
+   * ray-cast image is handed to the window (GetLastImage is before it); a window of magnitude
+   * below 1e-5 counts as +-1e-5. The interactive preview (pass 1's slices) is drawn unadjusted.
+   */
+  vtkSetMacro(FinalColorWindow, float);
+  vtkGetMacro(FinalColorWindow, float);
+  vtkSetMacro(FinalColorLevel, float);
+  vtkGetMacro(FinalColorLevel, float);
+  ///@}
+
+  /// vtkSmartVolumeMapper's render modes, for GetLastUsedRenderMode and SetRequestedRenderMode.
+  enum RenderModes
+  {
+    DefaultRenderMode = 0,
+    RayCastRenderMode = 1,
+    GPURenderMode = 2,
+    OSPRayRenderMode = 3,
+    UndefinedRenderMode = 4,
+    InvalidRenderMode = 5
+  };
+
+  ///@{
+  /**
+   * vtkSmartVolumeMapper's choice of method: accepted for the programs written for it, with no
+   * effect (this mapper has one method: pass 1 in OpenGL, rays on the CPU); a mode other than
+   * DefaultRenderMode warns once that it is not used.
+   */
+  void SetRequestedRenderMode(int mode);
+  vtkGetMacro(RequestedRenderMode, int);
+  void SetRequestedRenderModeToDefault() { this->SetRequestedRenderMode(DefaultRenderMode); }
+  void SetRequestedRenderModeToRayCast() { this->SetRequestedRenderMode(RayCastRenderMode); }
+  void SetRequestedRenderModeToGPU() { this->SetRequestedRenderMode(GPURenderMode); }
+  void SetRequestedRenderModeToOSPRay() { this->SetRequestedRenderMode(OSPRayRenderMode); }
+  ///@}
+
+  /**
+   * What the last frame drew, in vtkSmartVolumeMapper's terms: RayCastRenderMode where rays were
+   * cast (or their image reused), GPURenderMode for a preview (pass 1's slices, no rays),
+   * UndefinedRenderMode before the first frame or after a frame that drew nothing.
+   */
+  vtkGetMacro(LastUsedRenderMode, int);
+
+  /**
+   * As vtkGPUVolumeRayCastMapper's: whether `window` can run this mapper (a vtkOpenGLRenderWindow
+   * with OpenGL 3.2 or later; one whose context is not made yet is probed with SupportsOpenGL). The input
+   * and the property are checked when rendering, where an error names any problem.
+   */
+  virtual int IsRenderSupported(vtkRenderWindow* window, vtkVolumeProperty* property);
+
+  ///@{
+  /**
+   * Settings of VTK's other mappers that do not apply here, accepted (and printed) so that the
+   * programs written for those mappers run; setting one to a value other than its default warns
+   * once per mapper that it has no effect, and why:
+   * - MaxMemoryInBytes, MaxMemoryFraction (vtkGPUVolumeRayCastMapper, vtkSmartVolumeMapper): the
+   *   volume stays in main memory; rays read it there.
+   * - UseDepthPass and GetDepthPassContourValues (vtkGPUVolumeRayCastMapper): pass 1 always
+   *   bounds the rays, losslessly, whatever the contour values.
+   * - GlobalIlluminationReach, VolumetricScatteringBlending (vtkGPUVolumeRayCastMapper,
+   *   vtkSmartVolumeMapper): no volumetric scattering; the optical model is emission-absorption.
+   * - InterpolationMode and LowResMode (vtkSmartVolumeMapper's resampling of large volumes for
+   *   the GPU): the volume is never resampled.
+   * - Partitions (vtkOpenGLGPUVolumeRayCastMapper's split of large volumes into textures).
+   */
+  void SetMaxMemoryInBytes(vtkIdType bytes);
+  vtkGetMacro(MaxMemoryInBytes, vtkIdType);
+  void SetMaxMemoryFraction(float fraction);
+  vtkGetMacro(MaxMemoryFraction, float);
+  void SetUseDepthPass(vtkTypeBool use);
+  vtkGetMacro(UseDepthPass, vtkTypeBool);
+  void UseDepthPassOn() { this->SetUseDepthPass(1); }
+  void UseDepthPassOff() { this->SetUseDepthPass(0); }
+  vtkContourValues* GetDepthPassContourValues();
+  void SetGlobalIlluminationReach(float reach);
+  vtkGetMacro(GlobalIlluminationReach, float);
+  void SetVolumetricScatteringBlending(float blending);
+  vtkGetMacro(VolumetricScatteringBlending, float);
+  void SetInterpolationMode(int mode);
+  vtkGetMacro(InterpolationMode, int);
+  void SetInterpolationModeToNearestNeighbor() { this->SetInterpolationMode(0); }
+  void SetInterpolationModeToLinear() { this->SetInterpolationMode(1); }
+  void SetInterpolationModeToCubic() { this->SetInterpolationMode(2); }
+  void SetLowResMode(int mode);
+  vtkGetMacro(LowResMode, int);
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+  ///@}
 
   ///@{
   /**
@@ -175,7 +435,10 @@ public:
    * The interaction behaviour of section 4 (Figure 6): during interaction the window shows pass
    * 1's composited slice image (texture-based volume rendering with the property's transfer
    * functions, unshaded) and pass 2 is skipped; the next still frame casts rays. Default
-   * INTERACTIVE_AUTO with InteractiveUpdateRate 1 (frames per second).
+   * INTERACTIVE_AUTO with InteractiveUpdateRate 1 (frames per second). InteractiveUpdateRate
+   * also decides which ray-cast frames are interactive for AutoAdjustSampleDistances and
+   * InteractiveAdjustSampleDistances (the window's DesiredUpdateRate at or above it, or the
+   * volume's allocated render time below its inverse), as vtkSmartVolumeMapper's does.
    */
   vtkSetClampMacro(InteractiveMode, int, INTERACTIVE_AUTO, INTERACTIVE_NEVER_PREVIEW);
   vtkGetMacro(InteractiveMode, int);
@@ -403,6 +666,30 @@ protected:
   int PieceExtent[6] = { 0, -1, 0, -1, 0, -1 };
   int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
+  double InteractiveSampleDistance = 0.0;
+  vtkTypeBool LockSampleDistanceToInputSpacing = 0;
+  double ImageSampleDistance = 1.0;
+  double MinimumImageSampleDistance = 1.0;
+  double MaximumImageSampleDistance = 10.0;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  vtkTypeBool InteractiveAdjustSampleDistances = 0;
+  vtkTypeBool UseJittering = 0;
+  vtkTypeBool IntermixIntersectingGeometry = 1;
+  float FinalColorWindow = 1.0f;
+  float FinalColorLevel = 0.5f;
+  int RequestedRenderMode = DefaultRenderMode;
+  int LastUsedRenderMode = UndefinedRenderMode;
+  vtkIdType MaxMemoryInBytes = 0;
+  float MaxMemoryFraction = 0.75f;
+  vtkTypeBool UseDepthPass = 0;
+  float GlobalIlluminationReach = 0.0f;
+  float VolumetricScatteringBlending = 0.0f;
+  int InterpolationMode = 2; // VTK_RESLICE_CUBIC, vtkSmartVolumeMapper's default
+  int LowResMode = 0;
+  unsigned short Partitions[3] = { 1, 1, 1 };
+
+  double LastImageSampleDistance = 1.0;
+  int LastImageSize[2] = { 0, 0 };
   double LastSampleDistance = 0.0;
   double LastPassOneTime = 0.0;
   double LastReadBackTime = 0.0;
@@ -420,17 +707,25 @@ private:
   void operator=(const vtkHybridVolumeMapper&) = delete;
 
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
-  bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol);
+  bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep);
+  bool IsInteractiveFrame(vtkRenderer* ren, vtkVolume* vol);
+  double ChooseImageSampleDistance(vtkVolume* vol, bool adjust, bool interactive);
+  void WarnNoEffect(const char* setting, const char* why);
+  void CheckShaderProperty(vtkVolume* vol);
   bool RenderPreview(vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol);
-  void UpdateBrickVisibility();
+  void UpdateBrickVisibility(vtkVolume* vol);
   bool IsPreviewFrame(vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited);
-  void ReadSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height);
+  void ReadSceneDepth(
+    vtkOpenGLRenderWindow* renWin, int x, int y, int width, int height, float* depth);
   bool RenderPassOne(
     vtkOpenGLRenderWindow* renWin, vtkRenderer* ren, vtkVolume* vol, int width, int height);
 
   int LastStackAxis = 2;
   double LastPreviewSeconds = 0.0; // total time of the last preview frame
   double LastRayCastSeconds = 0.0; // total time of the last ray-cast frame
+  // The full-resolution time of the last ray-cast frame of each kind (0 still, 1 interactive):
+  // its total time times the square of its image sample distance; 0 before one was timed.
+  double FullResolutionSeconds[2] = { 0.0, 0.0 };
   double WarnedSampleDistance = 0.0; // the requested distance last warned about (capped)
 
   struct vtkInternals;

@@ -3,6 +3,7 @@
 #define hvRayCaster_h
 
 #include "hvCulling.h"
+#include "hvKeptRegion.h"
 #include "hvLighting.h"
 #include "hvRenderingCoreModule.h"
 #include "hvTransferTable.h"
@@ -66,9 +67,18 @@ struct RayCastFrame
   /// within it; this bound only guarantees that no frame does unbounded work.
   long maxSamplesPerRay = 1L << 16;
   int threads = 0;                   ///< <= 0: all hardware threads
+  /// Jittering: sample m of the ray of pixel (px, py) lies at e + (m + o) s d with o in (0, 1] a
+  /// hash of the pixel (jitterOffset), instead of o = 1/2: the same lattice in every frame, and
+  /// every skip lands on it. Iso-surface mode (exact crossings) is unaffected.
+  bool jitter = false;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry per pixel (nullptr: none)
   bool usePassOneBounds = false;
   PassOneBounds bounds;
+
+  /// Cropping and clipping planes: the field exists only inside the kept region, and a ray is
+  /// integrated over its kept pieces only (each starting and ending exactly at the region's
+  /// boundary). Pass 1's bounds must have been found for the same region (or a larger one).
+  KeptRegion kept;
 
   /// Empty-space leaping between the bounds (composite mode): the brick grid of the volume and
   /// the visibility of each range of its value bins for this frame's table (rangeVisibility). A
@@ -124,13 +134,20 @@ struct RayCastStatistics
   long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling
 };
 
+/// The jittered lattice offset o in (0, 1] of pixel (px, py): a deterministic integer hash.
+HVRENDERINGCORE_EXPORT double jitterOffset(int px, int py);
+
 /**
  * Casts one ray per pixel and writes premultiplied RGBA (4 floats per pixel) to `rgba`. Samples
- * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex); the ray
+ * lie at e + (m + 1/2) s d from the ray's entry e into the volume (see firstSampleIndex; with
+ * jitter, e + (m + jitterOffset) s d); the ray
  * ends at the volume's exit, the opaque depth or the last hit, whichever is first, or when its
- * opacity reaches earlyTerminationOpacity. Each step between two samples is pre-integrated for a
- * scalar varying linearly along it (TransferTable::integrate) and shaded at its middle; steps
- * across which the opacity changes sharply are split into sub-steps (refinementThreshold).
+ * opacity reaches earlyTerminationOpacity. Only the kept pieces of the ray (frame.kept) are
+ * integrated: the partial steps from a piece's start to its first sample and from its last sample
+ * to its end included, so that cropping moves no sample. Each step between two samples is
+ * pre-integrated for a scalar varying linearly along it (TransferTable::integrate) and shaded at
+ * its middle; steps across which the opacity changes sharply are split into sub-steps
+ * (refinementThreshold).
  * Non-finite scalars add nothing.
  */
 HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);
