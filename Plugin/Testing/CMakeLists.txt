@@ -23,9 +23,8 @@ if (HYBRIDVOLUME_PVPYTHON)
     TIMEOUT 300)
 endif ()
 
-# MPI: 2 and 3 ranks against 1. Registered but disabled: the composited images still differ from
-# the 1-rank image (41 dB, max ~100/255 on neghip, unchanged by the shared lattice and the ghost
-# layer: see the issue's notes); enable once it meets 50 dB / 4/255.
+# MPI: neghip as "Hybrid Volume" under mpiexec -n 1, 2, 3 pvbatch (IceT, ordered compositing);
+# the 2- and 3-rank images must equal the 1-rank image (50 dB, no pixel off by more than 4/255).
 find_program(HYBRIDVOLUME_MPIEXEC NAMES mpiexec DOC "MPI launcher for the pvbatch test")
 if (HYBRIDVOLUME_PVBATCH AND HYBRIDVOLUME_MPIEXEC)
   add_test(NAME Plugin.ParaViewParallel
@@ -41,6 +40,5 @@ if (HYBRIDVOLUME_PVBATCH AND HYBRIDVOLUME_MPIEXEC)
     FAIL_REGULAR_EXPRESSION "FAIL|Traceback"
     PASS_REGULAR_EXPRESSION "0 failed checks"
     PROCESSORS 2
-    TIMEOUT 300
-    DISABLED TRUE)
+    TIMEOUT 300)
 endif ()

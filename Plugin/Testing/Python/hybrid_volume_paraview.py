@@ -40,6 +40,10 @@ def make_view():
     view = pv.CreateRenderView()
     view.ViewSize = [SIZE, SIZE]
     view.OrientationAxesVisibility = 0
+    # No FXAA (ParaView turns it on by default): it would smooth the images being compared,
+    # and in parallel it runs on the composited image only.
+    if "UseFXAA" in view.ListProperties():
+        view.UseFXAA = 0
     # Black background (ParaView 5.11 takes it from the palette unless told otherwise).
     if "UseColorPaletteForBackground" in view.ListProperties():
         view.UseColorPaletteForBackground = 0
