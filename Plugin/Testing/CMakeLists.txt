@@ -42,3 +42,21 @@ if (HYBRIDVOLUME_PVBATCH AND HYBRIDVOLUME_MPIEXEC)
     PROCESSORS 2
     TIMEOUT 300)
 endif ()
+
+# The pvpython example (Examples/Python/paraview_hybrid_volume.py), the plugin found through
+# PV_PLUGIN_PATH as a user would set it.
+if (HYBRIDVOLUME_PVPYTHON)
+  get_filename_component(hybridvolume_plugin_folder "${HYBRIDVOLUME_PARAVIEW_PLUGIN_FILE}"
+    DIRECTORY)
+  add_test(NAME Examples.ParaView.HybridVolume
+    COMMAND "${HYBRIDVOLUME_PVPYTHON}" --force-offscreen-rendering
+      "${PROJECT_SOURCE_DIR}/Examples/Python/paraview_hybrid_volume.py"
+      "${HYBRIDVOLUME_DATA_DIR}/neghip.vti" --size 96 --compare-volume
+      --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_paraview.png")
+  set_tests_properties(Examples.ParaView.HybridVolume PROPERTIES
+    LABELS "HybridVolume;paraview;examples"
+    ENVIRONMENT "${hybridvolume_plugin_test_environment};PV_PLUGIN_PATH=${hybridvolume_plugin_folder}"
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* rays, .*Wrote .*example_paraview.png.*Volume \\(ParaView's own\\): median"
+    FAIL_REGULAR_EXPRESSION "Traceback|No 'Hybrid Volume'"
+    TIMEOUT 300)
+endif ()
