@@ -12,6 +12,7 @@
         pixel, where visible material lies; the CPU casts rays only there.
       </Documentation>
       <DoubleVectorProperty name="HybridVolumeSampleDistance"
+                           label="Sample Distance"
                            command="SetHybridVolumeSampleDistance"
                            number_of_elements="1"
                            default_values="0">
@@ -19,6 +20,7 @@
         <Documentation>Distance between samples along a ray, in world units; 0 picks half the smallest voxel spacing.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumePassOneMode"
+                           label="Pass 1 Mode"
                            command="SetHybridVolumePassOneMode"
                            number_of_elements="1"
                            default_values="0">
@@ -26,6 +28,7 @@
         <Documentation>What the OpenGL pass draws to bound the rays: the faces of the visible bricks (lossless) or the paper's scalar slices.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="HybridVolumeUsePassOneBounds"
+                           label="Use Pass 1 Bounds"
                            command="SetHybridVolumeUsePassOneBounds"
                            number_of_elements="1"
                            default_values="1">
@@ -33,6 +36,7 @@
         <Documentation>Whether the OpenGL pass bounds the rays; off, every ray runs from its entry into the volume to its exit.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="HybridVolumeEarlyRayTerminationOpacity"
+                           label="Early Ray Termination Opacity"
                            command="SetHybridVolumeEarlyRayTerminationOpacity"
                            number_of_elements="1"
                            default_values="0.99803921568627452">
@@ -40,6 +44,7 @@
         <Documentation>A ray stops once its opacity reaches this value; 1 turns early ray termination off.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="HybridVolumeRefinementThreshold"
+                           label="Refinement Threshold"
                            command="SetHybridVolumeRefinementThreshold"
                            number_of_elements="1"
                            default_values="0.0625">
@@ -47,6 +52,7 @@
         <Documentation>Steps across which the opacity changes by more than this are integrated with sub-steps; 0 turns refinement off.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumeInteractiveMode"
+                           label="Interaction Preview"
                            command="SetHybridVolumeInteractiveMode"
                            number_of_elements="1"
                            default_values="0">
@@ -54,6 +60,7 @@
         <Documentation>Whether interactive frames show the OpenGL pass's own image (the interaction preview) instead of casting rays.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="HybridVolumeInteractiveUpdateRate"
+                           label="Interactive Update Rate"
                            command="SetHybridVolumeInteractiveUpdateRate"
                            number_of_elements="1"
                            default_values="1">
@@ -61,6 +68,7 @@
         <Documentation>In Automatic mode, frames asked for at this rate (frames per second) or faster preview.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumeNumberOfThreads"
+                           label="Number Of Threads"
                            command="SetHybridVolumeNumberOfThreads"
                            number_of_elements="1"
                            default_values="0">
@@ -68,6 +76,7 @@
         <Documentation>CPU threads that cast rays; 0 uses every hardware thread.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="HybridVolumeBrickSize"
+                           label="Brick Size"
                            command="SetHybridVolumeBrickSize"
                            number_of_elements="1"
                            default_values="8">
@@ -75,6 +84,7 @@
         <Documentation>Edge of the bricks of empty-space skipping, in cells.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="HybridVolumeUseEmptySpaceLeaping"
+                           label="Empty Space Leaping"
                            command="SetHybridVolumeUseEmptySpaceLeaping"
                            number_of_elements="1"
                            default_values="1">
@@ -174,6 +184,7 @@
                  both are one value (shared). -->
             <Property name="ScalarOpacityUnitDistance"
                       exposed_name="HybridVolumeScalarOpacityUnitDistance"
+                      label="Scalar Opacity Unit Distance"
                       panel_visibility="advanced" />
             <Property name="HybridVolumeSampleDistance" />
             <Property name="HybridVolumePassOneMode" />
