@@ -215,6 +215,18 @@ checks.check(db >= first_db - 3.0, "scalar slices: array 'scaled' after 'scalars
              "%d/255) against its reference, 'scalars' %.1f dB" % (db, largest, first_db))
 display.HybridVolumePassOneMode = "Brick Faces"
 
+# Cropping as ParaView sets it (UseCropping, CroppingOrigin, CroppingScale: the middle region, a
+# slab of half the data along x): the image changes and matches the reference.
+display.UseCropping = 1
+display.CroppingOrigin = [10.0, 0.0, 0.0]
+display.CroppingScale = [0.5, 1.0, 1.0]
+cropped = hv.window_pixels(view)
+checks.check(hv.psnr(cropped, scaled)[0] < 40.0, "cropping changes the image (%.1f dB from the "
+             "uncropped)" % hv.psnr(cropped, scaled)[0])
+db, largest = hv.psnr(cropped, hv.reference_pixels(view, display))
+checks.check(db >= 40.0, "cropped: %.1f dB (max %d/255) against the reference" % (db, largest))
+display.UseCropping = 0
+
 # ScalarOpacityUnitDistance changes the image.
 display.ScalarOpacityUnitDistance = 6.0
 thick = hv.window_pixels(view)
