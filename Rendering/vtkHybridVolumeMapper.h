@@ -91,6 +91,14 @@
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.
  *
+ * Parallel rendering (ParaView's pvbatch / pvserver under MPI, through the HybridVolume plugin's
+ * "Hybrid Volume" representation): each process draws its piece of the data set and IceT
+ * composites the premultiplied images in visibility order. With PieceExtent (the piece's own
+ * part of the input, which carries a ghost layer around it) and WholeExtent (the whole data set)
+ * set, rays integrate exactly from their entry into the piece's box to its exit, on the sample
+ * lattice of the whole data set's box, so that the composited pieces give the one-process image
+ * up to rounding (measured: 2 and 3 processes within 2/255 of one).
+ *
  * @sa vtkVolumeMapper vtkFixedPointVolumeRayCastMapper vtkGPUVolumeRayCastMapper
  */
 #ifndef vtkHybridVolumeMapper_h
