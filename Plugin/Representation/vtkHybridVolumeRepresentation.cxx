@@ -2,12 +2,15 @@
 
 #include "vtkHybridVolumeMapper.h"
 #include "vtkCommand.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkPVLODVolume.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
 #include "vtkRenderWindow.h"
@@ -157,6 +160,18 @@ int vtkHybridVolumeRepresentation::RequestData(
   cropped->GetExtent(owned);
   const int* full = input->GetExtent();
   this->HasPiece = owned[0] < owned[1] && owned[2] < owned[3] && owned[4] < owned[5];
+  // A piece made of ghost cells only (more processes than the data has cells to share along the
+  // split) keeps its whole extent through the superclass's cropping: it owns nothing.
+  if (auto* ghosts = vtkUnsignedCharArray::SafeDownCast(
+        input->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName())))
+  {
+    bool owns = false;
+    for (vtkIdType c = 0, n = ghosts->GetNumberOfTuples(); c < n && !owns; ++c)
+    {
+      owns = ghosts->GetValue(c) == 0;
+    }
+    this->HasPiece = this->HasPiece && owns;
+  }
   if (!std::equal(owned, owned + 6, full))
   {
     // The ghost layer cropped away by the superclass: the mapper gets it back, and integrates

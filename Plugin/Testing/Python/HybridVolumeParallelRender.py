@@ -16,6 +16,9 @@ hv.SIZE = int(hv.argument("--size", "96"))
 representation = hv.argument("--representation", "Hybrid Volume")
 pv.LoadPlugin(hv.argument("--plugin"), remote=False, ns=globals())
 reader = pv.XMLImageDataReader(FileName=[os.path.join(hv.argument("--data"), "neghip.vti")])
+if hv.argument("--voi"):
+    # A small part of the data (more processes than it has cells to share: some get nothing).
+    reader = pv.ExtractSubset(Input=reader, VOI=[int(v) for v in hv.argument("--voi").split(",")])
 view = hv.make_view()
 display = pv.Show(reader, view)
 display.SetRepresentationType(representation)

@@ -1,6 +1,7 @@
 """The plugin under MPI (issue 10): neghip as "Hybrid Volume" rendered by `mpiexec -n N pvbatch`
 for N = 1, 2, 3; the N-rank images must equal the 1-rank image (at least 50 dB, no pixel off by
-more than 4/255). Run by /usr/bin/python3 (numpy, VTK's PNG reader):
+more than 4/255). Then a 3 x 3 x 3-point part of it on 3 ranks, where one rank holds only ghost
+cells (nothing of its own): it must draw nothing, the image again that of 1 rank. Run by /usr/bin/python3 (numpy, VTK's PNG reader):
 
 TestHybridVolumeParallel.py --pvbatch PVBATCH --mpiexec MPIEXEC --plugin HybridVolume.so
   --data DIR --work DIR
@@ -33,30 +34,42 @@ def read(path):
 failures = 0
 work = argument("--work")
 os.makedirs(work, exist_ok=True)
-images = {}
-for n in (1, 2, 3):
-    output = os.path.join(work, "parallel_%d.png" % n)
+
+
+def render(n, name, extra):
+    global failures
+    output = os.path.join(work, "parallel_%s_%d.png" % (name, n))
     command = [argument("--mpiexec"), "--allow-run-as-root", "--oversubscribe", "-n", str(n),
                argument("--pvbatch"), os.path.join(HERE, "HybridVolumeParallelRender.py"),
                "--plugin", argument("--plugin"), "--data", argument("--data"),
-               "--output", output]
+               "--output", output] + extra
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     print(result.stdout.strip())
-    if result.returncode != 0 or not os.path.exists(output):
-        print("FAIL %d ranks: pvbatch exited with %d" % (n, result.returncode))
+    if result.returncode != 0 or not os.path.exists(output) or "ERR" in result.stdout:
+        print("FAIL %s, %d ranks: pvbatch exited with %d" % (name, n, result.returncode))
         failures += 1
-        continue
-    images[n] = read(output).astype(np.float64)
-for n in (2, 3):
-    if 1 not in images or n not in images:
-        continue
-    d = images[n] - images[1]
+        return None
+    return read(output).astype(np.float64)
+
+
+def compare(name, n, image, serial):
+    global failures
+    if image is None or serial is None:
+        return
+    d = image - serial
     rmse = math.sqrt(np.mean(d ** 2)) / 255.0
     db = float("inf") if rmse == 0.0 else 20.0 * math.log10(1.0 / rmse)
     largest = int(np.abs(d).max())
-    ok = db >= 50.0 and largest <= 4
-    print("%s %d ranks against 1: %.1f dB, max %d/255 (at least 50 dB, at most 4/255)"
-          % ("ok  " if ok else "FAIL", n, db, largest))
+    ok = db >= 50.0 and largest <= 4 and serial.max() > 40
+    print("%s %s, %d ranks against 1: %.1f dB, max %d/255 (at least 50 dB, at most 4/255)"
+          % ("ok  " if ok else "FAIL", name, n, db, largest))
     failures += 0 if ok else 1
+
+
+serial = render(1, "neghip", [])
+for n in (2, 3):
+    compare("neghip", n, render(n, "neghip", []), serial)
+small = ["--voi", "20,22,20,22,30,32"]
+compare("3x3x3 part, an empty rank", 3, render(3, "small", small), render(1, "small", small))
 print("%d failed checks" % failures)
 sys.exit(1 if failures else 0)
