@@ -15,9 +15,8 @@ namespace
 void setUpTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int filter)
 {
   texture->SetContext(window);
-  // vtkTextureObject keeps the formats of its first creation: a texture re-created for another
-  // scalar type (the user picked another array) would keep the old internal format and read the
-  // new data wrongly (float values in an 8-bit texture: every slice empty).
+  // The format of an earlier creation would stay (vtkTextureObject keeps it): a float volume
+  // after an unsigned char one would be stored in 8 bits, clamped to [0, 1].
   texture->ResetFormatAndType();
   texture->SetMinificationFilter(filter);
   texture->SetMagnificationFilter(filter);

@@ -7,6 +7,7 @@
 #include "vtkHybridVolumeSlicePass.h"
 
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvRayCaster.h"
 #include "hvTransferTable.h"
 #include "hvVolume.h"
@@ -150,10 +151,15 @@ struct vtkHybridVolumeMapper::vtkInternals
   // the visibility of its bricks for pass 2 (exactly as the table classifies) and for pass 1
   // (the culling function, the alpha test or the iso values), rebuilt with either, in O(bricks).
   hv::BrickGrid Bricks;
+  std::vector<hv::BrickGrid> ComponentBricks; // independent components 1, 2, 3
+  std::vector<std::vector<std::uint8_t>> ComponentLeapVisible; // per component, as LeapVisible
   vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
   std::vector<std::uint8_t> PassOneVisible; // per coarse brick
+  // Intensity modes: whether any fine brick could ever be leapt (where none can, the checks
+  // along the rays would only cost time).
+  bool IntensityLeapUseful = true;
   vtkMTimeType VisibilityTableTime = 0;
   vtkMTimeType VisibilityBricksTime = 0;
   std::vector<double> VisibilityKept; // keptRegionKey of the kept region pass 1 was built for
@@ -161,6 +167,9 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // Classification, rebuilt when the property or the sample distance change.
   hv::TransferTable Table;
+  hv::IntensityTable Intensity; // the intensity blend modes' c(v), a(v) and f' a(v)
+  hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
+  std::vector<hv::TransferTable> ComponentTables; // independent components: one each
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -318,15 +327,17 @@ std::string findContextProblem(vtkRenderWindow* window)
 }
 
 //------------------------------------------------------------------------------
-void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scalars)
+void vtkHybridVolumeMapper::UpdateVolume(
+  vtkImageData* image, vtkDataArray* scalars, int mainComponent)
 {
   vtkInternals& in = *this->Internals;
   const vtkMTimeType inputTime = std::max(image->GetMTime(), scalars->GetMTime());
-  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime)
+  if (in.Input != image || in.Scalars != scalars || inputTime > in.VolumeBuildTime ||
+    in.Data.mainComponent != mainComponent)
   {
     in.Input = image;
     in.Scalars = scalars;
-    in.Data = hvvtk::describeVolume(image, scalars);
+    in.Data = hvvtk::describeVolume(image, scalars, mainComponent);
     in.SlicePass->ScalarsModified();
     in.VolumeBuilt.Modified();
     in.VolumeBuildTime = in.VolumeBuilt.GetMTime();
@@ -346,6 +357,15 @@ void vtkHybridVolumeMapper::UpdateVolume(vtkImageData* image, vtkDataArray* scal
     in.Bricks = hv::computeBrickGrid(in.Data.view,
       hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
       this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads);
+    // Independent components (component 0 is the view): the others' bricks, for pass 1.
+    in.ComponentBricks.clear();
+    for (int c = 1; in.Data.mainComponent == 0 && c < in.Data.components; ++c)
+    {
+      const double* range = in.Data.componentRanges[c];
+      in.ComponentBricks.push_back(hv::computeBrickGrid(in.Data.componentViews[c],
+        hv::ValueBins(range[0], range[1]), this->BrickSize,
+        this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads));
+    }
     in.BricksBuilt.Modified();
     in.BricksBuildTime = in.BricksBuilt.GetMTime();
   }
@@ -366,11 +386,43 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
   // Pass 2 leaps over the bricks the table makes transparent; pass 1 bounds the rays by the
   // bricks the culling function keeps (the same bricks unless a culling function or an alpha
   // test asks for more to be culled), or by those that hold an iso value.
-  in.LeapVisible = hv::rangeVisibility(in.Bricks.bins, in.Table);
+  // Intensity modes: average intensity leaps over (and bounds the rays by) the bricks that meet
+  // its AverageIPScalarRange; additive over those the table makes transparent, as composite;
+  // maximum / minimum intensity leap by the ray's extremum (in the ray caster) and bound the rays
+  // by the bricks that may hold a value with opacity above (below) every left-out value.
+  hv::BlendMode mode;
+  hvvtk::blendModeOf(this->BlendMode, mode);
+  in.LeapVisible = mode == hv::BlendMode::AverageIntensity
+    ? hv::averageRangeVisibility(in.Bricks.bins, in.Intensity)
+    : hv::rangeVisibility(in.Bricks.bins, in.Table);
+  in.IntensityLeapUseful = true;
+  if (mode != hv::BlendMode::Composite)
+  {
+    const hv::BrickLevel& fine = in.Bricks.fine;
+    const std::vector<std::uint8_t> fineVisible = hv::brickVisibility(fine, in.LeapVisible);
+    bool useful = false;
+    for (std::size_t b = 0; b < fine.count() && !useful; ++b)
+    {
+      const std::uint8_t low = fine.ranges[2 * b];
+      const std::uint8_t high = fine.ranges[2 * b + 1];
+      // Maximum (minimum) intensity leaps a brick only below (above) the extremum so far: never
+      // one that holds the top (bottom) bin. The others leap the invisible bricks.
+      useful = low > high ||
+        (mode == hv::BlendMode::MaximumIntensity
+            ? high < hv::ValueBins::Count - 1
+            : (mode == hv::BlendMode::MinimumIntensity ? low > 0 : !fineVisible[b]));
+    }
+    in.IntensityLeapUseful = useful;
+  }
   std::vector<std::uint8_t> passOneRanges;
   if (this->BlendMode == vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     passOneRanges = hv::rangeVisibility(in.Bricks.bins, in.IsoValues);
+  }
+  else if (mode == hv::BlendMode::MaximumIntensity || mode == hv::BlendMode::MinimumIntensity)
+  {
+    passOneRanges = hv::extremumRangeVisibility(
+      in.Bricks.bins, in.Intensity, mode == hv::BlendMode::MaximumIntensity);
   }
   else if (!in.RangeOpacity.empty())
   {
@@ -379,6 +431,25 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
   }
   in.PassOneVisible = hv::brickVisibility(
     in.Bricks.coarse, passOneRanges.empty() ? in.LeapVisible : passOneRanges);
+  if (in.ComponentTables.size() > 1 && in.ComponentBricks.size() + 1 == in.ComponentTables.size())
+  {
+    // Independent components: a brick is visible where any component's table makes it so
+    // (the culling function and the alpha test apply to one component only).
+    in.ComponentLeapVisible.resize(in.ComponentTables.size());
+    in.ComponentLeapVisible[0] = hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]);
+    in.PassOneVisible = hv::brickVisibility(in.Bricks.coarse, in.ComponentLeapVisible[0]);
+    for (std::size_t c = 1; c < in.ComponentTables.size(); ++c)
+    {
+      const hv::BrickGrid& grid = in.ComponentBricks[c - 1];
+      in.ComponentLeapVisible[c] = hv::rangeVisibility(grid.bins, in.ComponentTables[c]);
+      const std::vector<std::uint8_t> visible =
+        hv::brickVisibility(grid.coarse, in.ComponentLeapVisible[c]);
+      for (std::size_t b = 0; b < visible.size() && b < in.PassOneVisible.size(); ++b)
+      {
+        in.PassOneVisible[b] = in.PassOneVisible[b] || visible[b] ? 1 : 0;
+      }
+    }
+  }
   // Cropping and clipping planes: a brick with no kept point adds nothing (its faces are not
   // drawn); one partly kept stays visible, so that the faces still bound the kept material. The
   // box tested is the drawn one, grown by the faces' margin.
@@ -405,7 +476,8 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
     }
   }
   in.PassOne->SetBrickFaces(
-    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin));
+    hv::visibleBrickFaces(in.Bricks.coarse, in.Bricks.dims, in.PassOneVisible, FaceMargin,
+      in.Data.view.boxMargin));
   in.VisibilityTableTime = in.TableBuildTime;
   in.VisibilityBricksTime = in.BricksBuildTime;
   in.VisibilityKept = std::move(keptKey);
@@ -443,7 +515,7 @@ bool vtkHybridVolumeMapper::UpdateTables(
   // No ray through the volume is longer than its diagonal: a step of diagonal / maximum keeps
   // every ray within MaximumSamplesPerRay.
   const double diagonal =
-    glm::length(glm::dmat3(indexToWorld) * glm::dvec3(in.Data.view.dims - 1));
+    glm::length(glm::dmat3(indexToWorld) * (in.Data.view.boxHigh() - in.Data.view.boxLow()));
   const double step = std::max(requested, diagonal / this->MaximumSamplesPerRay);
   if (step > requested && requested != this->WarnedSampleDistance)
   {
@@ -503,6 +575,35 @@ bool vtkHybridVolumeMapper::UpdateTables(
   const std::vector<float> alphaFloat(alpha.begin(), alpha.end());
   in.Table.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high, step,
     property->GetScalarOpacityUnitDistance(0));
+  // The intensity modes read c(v) and a(v) at single values, a as the property gives it (no
+  // step correction), and f' a(v) for the average and additive integrals.
+  in.Intensity.build(rgbFloat.data(), alphaFloat.data(), TransferTableSize, low, high,
+    property->GetScalarOpacityUnitDistance(0), this->AverageIPScalarRange[0],
+    this->AverageIPScalarRange[1]);
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  in.ComponentTables.resize(independent ? in.Data.components : 0);
+  for (int c = 0; c < static_cast<int>(in.ComponentTables.size()); ++c)
+  {
+    // Independent components: each its own colour and opacity over its own range.
+    const double* range = in.Data.componentRanges[c];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data(), c);
+    property->GetScalarOpacity(c)->GetTable(range[0], range[1], TransferTableSize, alpha.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> opacityFloat(alpha.begin(), alpha.end());
+    in.ComponentTables[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
+      range[0], range[1], step, property->GetScalarOpacityUnitDistance(c));
+  }
+  if (in.Data.components == 2 && !independent)
+  {
+    // Dependent components: the colour function over component 0's range (the table above gives
+    // the opacity of component 1; its colour is not used).
+    const double* range = in.Data.componentRanges[0];
+    hvvtk::sampleColor(property, range[0], range[1], TransferTableSize, rgb.data());
+    const std::vector<float> colorFloat(rgb.begin(), rgb.end());
+    const std::vector<float> none(TransferTableSize, 0.0f);
+    in.ColorTable.build(colorFloat.data(), none.data(), TransferTableSize, range[0], range[1],
+      step, property->GetScalarOpacityUnitDistance(0));
+  }
 
   // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
   in.IsoValues.clear();
@@ -521,7 +622,11 @@ bool vtkHybridVolumeMapper::UpdateTables(
   // vtkPiecewiseFunction is monotonic, midpoints and sharpness included), and over every range of
   // bins. Without either, pass 1 culls exactly what the table makes transparent.
   in.RangeOpacity.clear();
-  if (!isoSurface && (this->CullingFunction || this->AlphaTestThreshold > 0.0))
+  // (Composite and additive modes: in the others, whether a brick matters is not a question of
+  // its opacity, and pass 1 keeps what their exact rules keep.)
+  const bool opacityCulls = this->BlendMode == vtkVolumeMapper::COMPOSITE_BLEND ||
+    this->BlendMode == vtkVolumeMapper::ADDITIVE_BLEND;
+  if (opacityCulls && (this->CullingFunction || this->AlphaTestThreshold > 0.0))
   {
     const hv::ValueBins bins(low, high);
     std::vector<float> binMax(hv::ValueBins::Count, 0.0f);
@@ -811,7 +916,23 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkVolumeProperty* property = vol->GetProperty();
   vtkInternals& in = *this->Internals;
 
-  this->UpdateVolume(image, scalars);
+  this->UpdateVolume(image, scalars, hvvtk::opacityComponent(scalars, property));
+  double largest = 0.0;
+  for (int c = 0; c < in.Data.components; ++c)
+  {
+    const double* range = in.Data.componentRanges[c];
+    largest = std::max({ largest, std::abs(range[0]), std::abs(range[1]) });
+  }
+  if (!(largest <= std::numeric_limits<float>::max()))
+  {
+    // The ray caster samples in float: such values would read as infinite.
+    vtkErrorMacro(<< "Cannot render: the scalars '"
+                  << (scalars->GetName() ? scalars->GetName() : "") << "' reach " << largest
+                  << ", beyond the range of float ("
+                  << std::numeric_limits<float>::max()
+                  << ") in which the ray caster samples: rescale them.");
+    return;
+  }
   this->CheckShaderProperty(vol);
   // Interactive frames (InteractiveUpdateRate) that adjust their sample distances take the
   // interactive sample distance and an image sample distance fitted to their allocated time.
@@ -881,6 +1002,39 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.width = rayWidth;
   frame.height = rayHeight;
   frame.table = &in.Table;
+  const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  if (independent)
+  {
+    frame.componentCount = in.Data.components;
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentVolumes[c] = in.Data.componentViews[c];
+      frame.componentTables[c] = &in.ComponentTables[c];
+      frame.componentWeights[c] = static_cast<float>(property->GetComponentWeight(c));
+      hv::ShadingParameters& shading = frame.componentShading[c];
+      shading.enabled = property->GetShade(c) != 0;
+      shading.ambient = static_cast<float>(property->GetAmbient(c));
+      shading.diffuse = static_cast<float>(property->GetDiffuse(c));
+      shading.specular = static_cast<float>(property->GetSpecular(c));
+      shading.specularPower = static_cast<float>(property->GetSpecularPower(c));
+      frame.shading.enabled = frame.shading.enabled || shading.enabled; // for the light check
+    }
+  }
+  else if (in.Data.components == 2)
+  {
+    frame.colorComponents = 1;
+    frame.colorVolumes[0] = in.Data.componentViews[0];
+    frame.colorTable = &in.ColorTable;
+  }
+  else if (in.Data.components == 4)
+  {
+    frame.colorComponents = 3;
+    for (int c = 0; c < 3; ++c)
+    {
+      frame.colorVolumes[c] = in.Data.componentViews[c];
+    }
+    frame.colorScale = 1.0f / 255.0f;
+  }
   frame.shading.enabled = property->GetShade(0) != 0;
   frame.shading.ambient = static_cast<float>(property->GetAmbient(0));
   frame.shading.diffuse = static_cast<float>(property->GetDiffuse(0));
@@ -896,7 +1050,20 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.isoColors = in.IsoColors.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
   frame.kept = hvvtk::keptRegion(this, in.Data);
-  if (this->UseEmptySpaceLeaping && frame.isoCount == 0)
+  hvvtk::blendModeOf(this->BlendMode, frame.blendMode);
+  frame.intensity = &in.Intensity;
+  if (this->UseEmptySpaceLeaping && independent &&
+    in.ComponentLeapVisible.size() == static_cast<std::size_t>(in.Data.components) &&
+    in.ComponentBricks.size() + 1 == in.ComponentLeapVisible.size())
+  {
+    for (int c = 0; c < in.Data.components; ++c)
+    {
+      frame.componentBricks[c] = c == 0 ? &in.Bricks : &in.ComponentBricks[c - 1];
+      frame.componentRangeVisible[c] = in.ComponentLeapVisible[c].data();
+    }
+  }
+  if (this->UseEmptySpaceLeaping && frame.isoCount == 0 && !independent &&
+    in.IntensityLeapUseful)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
@@ -934,14 +1101,18 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       frame.piece.enabled = true;
       const int* owned = piece ? this->PieceExtent : input;
       const int* all = whole ? this->WholeExtent : input;
+      // Point extents in the volume's index space: points for point data; for cell data, whose
+      // index i is the centre of cell i, point p lies at p - 1/2 (the box's margin).
+      const double margin = in.Data.view.boxMargin;
       for (int a = 0; a < 3; ++a)
       {
         const double last = static_cast<double>(input[2 * a + 1] - input[2 * a]);
-        frame.piece.ownedLow[a] = std::min(std::max(double(owned[2 * a] - input[2 * a]), 0.0), last);
+        auto index = [&](int p) { return double(p - input[2 * a]) - margin; };
+        frame.piece.ownedLow[a] = std::min(std::max(index(owned[2 * a]), -margin), last - margin);
         frame.piece.ownedHigh[a] =
-          std::min(std::max(double(owned[2 * a + 1] - input[2 * a]), 0.0), last);
-        frame.piece.wholeLow[a] = double(all[2 * a] - input[2 * a]);
-        frame.piece.wholeHigh[a] = double(all[2 * a + 1] - input[2 * a]);
+          std::min(std::max(index(owned[2 * a + 1]), -margin), last - margin);
+        frame.piece.wholeLow[a] = index(all[2 * a]);
+        frame.piece.wholeHigh[a] = index(all[2 * a + 1]);
       }
     }
   }
@@ -1007,8 +1178,15 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // Where the view magnifies the volume so much that its slices' clip coordinates exceed what
     // float geometry resolves to a pixel, pass 1 is skipped: rays run entry to exit, the same
     // image the bounds would give.
-    if (this->UsePassOneBounds && passOneResolves(frame.worldToNdc * frame.indexToWorld,
-                                    in.Data.view.dims, std::max(rayWidth, rayHeight)))
+    // The scalar slices classify by opacity: exact bounds for composite and additive only; for
+    // independent components they know component 0 only, and are skipped (pass 1's brick faces
+    // bound every component's bricks).
+    const bool slicesExact = this->PassOneMode != SCALAR_SLICES ||
+      ((frame.blendMode == hv::BlendMode::Composite || frame.blendMode == hv::BlendMode::Additive) &&
+        !independent);
+    if (this->UsePassOneBounds && slicesExact &&
+      passOneResolves(
+        frame.worldToNdc * frame.indexToWorld, in.Data.view.dims, std::max(rayWidth, rayHeight)))
     {
       if (!this->RenderPassOne(renWin, ren, vol, rayWidth, rayHeight))
       {
@@ -1219,6 +1397,12 @@ int vtkHybridVolumeMapper::IsRenderSupported(
 bool vtkHybridVolumeMapper::IsPreviewFrame(
   vtkRenderer* ren, vtkVolume* vol, bool transferFunctionEdited)
 {
+  // The preview draws composite slices: the intensity modes always cast rays.
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    return false;
+  }
   switch (this->InteractiveMode)
   {
     case INTERACTIVE_ALWAYS_PREVIEW:

@@ -33,14 +33,72 @@
  *    blending, one texel per pixel (stretched with bilinear filtering where ImageSampleDistance
  *    is not 1), so it mixes with the opaque props drawn before it.
  *
- * Input: vtkImageData with one-component point scalars of type unsigned char, short, unsigned
- * short or float. NaN and infinite float voxels add nothing (they are counted, and a warning says
- * how many, once per input). Blend modes: composite, and iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
+ * Input: vtkImageData with one-component point or cell scalars of any numeric type (signed char,
+ * char, unsigned char, short, unsigned short, int, unsigned int, long, unsigned long, long
+ * long, unsigned long long, vtkIdType, float, double), read in place, values used as they are (no
+ * rescaling). Pass 2 samples every type in float: exact for the 8- and 16-bit types and for
+ * integers up to 2^24; larger integers and doubles keep float's 24 significant bits (a relative
+ * rounding of at most 6e-8 of the value, so data whose range is tiny against its magnitude, such
+ * as 1e9 + [0, 10], loses its detail); doubles beyond float's range (|v| > 3.4e38) are refused
+ * with an error. The reference (vtkHybridVolumeReference) reads every type in double. Pass 1's
+ * scalar slices and the interaction preview upload 8-bit data as it is, 16-bit data normalized
+ * and every other type as a float copy. NaN and infinite float and double voxels add nothing
+ * (they are counted, and a warning says how many, once per input). The scalars are those
+ * vtkVolumeMapper's ScalarMode and SelectScalarArray (by name or id) pick: point data, or cell
+ * data (at least 2 cells per axis), which is defined as VTK's GPU mapper renders it: each cell's
+ * value is a sample at the cell centre, the field is their trilinear interpolation and, in the
+ * outer half cells between the outermost centres and the image's point bounds, that of the
+ * nearest point of the centres' box (clamped); the volume spans the point bounds. (Iso-surfaces
+ * of cell data end at the outermost centres; the preview's slices span them along the stack
+ * axis.) Components: one, or dependent components (IndependentComponentsOff) as VTK defines
+ * them: 2 components, the colour from component 0 through the colour function, the opacity and
+ * the shading's gradient from component 1 through the scalar opacity; 4 components (unsigned
+ * char), RGB from components 0-2 (divided by 255), the opacity and gradient from component 3.
+ * Each component is copied into a contiguous volume of its own; pass 2 pre-integrates the opacity
+ * component's opacity and takes the colour at the middle of each step; pass 1 and the skipping
+ * work on the opacity component (lossless, as the opacity depends on it alone). The preview
+ * colours by the opacity component. Independent components (IndependentComponentsOn, 2 to 4):
+ * each component has its own colour, scalar opacity, unit distance, shading (Shade, Ambient,
+ * Diffuse, Specular, SpecularPower of its index) and GetComponentWeight; per step each is
+ * pre-integrated, and their extinctions and emissions add, weighted (the optical model; VTK's
+ * own mappers combine overlapping components by their own rule, and agree where components do
+ * not overlap). For independent components pass 1's brick faces bound the bricks where any
+ * component is visible (lossless; the CullingFunction and AlphaTestThreshold apply to
+ * one-component data only); pass 2 leaps over the bricks where every component is invisible
+ * (lossless too) and does no step refinement;
+ * SCALAR_SLICES bounds are not used (they know component 0 only) and the preview shows
+ * component 0.
+ *
+ * Blend modes: composite, iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
  * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing). Other blend modes are not supported (reported as an
- * error, and nothing is drawn).
+ * several values: the nearest crossing), and the intensity modes, as the project's optical model
+ * defines them (f the trilinear scalar over the ray inside the volume, u the property's
+ * ScalarOpacityUnitDistance, c and a its colour and scalar opacity, a as given, without step
+ * correction):
+ * - MAXIMUM_INTENSITY_BLEND / MINIMUM_INTENSITY_BLEND: v = max f (min f); the pixel is c(v) a(v)
+ *   (premultiplied) with opacity a(v). The extremum is searched between the samples where they
+ *   show a peak (a golden-section search of the true field), not just taken over the samples;
+ * - ADDITIVE_BLEND: g = min(1, (1/u) integral of f' a(f) dt), f' the scalar normalised by the
+ *   data's range to [0, 1]; grey g with opacity g (over a black background, VTK's GPU mapper's
+ *   image with its step equal to u);
+ * - AVERAGE_INTENSITY_BLEND: the integral of f' a(f) over the part of the ray where f lies in
+ *   AverageIPScalarRange, divided by that part's length; grey, opacity likewise; a ray with no
+ *   such part stays empty.
+ * The integrals are pre-integrated step by step (the scalar linear between samples). The
+ * intensity modes are not shaded (Shade is ignored, as VTK's mappers ignore it there), do not use
+ * early ray termination (additive mode stops where g saturates, which is exact) and always cast
+ * rays (no preview frames: the preview draws composite slices). Their skipping stays exact:
+ * pass 1 keeps, for maximum (minimum) intensity, the bricks that may hold a value at or above
+ * (below) the lowest (highest) value with non-zero opacity, which any visible extremum exceeds;
+ * for average intensity the bricks that meet AverageIPScalarRange; for additive, those with
+ * opacity (as composite). In the rays, maximum / minimum intensity leap over the bricks whose
+ * range cannot raise (lower) the extremum found so far; average and additive over the bricks that
+ * add nothing. CullingFunction and AlphaTestThreshold (lossy by request) apply to composite and
+ * additive modes only; in PassOneMode SCALAR_SLICES, whose slices classify by opacity, maximum,
+ * minimum and average intensity rays run from entry to exit. SLICE_BLEND is not supported
+ * (reported as an error, and nothing is drawn).
  *
  * Cropping and clipping planes (vtkVolumeMapper::SetCropping, SetCroppingRegionPlanes,
  * SetCroppingRegionFlags and its presets, AddClippingPlane / SetClippingPlanes, any number): the
@@ -371,7 +429,7 @@ public:
   /**
    * Pass 2 leaps over the invisible bricks between a ray's first and last hit (a 3D DDA over the
    * brick grid, landing on the ray's own sample lattice: the image does not change). Default on;
-   * composite mode.
+   * composite and the intensity modes (each with its own exact rule: see the class description).
    */
   vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);
@@ -500,6 +558,7 @@ public:
    * Pass 1 treats as empty a brick (in PassOneMode SCALAR_SLICES, a fragment) whose largest
    * opacity is at or below this value (the alpha test), in [0, 1]. Default 0: only material of
    * zero opacity is skipped, and the skipping is lossless; above 0 it is lossy by request.
+   * Composite and additive modes only (see the class description).
    */
   vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlphaTestThreshold, double);
@@ -511,7 +570,8 @@ public:
    * the property's functions shade). Null (the default): the property's scalar opacity. Pass 2
    * always uses the property's functions on the original values, so material this function
    * makes transparent is skipped, whatever the property says. Ignored in iso-surface mode, where
-   * pass 1 keeps the cells that hold an iso value.
+   * pass 1 keeps the cells that hold an iso value, and in maximum, minimum and average intensity
+   * modes, where pass 1 keeps what their exact rules keep (see the class description).
    */
   virtual void SetCullingFunction(vtkPiecewiseFunction* function);
   vtkGetObjectMacro(CullingFunction, vtkPiecewiseFunction);
@@ -714,7 +774,7 @@ private:
   vtkHybridVolumeMapper(const vtkHybridVolumeMapper&) = delete;
   void operator=(const vtkHybridVolumeMapper&) = delete;
 
-  void UpdateVolume(vtkImageData* image, vtkDataArray* scalars);
+  void UpdateVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep);
   bool IsInteractiveFrame(vtkRenderer* ren, vtkVolume* vol);
   double ChooseImageSampleDistance(vtkVolume* vol, bool adjust, bool interactive);

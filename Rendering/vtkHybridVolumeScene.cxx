@@ -48,14 +48,44 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type)
     case VTK_UNSIGNED_CHAR:
       type = hv::ScalarType::UInt8;
       return true;
+    case VTK_SIGNED_CHAR:
+      type = hv::ScalarType::Int8;
+      return true;
+    case VTK_CHAR:
+      type = hv::scalarTypeFor<char>();
+      return true;
     case VTK_SHORT:
-      type = hv::ScalarType::Int16;
+      type = hv::scalarTypeFor<short>();
       return true;
     case VTK_UNSIGNED_SHORT:
-      type = hv::ScalarType::UInt16;
+      type = hv::scalarTypeFor<unsigned short>();
+      return true;
+    case VTK_INT:
+      type = hv::scalarTypeFor<int>();
+      return true;
+    case VTK_UNSIGNED_INT:
+      type = hv::scalarTypeFor<unsigned int>();
+      return true;
+    case VTK_LONG:
+      type = hv::scalarTypeFor<long>();
+      return true;
+    case VTK_UNSIGNED_LONG:
+      type = hv::scalarTypeFor<unsigned long>();
+      return true;
+    case VTK_LONG_LONG:
+      type = hv::scalarTypeFor<long long>();
+      return true;
+    case VTK_UNSIGNED_LONG_LONG:
+      type = hv::scalarTypeFor<unsigned long long>();
+      return true;
+    case VTK_ID_TYPE:
+      type = hv::scalarTypeFor<vtkIdType>();
       return true;
     case VTK_FLOAT:
       type = hv::ScalarType::Float32;
+      return true;
+    case VTK_DOUBLE:
+      type = hv::ScalarType::Float64;
       return true;
     default:
       return false;
@@ -86,6 +116,31 @@ const char* blendModeName(int mode)
       return "an unknown blend mode";
   }
 }
+}
+
+bool blendModeOf(int vtkBlendMode, hv::BlendMode& mode)
+{
+  switch (vtkBlendMode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      mode = hv::BlendMode::Composite;
+      return true;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      mode = hv::BlendMode::MaximumIntensity;
+      return true;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      mode = hv::BlendMode::MinimumIntensity;
+      return true;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      mode = hv::BlendMode::AverageIntensity;
+      return true;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      mode = hv::BlendMode::Additive;
+      return true;
+    default:
+      mode = hv::BlendMode::Composite;
+      return false;
+  }
 }
 
 namespace
@@ -199,28 +254,51 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "the input has no scalars to render";
   }
-  if (cellFlag)
+  if (cellFlag == 2)
   {
-    return "the input's scalars are cell data: point scalars are needed";
+    return "the selected scalars are field data of the image, neither point nor cell data";
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  if (cellFlag == 1 && (dims[0] < 3 || dims[1] < 3 || dims[2] < 3))
+  {
+    std::ostringstream s;
+    s << "the input's scalars are cell data over " << dims[0] - 1 << " x " << dims[1] - 1 << " x "
+      << dims[2] - 1 << " cells: at least 2 along each axis are needed";
+    return s.str();
+  }
+  const int components = scalars->GetNumberOfComponents();
+  vtkVolumeProperty* volumeProperty = volume ? volume->GetProperty() : nullptr;
+  const bool independent = !volumeProperty || volumeProperty->GetIndependentComponents();
+  if (components > 4 || (!independent && components != 1 && components != 2 && components != 4))
   {
     std::ostringstream s;
     s << "the scalars '" << (scalars->GetName() ? scalars->GetName() : "") << "' have "
-      << scalars->GetNumberOfComponents() << " components: only one is supported";
+      << components << " components: "
+      << (independent ? "at most 4 independent components are supported"
+                      : "dependent components must be 2 or 4");
     return s.str();
+  }
+  if (!independent && components == 4 && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+  {
+    return std::string("4 dependent components (RGBA) must be unsigned char, as VTK requires; "
+                       "these are ") +
+      scalars->GetDataTypeAsString();
   }
   hv::ScalarType type;
   if (!scalarTypeOf(scalars->GetDataType(), type))
   {
     std::ostringstream s;
     s << "scalars of type " << scalars->GetDataTypeAsString()
-      << " are not supported (unsigned char, short, unsigned short or float)";
+      << " are not supported: use a numeric type (char, short, int, long, long long, their "
+         "signed and unsigned variants, float or double)";
     return s.str();
   }
-  if (scalars->GetNumberOfTuples() != static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2])
+  const vtkIdType expected = cellFlag == 1
+    ? static_cast<vtkIdType>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1)
+    : static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (scalars->GetNumberOfTuples() != expected)
   {
-    return "the number of scalars does not match the image dimensions";
+    return cellFlag == 1 ? "the number of cell scalars does not match the image's cells"
+                         : "the number of scalars does not match the image dimensions";
   }
   const double* spacing = image->GetSpacing();
   const double* origin = image->GetOrigin();
@@ -253,10 +331,13 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   }
   const int blendMode = mapper->GetBlendMode();
   const bool isoSurface = allowIsoSurface && blendMode == vtkVolumeMapper::ISOSURFACE_BLEND;
-  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
+  hv::BlendMode coreMode;
+  if (!blendModeOf(blendMode, coreMode) && !isoSurface)
   {
-    return std::string("blend mode ") + blendModeName(blendMode) + " is not supported: use " +
-      (allowIsoSurface ? "COMPOSITE_BLEND or ISOSURFACE_BLEND" : "COMPOSITE_BLEND");
+    return std::string("blend mode ") + blendModeName(blendMode) +
+      " is not supported: use COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND, MINIMUM_INTENSITY_BLEND, "
+      "AVERAGE_INTENSITY_BLEND, ADDITIVE_BLEND" +
+      (allowIsoSurface ? " or ISOSURFACE_BLEND" : "");
   }
   std::string keptProblem = findKeptRegionProblem(mapper);
   if (!keptProblem.empty())
@@ -268,6 +349,15 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "the volume has no property";
   }
+  if (isoSurface && components > 1)
+  {
+    return "ISOSURFACE_BLEND is not supported with multi-component scalars";
+  }
+  if (components > 1 && blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
+  {
+    return std::string("blend mode ") + blendModeName(blendMode) +
+      " is not supported with multi-component scalars: use COMPOSITE_BLEND";
+  }
   if (isoSurface && property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {
     return "ISOSURFACE_BLEND needs at least one iso value "
@@ -277,49 +367,132 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "2D transfer functions are not supported: use TransferFunctionMode TF_1D";
   }
-  if (!(property->GetScalarOpacityUnitDistance(0) > 0.0) ||
-    !std::isfinite(property->GetScalarOpacityUnitDistance(0)))
+  // Gradient opacity applies to one component and to dependent components (through the opacity
+  // component's gradient); independent components take only a constant 1 (the function VTK's
+  // mappers give every property they render), which changes nothing.
+  for (int c = 0; c < (independent && components > 1 ? components : 0); ++c)
   {
-    return "the property's ScalarOpacityUnitDistance must be positive and finite";
+    double constant = 0.0;
+    vtkPiecewiseFunction* gradientOpacity = gradientOpacityOf(property, c);
+    if (gradientOpacity && !(isConstantFunction(gradientOpacity, constant) && constant == 1.0))
+    {
+      std::ostringstream s;
+      s << "gradient opacity (component " << c << ") is not supported with independent "
+        << "components: remove it or DisableGradientOpacityOn(" << c << ")";
+      return s.str();
+    }
+  }
+  // The intensity blend modes classify single values and iso-surfaces are opaque: a gradient
+  // opacity that is not a constant (which scales the opacity) is composite blending's only.
+  double gradientConstant = 0.0;
+  vtkPiecewiseFunction* mainGradientOpacity = gradientOpacityOf(property, 0);
+  if (blendMode != vtkVolumeMapper::COMPOSITE_BLEND && mainGradientOpacity &&
+    !isConstantFunction(mainGradientOpacity, gradientConstant))
+  {
+    return std::string("gradient opacity is not supported with blend mode ") +
+      blendModeName(blendMode) + ": remove it or DisableGradientOpacityOn()";
+  }
+  for (int c = 0; c < (independent ? components : 1); ++c)
+  {
+    if (!(property->GetScalarOpacityUnitDistance(c) > 0.0) ||
+      !std::isfinite(property->GetScalarOpacityUnitDistance(c)))
+    {
+      return "the property's ScalarOpacityUnitDistance must be positive and finite";
+    }
   }
   return std::string();
 }
 
-VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
+bool isCellData(vtkImageData* image, vtkDataArray* scalars)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  const vtkIdType points = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  return scalars->GetNumberOfTuples() != points &&
+    scalars->GetNumberOfTuples() == image->GetNumberOfCells();
+}
+
+int opacityComponent(vtkDataArray* scalars, vtkVolumeProperty* property)
+{
+  const int n = scalars ? scalars->GetNumberOfComponents() : 1;
+  return n > 1 && property && !property->GetIndependentComponents() ? n - 1 : 0;
+}
+
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent)
 {
   VolumeData data;
   int dims[3];
   image->GetDimensions(dims);
-  data.view.data = scalars->GetVoidPointer(0);
-  scalarTypeOf(scalars->GetDataType(), data.view.type);
-  data.view.dims = glm::ivec3(dims[0], dims[1], dims[2]);
-  if (data.view.type == hv::ScalarType::Float32)
+  hv::ScalarType type = hv::ScalarType::UInt8;
+  scalarTypeOf(scalars->GetDataType(), type);
+  // Cell data: a sample at each cell centre, half a cell in from the points; the volume's box is
+  // still the image's point bounds (the outer half cells clamped), as VTK's GPU mapper has it.
+  data.cellData = isCellData(image, scalars);
+  const int cells = data.cellData ? 1 : 0;
+  const glm::ivec3 sampleDims(dims[0] - cells, dims[1] - cells, dims[2] - cells);
+  data.components = std::min(std::max(scalars->GetNumberOfComponents(), 1), 4);
+  data.mainComponent = std::min(std::max(mainComponent, 0), data.components - 1);
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  for (int c = 0; c < data.components; ++c)
   {
-    // The range of the finite values (non-finite voxels add nothing), and how many others.
-    const float* values = static_cast<const float*>(data.view.data);
-    const vtkIdType count = scalars->GetNumberOfTuples();
-    double low = std::numeric_limits<double>::infinity();
-    double high = -low;
-    for (vtkIdType i = 0; i < count; ++i)
+    hv::VolumeView& view = data.componentViews[c];
+    vtkDataArray* values = scalars;
+    if (data.components > 1)
     {
-      const float v = values[i];
-      if (std::isfinite(v))
+      // Each component contiguous, so that every sampling path reads it as one scalar.
+      vtkSmartPointer<vtkDataArray> copy =
+        vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+      copy->SetNumberOfComponents(1);
+      copy->SetNumberOfTuples(count);
+      copy->CopyComponent(0, scalars, c);
+      data.componentCopies.push_back(copy);
+      values = copy;
+    }
+    view.data = values->GetVoidPointer(0);
+    view.type = type;
+    view.dims = sampleDims;
+    view.boxMargin = data.cellData ? 0.5 : 0.0;
+    double* range = data.componentRanges[c];
+    if (hv::isFloatingPoint(type))
+    {
+      // The range of the finite values (non-finite voxels add nothing), and how many others.
+      auto finiteRange = [&](const auto* v)
       {
-        low = std::min(low, static_cast<double>(v));
-        high = std::max(high, static_cast<double>(v));
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
+        for (vtkIdType i = 0; i < count; ++i)
+        {
+          const double x = static_cast<double>(v[i]);
+          if (std::isfinite(x))
+          {
+            low = std::min(low, x);
+            high = std::max(high, x);
+          }
+          else
+          {
+            ++data.nonFiniteCount;
+          }
+        }
+        range[0] = low <= high ? low : 0.0;
+        range[1] = low <= high ? high : 1.0;
+      };
+      if (type == hv::ScalarType::Float32)
+      {
+        finiteRange(static_cast<const float*>(view.data));
       }
       else
       {
-        ++data.nonFiniteCount;
+        finiteRange(static_cast<const double*>(view.data));
       }
     }
-    data.scalarRange[0] = low <= high ? low : 0.0;
-    data.scalarRange[1] = low <= high ? high : 1.0;
+    else
+    {
+      values->GetRange(range, 0);
+    }
   }
-  else
-  {
-    scalars->GetRange(data.scalarRange, 0);
-  }
+  data.view = data.componentViews[data.mainComponent];
+  data.scalarRange[0] = data.componentRanges[data.mainComponent][0];
+  data.scalarRange[1] = data.componentRanges[data.mainComponent][1];
   const double* origin = image->GetOrigin();
   const double* spacing = image->GetSpacing();
   const int* extent = image->GetExtent();
@@ -331,7 +504,7 @@ VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars)
     {
       const double d = direction->GetElement(row, col) * spacing[col];
       data.indexToData[col][row] = d;
-      offset += d * extent[2 * col];
+      offset += d * (extent[2 * col] + (data.cellData ? 0.5 : 0.0));
     }
     data.indexToData[3][row] = offset;
   }
@@ -394,15 +567,16 @@ std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume)
   return std::string();
 }
 
-void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb)
+void sampleColor(
+  vtkVolumeProperty* property, double low, double high, int count, double* rgb, int component)
 {
-  if (property->GetColorChannels(0) == 3)
+  if (property->GetColorChannels(component) == 3)
   {
-    property->GetRGBTransferFunction(0)->GetTable(low, high, count, rgb);
+    property->GetRGBTransferFunction(component)->GetTable(low, high, count, rgb);
     return;
   }
   std::vector<double> gray(count);
-  property->GetGrayTransferFunction(0)->GetTable(low, high, count, gray.data());
+  property->GetGrayTransferFunction(component)->GetTable(low, high, count, gray.data());
   for (int i = 0; i < count; ++i)
   {
     rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = gray[i];

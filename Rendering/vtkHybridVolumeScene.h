@@ -3,16 +3,20 @@
 #ifndef vtkHybridVolumeScene_h
 #define vtkHybridVolumeScene_h
 
+#include "hvIntensity.h"
 #include "hvKeptRegion.h"
 #include "hvLighting.h"
 #include "hvVolume.h"
 
 #include <glm/glm.hpp>
 
+#include "vtkDataArray.h"    // For the component copies
+#include "vtkSmartPointer.h" // For the component copies
+
 #include <chrono>
 #include <string>
+#include <vector>
 
-class vtkDataArray;
 class vtkImageData;
 class vtkMatrix4x4;
 class vtkPiecewiseFunction;
@@ -35,25 +39,54 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
- * one-component point scalars (unsigned char, short, unsigned short, float), composite blending
- * (and iso-surface blending with at least one iso value, where `allowIsoSurface`), finite
- * cropping planes and clipping planes with finite, non-zero normals, 1D transfer functions (RGB
- * or gray colour).
+ * one-component point or cell scalars of any numeric type (scalarTypeOf; the mapper's scalar mode
+ * and array selection pick them; cell data needs 2 cells per axis), or 2 to 4 components
+ * (dependent or independent, composite blending), composite, maximum, minimum and average
+ * intensity and additive blending (and iso-surface blending with at least one iso value, where
+ * `allowIsoSurface`; SLICE_BLEND is not supported), finite cropping planes and clipping planes
+ * with finite, non-zero normals, 1D transfer functions (RGB or gray colour), gradient opacity
+ * except on independent components (a constant 1 there).
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
   vtkImageData*& image, vtkDataArray*& scalars);
+
+/// The core's blend mode of a vtkVolumeMapper blend mode; false for ISOSURFACE_BLEND (the core
+/// selects it by its iso values), SLICE_BLEND and unknown modes.
+bool blendModeOf(int vtkBlendMode, hv::BlendMode& mode);
 
 /// The voxels of `image` as the core sees them, and where they are.
 struct VolumeData
 {
   hv::VolumeView view;
   double scalarRange[2] = { 0.0, 1.0 };
-  /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)).
+  /// Voxel (i, j, k) of the array to data coordinates: origin + D (spacing * (extent start + ijk)),
+  /// plus half a cell for cell data (its samples sit at the cell centres).
   glm::dmat4 indexToData{ 1.0 };
-  /// Voxels whose value is NaN or infinite (float data); scalarRange is that of the others.
+  /// The scalars are cell data: view.dims are the image's cells, view.boxMargin 1/2.
+  bool cellData = false;
+  /// Voxels whose value is NaN or infinite (float and double data, all components);
+  /// scalarRange is that of the others.
   long long nonFiniteCount = 0;
+  /// Multi-component scalars: each component as a volume of its own (a contiguous copy; the
+  /// scalars themselves where there is one component) and its range (of the finite values).
+  /// `view` and `scalarRange` are those of mainComponent: the component that gives the opacity,
+  /// the gradients and the skipping (the last one of dependent components).
+  int components = 1;
+  int mainComponent = 0;
+  hv::VolumeView componentViews[4];
+  double componentRanges[4][2] = { { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 }, { 0.0, 1.0 } };
+  std::vector<vtkSmartPointer<vtkDataArray>> componentCopies;
 };
-VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars);
+/// The voxels of `image`'s `scalars` (1 to 4 components), `mainComponent` as `view`.
+VolumeData describeVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent = 0);
+
+/// The component that gives the opacity: the last one of dependent components (VTK's
+/// definition: 2 components colour by the first, opacity by the second; 4 components RGB and
+/// opacity), else the first.
+int opacityComponent(vtkDataArray* scalars, vtkVolumeProperty* property);
+
+/// Whether `scalars` (found by findInputProblem) are cell data of `image`: one per cell.
+bool isCellData(vtkImageData* image, vtkDataArray* scalars);
 
 /**
  * The mapper's cropping (CroppingRegionPlanes in the image's data coordinates, before the
@@ -78,10 +111,11 @@ glm::dvec4 eyeDepthPlane(vtkRenderer* renderer);
 std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume);
 
 /**
- * The property's colour as RGB samples: 3 * count values over [low, high], from its
- * vtkColorTransferFunction or, for a gray property, its gray vtkPiecewiseFunction.
+ * The property's colour (of `component`) as RGB samples: 3 * count values over [low, high],
+ * from its vtkColorTransferFunction or, for a gray property, its gray vtkPiecewiseFunction.
  */
-void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb);
+void sampleColor(vtkVolumeProperty* property, double low, double high, int count, double* rgb,
+  int component = 0);
 
 /// The colour of the property at one scalar value (RGB or gray).
 void colorAt(vtkVolumeProperty* property, double value, double rgb[3]);

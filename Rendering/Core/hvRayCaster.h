@@ -3,6 +3,7 @@
 #define hvRayCaster_h
 
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvKeptRegion.h"
 #include "hvLighting.h"
 #include "hvRenderingCoreModule.h"
@@ -113,22 +114,61 @@ struct RayCastFrame
     glm::dvec3 wholeHigh{ 0.0 };
   } piece;
 
+  /// Blend mode. The intensity modes (maximum, minimum, average intensity, additive) classify
+  /// with `intensity` (required for them; `table` still gives the scalar range), apply no
+  /// shading and ignore isoCount, refinementThreshold and earlyTerminationOpacity (additive mode
+  /// ends a ray once it saturates, which is exact). Their empty-space leaping, where `bricks` is
+  /// set: maximum / minimum intensity leap over the bricks (fine level) whose range cannot raise
+  /// (lower) the ray's current extremum, from the bricks' own ranges; average and additive leap
+  /// over the bricks that rangeVisible marks invisible (averageRangeVisibility; for additive
+  /// the composite rangeVisibility: a(v) = 0 over the range), as composite mode does.
+  BlendMode blendMode = BlendMode::Composite;
+  const IntensityTable* intensity = nullptr;
+
+  /// Dependent components (VTK's definition): the colour comes not from `table` (which gives
+  /// the opacity of `volume`, the opacity component) but from other components of the same
+  /// type and dims, sampled at the middle of each step. 0: from `table`; 1: colorTable at
+  /// colorVolumes[0] (2 components); 3: RGB = colorVolumes[0..2] times colorScale, clamped to
+  /// [0, 1] (4 components).
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  const TransferTable* colorTable = nullptr;
+  float colorScale = 1.0f / 255.0f;
+
+  /// Independent components (2 to 4; 0: one component): component i's volume (same type and
+  /// dims as `volume`, which is component 0), its table (built for sampleDistance), weight and
+  /// shading. Each step is pre-integrated per component; the extinctions and emissions add,
+  /// weighted (optical model, "Components"); `bricks` is ignored (see componentBricks).
+  int componentCount = 0;
+  VolumeView componentVolumes[4];
+  const TransferTable* componentTables[4] = { nullptr, nullptr, nullptr, nullptr };
+  float componentWeights[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
+  ShadingParameters componentShading[4];
+  /// Independent components' empty-space leaping: each component's brick grid (same dims and
+  /// brick sizes) and range visibility for its table; a ray leaps over a brick where every
+  /// component's is invisible. nullptr (componentBricks[0]): no leaping.
+  const BrickGrid* componentBricks[4] = { nullptr, nullptr, nullptr, nullptr };
+  const std::uint8_t* componentRangeVisible[4] = { nullptr, nullptr, nullptr, nullptr };
+
   /// Optional output, one float per pixel: the world distance along the pixel's ray (from the
-  /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing; -1
-  /// where there is none.
+  /// near plane) of the first sample with non-zero opacity, or of the iso-surface crossing, or
+  /// (maximum / minimum intensity) of the extremum where its opacity is not zero; -1 where there
+  /// is none (and in average and additive modes).
   float* firstHitDistance = nullptr;
 };
 
 struct RayCastStatistics
 {
   long long raysCast = 0; ///< rays that took at least one step inside their bounds
-  /// Samples taken: trilinear interpolations in composite mode; shaded intersections (one per
-  /// ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
+  /// Samples taken: trilinear interpolations in composite and the intensity modes; shaded
+  /// intersections (one per ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
   long long samples = 0;
   long long cellsVisited = 0; ///< iso-surface mode: cells whose corners were examined
   /// Samples an ideal skipper would still take: those of the steps that add something (non-zero
   /// opacity) before termination, the sub-steps of refined steps included (an ideal skipper
-  /// integrates visible material as this ray caster does, and takes nothing else).
+  /// integrates visible material as this ray caster does, and takes nothing else). Intensity
+  /// modes: the samples of the steps that raised (lowered) the extremum, or that added to the
+  /// integrals.
   long long oracleSamples = 0;
   long long truncatedRays = 0; ///< rays cut at maxSamplesPerRay
   long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling

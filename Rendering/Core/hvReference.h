@@ -3,6 +3,7 @@
 #ifndef hvReference_h
 #define hvReference_h
 
+#include "hvIntensity.h"
 #include "hvKeptRegion.h"
 #include "hvRenderingCoreModule.h"
 #include "hvLighting.h"
@@ -11,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <limits>
 #include <vector>
 
 namespace hv
@@ -25,6 +27,17 @@ struct HVRENDERINGCORE_EXPORT PiecewiseLinear
   bool clamp = true;
 
   double operator()(double v) const;
+};
+
+/// One of several independent components: its volume, functions, weight and shading.
+struct ReferenceComponent
+{
+  VolumeView volume;
+  PiecewiseLinear red, green, blue, opacity;
+  double unitDistance = 1.0;
+  double weight = 1.0;
+  BasicShading<double> shading;
+  double scalarRange[2] = { 0.0, 1.0 };
 };
 
 /// Everything one reference image depends on. Pixels are bottom-up, x fastest.
@@ -50,6 +63,22 @@ struct ReferenceFrame
   int threads = 0;
   const float* sceneDepth = nullptr; ///< window depth of opaque geometry (nullptr: none)
   KeptRegion kept; ///< cropping and clipping planes: the field exists only inside
+  /// Blend mode (optical model, "Blend modes"); the intensity modes take no shading. f' (average,
+  /// additive) is the scalar normalised by scalarRange.
+  BlendMode blendMode = BlendMode::Composite;
+  /// AverageIPScalarRange: average mode averages over the part of the ray where f lies in it.
+  double averageRange[2] = { -std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max() };
+  /// Dependent components: `volume` is the opacity component; the colour is red, green, blue at
+  /// colorVolumes[0] (colorComponents 1: 2 components), or colorVolumes[0..2] times colorScale,
+  /// clamped to [0, 1] (3: RGBA data); 0: red, green, blue at `volume`.
+  int colorComponents = 0;
+  VolumeView colorVolumes[3];
+  double colorScale = 1.0 / 255.0;
+  /// Independent components (2 to 4; empty: one component, the fields above): at each sample
+  /// their extinctions sigma_i = -ln(1 - a_i(v_i)) / u_i and emissions sigma_i c_i (shaded with
+  /// their own gradients) add, weighted; `volume` must be component 0's.
+  std::vector<ReferenceComponent> components;
 };
 
 /**
@@ -60,8 +89,12 @@ struct ReferenceFrame
  * region, outside which nothing is sampled); double precision; exact transfer-function evaluation;
  * sample opacity 1 - (1 - a g)^(length / u), g the gradient opacity (1 without); Blinn-Phong
  * under the frame's lights, two-sided, with central differences of one voxel; front-to-back
- * compositing with no early termination and no skipping;
- * C + (1 - A) background. Returns the step used.
+ * compositing with no early termination and no skipping; C + (1 - A) background. Intensity
+ * modes, on the same segments: maximum / minimum intensity take the extremum over the segments'
+ * midpoints and the kept pieces' ends, v, and give c(v) a(v) with opacity a(v); additive
+ * g = min(1, (1/u) sum of f' a(f) length), average the sum of f' a(f) length over the segments
+ * whose midpoint lies in averageRange divided by their total length (none: empty), each grey g
+ * with opacity g; then C + (1 - A) background likewise. Returns the step used.
  */
 HVRENDERINGCORE_EXPORT double renderReference(const ReferenceFrame& frame, float* rgb);
 }

@@ -19,10 +19,15 @@ reader = pv.XMLImageDataReader(FileName=[os.path.join(hv.argument("--data"), "ne
 if hv.argument("--voi"):
     # A small part of the data (more processes than it has cells to share: some get nothing).
     reader = pv.ExtractSubset(Input=reader, VOI=[int(v) for v in hv.argument("--voi").split(",")])
+association = "POINTS"
+if "--cells" in sys.argv:
+    # Cell scalars (samples at the cell centres).
+    reader = pv.PointDatatoCellData(Input=reader)
+    association = "CELLS"
 view = hv.make_view()
 display = pv.Show(reader, view)
 display.SetRepresentationType(representation)
-pv.ColorBy(display, ("POINTS", "scalars"))
+pv.ColorBy(display, (association, "scalars"))
 hv.set_transfer_functions("scalars")
 display.Shade = int(hv.argument("--shade", "1"))
 display.ScalarOpacityUnitDistance = 1.7

@@ -3,6 +3,9 @@
 # Xvfb (see the README).
 set(rendering_tests
   TestHybridVolumeBadInput
+  TestHybridVolumeBlendModes
+  TestHybridVolumeCellData
+  TestHybridVolumeComponents
   TestHybridVolumeCropping
   TestHybridVolumeCulling
   TestHybridVolumeInteraction
@@ -12,6 +15,7 @@ set(rendering_tests
   TestHybridVolumeOldContext
   TestHybridVolumeOpaqueActor
   TestHybridVolumeRealData
+  TestHybridVolumeScalarTypes
   TestHybridVolumeSettings
   TestHybridVolumeViewports)
 set(rendering_test_sources)
@@ -28,13 +32,11 @@ target_link_libraries(hvRenderingTests PRIVATE
   VTK::InteractionStyle
   VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersSources VTK::IOXML
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::TestingCore
-  VTK::TestingRendering)
-vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
-# VTK's own mappers for side-by-side comparisons (TestHybridVolumeCropping --case vtk).
-if (TARGET VTK::RenderingVolumeOpenGL2)
-  target_link_libraries(hvRenderingTests PRIVATE VTK::RenderingVolumeOpenGL2)
-  vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingVolumeOpenGL2)
-endif ()
+  VTK::TestingRendering
+  # VTK's own mappers, for the side-by-side comparisons (blend modes, cropping).
+  VTK::ImagingCore VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS hvRenderingTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingVolumeOpenGL2)
 
 set(baseline_dir "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baseline")
 set(temporary_dir "${CMAKE_BINARY_DIR}/Testing/Temporary")
@@ -63,6 +65,11 @@ foreach (case IN ITEMS
   hybridvolume_rendering_test("TestHybridVolume_${data}_${tf}_${projection}"
     TestHybridVolumeRealData --data ${data} --tf ${tf} --projection ${projection})
 endforeach ()
+# The intensity blend modes against their reference and VTK's mappers, lossless skipping.
+foreach (mode IN ITEMS max min average additive)
+  hybridvolume_rendering_test("TestHybridVolumeBlend_${mode}" TestHybridVolumeBlendModes
+    --mode ${mode})
+endforeach ()
 hybridvolume_rendering_test(TestHybridVolumeOpaqueActor TestHybridVolumeOpaqueActor)
 hybridvolume_rendering_test(TestHybridVolumeViewports TestHybridVolumeViewports)
 hybridvolume_rendering_test(TestHybridVolumeLossless TestHybridVolumeLossless)
@@ -76,6 +83,9 @@ endforeach ()
 if (TARGET VTK::RenderingVolumeOpenGL2)
   hybridvolume_rendering_test(TestHybridVolumeCropping_vtk TestHybridVolumeCropping --case vtk)
 endif ()
+hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
+hybridvolume_rendering_test(TestHybridVolumeCellData TestHybridVolumeCellData)
+hybridvolume_rendering_test(TestHybridVolumeComponents TestHybridVolumeComponents)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms

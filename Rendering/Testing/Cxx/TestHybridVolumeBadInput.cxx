@@ -2,9 +2,8 @@
 // drawn, nothing crashes, and the next valid frame renders normally.
 #include "hvTestScenes.h"
 
-#include "vtkDoubleArray.h"
+#include "vtkBitArray.h"
 #include "vtkFloatArray.h"
-#include "vtkIntArray.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlane.h"
 #include "vtkTestErrorObserver.h"
@@ -84,10 +83,9 @@ int TestHybridVolumeBadInput(int, char*[])
     vtkSmartPointer<vtkImageData> image; // null: no input at all
     const char* expected;                // words the error message must contain
   };
-  vtkNew<vtkUnsignedCharArray> threeComponents;
-  threeComponents->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> doubles;
-  vtkNew<vtkIntArray> ints;
+  vtkNew<vtkUnsignedCharArray> fiveComponents;
+  fiveComponents->SetNumberOfComponents(5);
+  vtkNew<vtkBitArray> bits;
   vtkNew<vtkUnsignedCharArray> flat;
   auto empty = vtkSmartPointer<vtkImageData>::New();
   empty->SetExtent(0, -1, 0, -1, 0, -1);
@@ -96,9 +94,8 @@ int TestHybridVolumeBadInput(int, char*[])
     { "no scalars", makeImage(8, 8, 8, nullptr), "no scalars" },
     { "empty extent", empty, "empty extent" },
     { "one slice", makeImage(8, 8, 1, flat), "at least 2" },
-    { "three components", makeImage(8, 8, 8, threeComponents), "3 components" },
-    { "double scalars", makeImage(8, 8, 8, doubles), "type double" },
-    { "int scalars", makeImage(8, 8, 8, ints), "type int" },
+    { "five components", makeImage(8, 8, 8, fiveComponents), "5 components" },
+    { "bit scalars", makeImage(8, 8, 8, bits), "type bit" },
   };
   for (const Case& c : cases)
   {
@@ -137,7 +134,7 @@ int TestHybridVolumeBadInput(int, char*[])
   {
     const char* name;
     const char* expected;
-  } settings[] = { { "blend mode", "MAXIMUM_INTENSITY_BLEND" },
+  } settings[] = { { "blend mode", "SLICE_BLEND" },
     { "iso-surface without values", "needs at least one iso value" },
     { "clipping plane with a zero normal", "clipping plane 0" },
     { "non-finite cropping planes", "cropping region planes are not finite" } };
@@ -146,7 +143,7 @@ int TestHybridVolumeBadInput(int, char*[])
     errors->Clear();
     if (std::string(s.name) == "blend mode")
     {
-      mapper->SetBlendModeToMaximumIntensity();
+      mapper->SetBlendModeToSlice();
     }
     else if (std::string(s.name) == "iso-surface without values")
     {

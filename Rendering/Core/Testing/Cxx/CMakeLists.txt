@@ -8,6 +8,7 @@ set(core_tests
   TestBrickGrid
   TestReferenceClosedForm
   TestIsoSurface
+  TestIntensityModes
   TestParallelFor
   TestKeptRegion)
 set(core_test_sources)

@@ -12,6 +12,7 @@
 // Case I of seed S depends on S and I alone, so that `--seed S --first I --iterations 1`
 // reproduces it without running the cases before it (--verbose describes it).
 #include "hvCulling.h"
+#include "hvIntensity.h"
 #include "hvRayCaster.h"
 #include "hvRayGeometry.h"
 #include "hvReference.h"
@@ -246,6 +247,18 @@ const char* typeName(hv::ScalarType type)
       return "int16";
     case hv::ScalarType::UInt16:
       return "uint16";
+    case hv::ScalarType::Int8:
+      return "int8";
+    case hv::ScalarType::Int32:
+      return "int32";
+    case hv::ScalarType::UInt32:
+      return "uint32";
+    case hv::ScalarType::Int64:
+      return "int64";
+    case hv::ScalarType::UInt64:
+      return "uint64";
+    case hv::ScalarType::Float64:
+      return "float64";
     case hv::ScalarType::Float32:
     default:
       return "float32";
@@ -263,6 +276,12 @@ struct Volume
   std::vector<std::int16_t> i16;
   std::vector<std::uint16_t> u16;
   std::vector<float> f32;
+  std::vector<std::int8_t> i8;
+  std::vector<std::int32_t> i32;
+  std::vector<std::uint32_t> u32;
+  std::vector<std::int64_t> i64;
+  std::vector<std::uint64_t> u64;
+  std::vector<double> f64;
   double finiteLow = 0.0;
   double finiteHigh = 0.0;
   bool anyFinite = false;
@@ -286,6 +305,24 @@ struct Volume
         break;
       case hv::ScalarType::Float32:
         v.data = this->f32.data();
+        break;
+      case hv::ScalarType::Int8:
+        v.data = this->i8.data();
+        break;
+      case hv::ScalarType::Int32:
+        v.data = this->i32.data();
+        break;
+      case hv::ScalarType::UInt32:
+        v.data = this->u32.data();
+        break;
+      case hv::ScalarType::Int64:
+        v.data = this->i64.data();
+        break;
+      case hv::ScalarType::UInt64:
+        v.data = this->u64.data();
+        break;
+      case hv::ScalarType::Float64:
+        v.data = this->f64.data();
         break;
     }
     return v;
@@ -360,8 +397,12 @@ template <typename T>
 void storeInteger(Random& r, const std::vector<double>& n, std::vector<T>& out,
   std::vector<double>& values, std::ostream& log)
 {
-  const double typeLow = std::numeric_limits<T>::lowest();
-  const double typeHigh = std::numeric_limits<T>::max();
+  // The largest doubles that convert to T (2^63 and 2^64, the doubles of the 64-bit types'
+  // limits, would overflow).
+  const double typeLow = static_cast<double>(std::numeric_limits<T>::lowest());
+  const double typeHigh = sizeof(T) < 8
+    ? static_cast<double>(std::numeric_limits<T>::max())
+    : std::nextafter(static_cast<double>(std::numeric_limits<T>::max()), 0.0);
   double lo = typeLow;
   double hi = typeHigh;
   if (r.chance(0.6))
@@ -458,7 +499,7 @@ void storeFloat(Random& r, Random& special, const Options& options, const std::v
 Volume makeVolume(Random& r, Random& special, const Options& options, std::ostream& log)
 {
   Volume volume;
-  volume.type = static_cast<hv::ScalarType>(r.integer(0, 3));
+  volume.type = static_cast<hv::ScalarType>(r.integer(0, 9));
   volume.dims = glm::ivec3(r.integer(2, 24), r.integer(2, 24), r.integer(2, 24));
   log << typeName(volume.type) << " " << volume.dims.x << "x" << volume.dims.y << "x"
       << volume.dims.z << " ";
@@ -476,6 +517,28 @@ Volume makeVolume(Random& r, Random& special, const Options& options, std::ostre
       break;
     case hv::ScalarType::Float32:
       storeFloat(r, special, options, n, volume, log);
+      break;
+    case hv::ScalarType::Int8:
+      storeInteger(r, n, volume.i8, volume.values, log);
+      break;
+    case hv::ScalarType::Int32:
+      storeInteger(r, n, volume.i32, volume.values, log);
+      break;
+    case hv::ScalarType::UInt32:
+      storeInteger(r, n, volume.u32, volume.values, log);
+      break;
+    case hv::ScalarType::Int64:
+      storeInteger(r, n, volume.i64, volume.values, log);
+      break;
+    case hv::ScalarType::UInt64:
+      storeInteger(r, n, volume.u64, volume.values, log);
+      break;
+    case hv::ScalarType::Float64:
+      // The float cases' values (special ones included), stored as doubles.
+      storeFloat(r, special, options, n, volume, log);
+      volume.f64.assign(volume.f32.begin(), volume.f32.end());
+      volume.f32.clear();
+      volume.f32.shrink_to_fit();
       break;
   }
   volume.finiteLow = std::numeric_limits<double>::infinity();
@@ -720,6 +783,8 @@ struct Case
   int tableSize = 4096;
   double unitDistance = 1.0;
   hv::TransferTable table;
+  hv::IntensityTable intensity; ///< the intensity blend modes' table
+  double averageRange[2] = { 0.0, 0.0 };
   Box box;
 
   hv::RayCastFrame frame;
@@ -1039,6 +1104,33 @@ void makeSettings(Random& r, Case& c, std::ostream& log)
   c.wantHitDistance = r.chance(0.5);
   c.otherThreads = r.chance(0.25) ? r.integer(1, 4) : 0;
 
+  if (r.chance(0.25))
+  {
+    // An intensity blend mode, with an average range around, inside, beside or across the data
+    // (now and then empty or unbounded).
+    c.frame.blendMode = static_cast<hv::BlendMode>(r.integer(1, 4));
+    const double lo = c.volume.finiteLow;
+    const double hi = c.volume.finiteHigh;
+    double a = lo + (hi - lo) * r.uniform(-0.2, 1.2);
+    double b = lo + (hi - lo) * r.uniform(-0.2, 1.2);
+    if (!r.chance(0.1) && a > b)
+    {
+      std::swap(a, b);
+    }
+    if (r.chance(0.1))
+    {
+      a = -std::numeric_limits<double>::max();
+      b = std::numeric_limits<double>::max();
+    }
+    c.averageRange[0] = a;
+    c.averageRange[1] = b;
+    c.referenceFrame.blendMode = c.frame.blendMode;
+    c.referenceFrame.averageRange[0] = a;
+    c.referenceFrame.averageRange[1] = b;
+    log << ", blend mode " << static_cast<int>(c.frame.blendMode) << ", average range [" << a
+        << ", " << b << "]";
+    return;
+  }
   if (!r.chance(0.25))
   {
     log << ", composite";
@@ -1382,6 +1474,9 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   watchdog.begin("TransferTable::build");
   c.table.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
     c.frame.sampleDistance, c.unitDistance);
+  c.intensity.build(c.rgbTable.data(), c.alphaTable.data(), c.tableSize, c.low, c.high,
+    c.unitDistance, c.averageRange[0], c.averageRange[1]);
+  c.frame.intensity = &c.intensity;
   seconds = std::max(seconds, watchdog.end());
   c.frame.unitDistance = c.unitDistance;
   c.frame.lighting = c.useLights ? &c.lighting : nullptr;
@@ -1394,7 +1489,9 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
     watchdog.begin("brickVisibility");
     grid = hv::computeBrickGrid(c.frame.volume, hv::ValueBins(c.volume.finiteLow, c.volume.finiteHigh),
       c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
-    visible = hv::rangeVisibility(grid.bins, c.table);
+    visible = c.frame.blendMode == hv::BlendMode::AverageIntensity
+      ? hv::averageRangeVisibility(grid.bins, c.intensity)
+      : hv::rangeVisibility(grid.bins, c.table);
     seconds = std::max(seconds, watchdog.end());
     c.frame.bricks = &grid;
     c.frame.rangeVisible = visible.data();
