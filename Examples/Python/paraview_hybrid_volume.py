@@ -3,7 +3,8 @@
 screenshot and print the last frame's statistics.
 
     pvpython paraview_hybrid_volume.py [volume.vti] [--plugin path/to/HybridVolume.so]
-        [--output image.png] [--size 512] [--sample-distance 0] [--compare-volume]
+        [--output image.png] [--size 512] [--sample-distance 0] [--threads 0] [--frames 3]
+        [--compare-volume [--volume-mode Smart|"Ray Cast Only"|"GPU Based"]]
 
 Without a file it shows ParaView's Wavelet source. The plugin is loaded from --plugin, or
 already loaded at start-up from a folder on PV_PLUGIN_PATH (ParaView loads the plugins it finds
@@ -28,6 +29,11 @@ def main():
     parser.add_argument("--compare-volume", action="store_true",
                         help="also time ParaView's own 'Volume' representation")
     parser.add_argument("--frames", type=int, default=3, help="timed frames per representation")
+    parser.add_argument("--threads", type=int, default=0,
+                        help="ray-casting threads per process (0: all hardware threads)")
+    parser.add_argument("--volume-mode", default="Smart",
+                        choices=["Smart", "Ray Cast Only", "GPU Based"],
+                        help="ParaView's 'Volume' VolumeRenderingMode for --compare-volume")
     args = parser.parse_args()
 
     if args.plugin:
@@ -59,6 +65,7 @@ def main():
     display.Shade = 1
     # The mapper's own settings ("Hybrid Volume" group of the Properties panel).
     display.HybridVolumeSampleDistance = args.sample_distance
+    display.HybridVolumeNumberOfThreads = args.threads
     display.HybridVolumeInteractiveMode = "Automatic"  # interactive frames preview, still cast
     view.ResetCamera()
     view.CameraPosition = [p + d for p, d in zip(view.CameraFocalPoint, [2.2, -1.4, 1.6])]
@@ -87,7 +94,8 @@ def main():
     print("Wrote %s" % args.output)
     if args.compare_volume:
         display.SetRepresentationType("Volume")
-        time_frames("Volume (ParaView's own)")
+        display.VolumeRenderingMode = args.volume_mode
+        time_frames("Volume (ParaView's own, %s)" % args.volume_mode)
 
 
 if __name__ == "__main__":

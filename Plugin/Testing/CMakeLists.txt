@@ -51,12 +51,12 @@ if (HYBRIDVOLUME_PVPYTHON)
   add_test(NAME Examples.ParaView.HybridVolume
     COMMAND "${HYBRIDVOLUME_PVPYTHON}" --force-offscreen-rendering
       "${PROJECT_SOURCE_DIR}/Examples/Python/paraview_hybrid_volume.py"
-      "${HYBRIDVOLUME_DATA_DIR}/neghip.vti" --size 96 --compare-volume
+      "${HYBRIDVOLUME_DATA_DIR}/neghip.vti" --size 96 --compare-volume --volume-mode "Ray Cast Only"
       --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_paraview.png")
   set_tests_properties(Examples.ParaView.HybridVolume PROPERTIES
     LABELS "HybridVolume;paraview;examples"
     ENVIRONMENT "${hybridvolume_plugin_test_environment};PV_PLUGIN_PATH=${hybridvolume_plugin_folder}"
-    PASS_REGULAR_EXPRESSION "[1-9][0-9]* rays, .*Wrote .*example_paraview.png.*Volume \\(ParaView's own\\): median"
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* rays, .*Wrote .*example_paraview.png.*Volume \\(ParaView's own, Ray Cast Only\\): median"
     FAIL_REGULAR_EXPRESSION "Traceback|No 'Hybrid Volume'"
     TIMEOUT 300)
 endif ()
