@@ -192,13 +192,35 @@ public:
       return false;
     }
     const std::size_t pixel = static_cast<std::size_t>(py) * this->Frame.width + px;
-    double tEnd = tExit;
+    // The part of the crossing this frame integrates: the volume's, or a piece's own box.
+    double anchor = tEnter;
+    double ownEnter = tEnter;
+    double ownExit = tExit;
+    const RayCastFrame::Piece& piece = this->Frame.piece;
+    if (piece.enabled)
+    {
+      // Only the piece's own part of the ray (its kept pieces end exactly at the box's faces, with
+      // partial steps); samples on the lattice of the whole data set's box, shared by all pieces.
+      if (!clipSegmentToBox(indexOrigin, indexDirection, piece.ownedLow, piece.ownedHigh, 0.0,
+            ray.length, ownEnter, ownExit))
+      {
+        return false;
+      }
+      double wholeExit = 0.0;
+      if (!clipSegmentToBox(indexOrigin, indexDirection, piece.wholeLow, piece.wholeHigh, 0.0,
+            ray.length, anchor, wholeExit))
+      {
+        anchor = ownEnter;
+      }
+      anchor = std::min(anchor, ownEnter);
+    }
+    double tEnd = ownExit;
     if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
     {
       tEnd = std::min(tEnd, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
     }
-    seg.entry = tEnter;
-    seg.start = tEnter;
+    seg.entry = anchor;
+    seg.start = ownEnter;
     seg.stop = tEnd;
     if (this->Frame.usePassOneBounds)
     {
@@ -212,10 +234,10 @@ public:
     // pieces of an unbounded one), those that reach into the traversal, cut at its stop.
     KeptInterval kept[IndexKeptRegion::MaxIntervals];
     int keptCount = 1;
-    kept[0] = { tEnter, tEnd };
+    kept[0] = { ownEnter, tEnd };
     if (!this->Kept.keepsEverything())
     {
-      keptCount = this->Kept.intervals(indexOrigin, indexDirection, tEnter, tEnd, kept);
+      keptCount = this->Kept.intervals(indexOrigin, indexDirection, ownEnter, tEnd, kept);
     }
     seg.pieceCount = 0;
     for (int i = 0; i < keptCount; ++i)
