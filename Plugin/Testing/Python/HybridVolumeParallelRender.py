@@ -36,6 +36,16 @@ if representation == "Hybrid Volume":
     if "--no-skip" in sys.argv:
         display.HybridVolumeUsePassOneBounds = 0
         display.HybridVolumeUseEmptySpaceLeaping = 0
+if "--sphere" in sys.argv:
+    # Opaque geometry through the volume (each rank holds a piece of it too): it must cut the
+    # volume as in one process.
+    bounds = reader.GetDataInformation().GetBounds()
+    centre = [0.5 * (bounds[2 * a] + bounds[2 * a + 1]) for a in range(3)]
+    sphere = pv.Sphere(Center=centre, Radius=0.3 * (bounds[1] - bounds[0]),
+                       ThetaResolution=32, PhiResolution=32)
+    surface = pv.Show(sphere, view)
+    surface.DiffuseColor = [0.3, 0.8, 0.4]
+    surface.ColorArrayName = [None, ""]
 pv.Render(view)
 pieces = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 info = reader.GetDataInformation()

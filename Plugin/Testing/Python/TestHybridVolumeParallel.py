@@ -74,5 +74,8 @@ cells = ["--cells"]
 compare("cell scalars", 2, render(2, "cells", cells), render(1, "cells", cells))
 small = ["--voi", "20,22,20,22,30,32"]
 compare("3x3x3 part, an empty rank", 3, render(3, "small", small), render(1, "small", small))
+sphere = ["--sphere"]
+compare("an opaque sphere through the volume", 2, render(2, "sphere", sphere),
+        render(1, "sphere", sphere))
 print("%d failed checks" % failures)
 sys.exit(1 if failures else 0)
