@@ -519,6 +519,21 @@ double sampleGradientOpacity(vtkPiecewiseFunction* f, hv::SampledFunction& table
 }
 
 //------------------------------------------------------------------------------
+bool vtkHybridVolumeMapper::IsPieceOfWhole()
+{
+  vtkImageData* image = this->Internals->Input;
+  if (!image)
+  {
+    return false;
+  }
+  const int* input = image->GetExtent();
+  auto valid = [](const int* e) { return e[0] <= e[1] && e[2] <= e[3] && e[4] <= e[5]; };
+  auto same = [&](const int* e) { return std::equal(e, e + 6, input); };
+  return (valid(this->PieceExtent) && !same(this->PieceExtent)) ||
+    (valid(this->WholeExtent) && !same(this->WholeExtent));
+}
+
+//------------------------------------------------------------------------------
 bool vtkHybridVolumeMapper::UpdateTables(
   vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep)
 {
@@ -574,8 +589,29 @@ bool vtkHybridVolumeMapper::UpdateTables(
   {
     return false;
   }
-  const double low = in.Data.scalarRange[0];
-  const double high = in.Data.scalarRange[1];
+  double low = in.Data.scalarRange[0];
+  double high = in.Data.scalarRange[1];
+  if (this->IsPieceOfWhole())
+  {
+    // One piece of a larger data set: its own scalar range would give each piece other tables
+    // (entries, the gradients' normalisation, the flat-shading threshold), and seams where the
+    // pieces meet. The transfer functions' range is the same for every piece (values beyond it
+    // clamp to their ends, as the functions themselves do).
+    double range[2];
+    opacity->GetRange(range);
+    double colorRange[2] = { range[0], range[1] };
+    if (property->GetColorChannels(0) == 3)
+    {
+      property->GetRGBTransferFunction(0)->GetRange(colorRange);
+    }
+    const double lo = std::min(range[0], colorRange[0]);
+    const double hi = std::max(range[1], colorRange[1]);
+    if (std::isfinite(lo) && std::isfinite(hi) && hi > lo)
+    {
+      low = lo;
+      high = hi;
+    }
+  }
   std::vector<double> rgb(3 * TransferTableSize);
   std::vector<double> alpha(TransferTableSize);
   hvvtk::sampleColor(property, low, high, TransferTableSize, rgb.data());

@@ -642,8 +642,10 @@ public:
    * whole data set, with the input's origin, spacing and direction. Rays integrate exactly from
    * their entry into PieceExtent's box to their exit (partial steps at both), and their samples
    * lie on the lattice anchored at their entry into WholeExtent's box, shared by all pieces, so
-   * that the composited pieces make the image of the whole up to rounding. An empty extent (min >
-   * max on an axis, the default) or one equal to the input's: the input is the whole.
+   * that the composited pieces make the image of the whole up to rounding; the classification
+   * tables span the transfer functions' range (the same for every piece) instead of the piece's
+   * scalar range. An empty extent (min > max on an axis, the default) or one equal to the input's:
+   * the input is the whole.
    */
   vtkSetVector6Macro(PieceExtent, int);
   vtkGetVector6Macro(PieceExtent, int);
@@ -779,6 +781,7 @@ private:
   void UpdateVolume(vtkImageData* image, vtkDataArray* scalars, int mainComponent);
   bool UpdateTables(vtkVolumeProperty* property, vtkVolume* vol, bool interactiveStep);
   bool IsInteractiveFrame(vtkRenderer* ren, vtkVolume* vol);
+  bool IsPieceOfWhole(); // PieceExtent or WholeExtent set: the input is one piece of a whole
   double ChooseImageSampleDistance(vtkVolume* vol, bool adjust, bool interactive);
   void WarnNoEffect(const char* setting, const char* why);
   void CheckShaderProperty(vtkVolume* vol);
