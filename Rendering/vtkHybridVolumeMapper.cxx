@@ -1129,23 +1129,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     frame.rangeVisible = in.LeapVisible.data();
   }
   // Every switched-on light of the renderer (one white headlight: the fast headlight shading).
-  const hv::BasicLighting<double> lights = hvvtk::lightsOf(ren);
-  hv::Lighting lighting;
-  lighting.lights.clear();
-  for (const hv::BasicLight<double>& l : lights.lights)
-  {
-    hv::Light f;
-    f.kind = static_cast<hv::Light::Kind>(l.kind);
-    f.toLight = glm::vec3(l.toLight);
-    f.position = glm::vec3(l.position);
-    f.axis = glm::vec3(l.axis);
-    f.diffuse = glm::vec3(l.diffuse);
-    f.specular = glm::vec3(l.specular);
-    f.attenuation = glm::vec3(l.attenuation);
-    f.coneCos = static_cast<float>(l.coneCos);
-    f.exponent = static_cast<float>(l.exponent);
-    lighting.lights.push_back(f);
-  }
+  const hv::Lighting lighting(hvvtk::lightsOf(ren));
   frame.lighting = &lighting;
   frame.gradientOpacity = in.GradientOpacity.empty() ? nullptr : &in.GradientOpacity;
   frame.unitDistance = property->GetScalarOpacityUnitDistance(0);

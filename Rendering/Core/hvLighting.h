@@ -40,6 +40,57 @@ struct BasicLight
   Real coneCos = Real(-1); ///< cosine of the cone's half-angle; -1: no cone (>= 90 degrees)
   Real exponent = Real(1);
 
+  BasicLight() = default;
+  /// The same light in another precision.
+  template <typename Other>
+  explicit BasicLight(const BasicLight<Other>& o)
+    : kind(static_cast<Kind>(o.kind))
+    , toLight(o.toLight)
+    , position(o.position)
+    , axis(o.axis)
+    , diffuse(o.diffuse)
+    , specular(o.specular)
+    , attenuation(o.attenuation)
+    , coneCos(static_cast<Real>(o.coneCos))
+    , exponent(static_cast<Real>(o.exponent))
+  {
+  }
+
+  /**
+   * Whether this light reaches world point x, the unit vector l from x towards it (e the unit
+   * vector to the eye, the headlight's), and its attenuation there (distance and cone, for a
+   * positional light; 1 otherwise).
+   */
+  bool reaches(const Vec& x, const Vec& e, Vec& l, Real& attenuation) const
+  {
+    l = e;
+    attenuation = Real(1);
+    if (this->kind == Kind::Directional)
+    {
+      l = this->toLight;
+    }
+    else if (this->kind == Kind::Positional)
+    {
+      const Vec d = this->position - x;
+      const Real distance = glm::length(d);
+      if (!(distance > Real(0)))
+      {
+        return false;
+      }
+      l = d / distance;
+      const Real denominator = this->attenuation.x +
+        distance * (this->attenuation.y + distance * this->attenuation.z);
+      attenuation = denominator > Real(0) ? Real(1) / denominator : Real(0);
+      if (this->coneCos > Real(-1))
+      {
+        const Real spot = glm::dot(-l, this->axis);
+        attenuation =
+          spot >= this->coneCos ? attenuation * std::pow(spot, this->exponent) : Real(0);
+      }
+    }
+    return attenuation > Real(0);
+  }
+
   /// The white headlight of intensity 1 that the optical model shades with by default.
   bool isWhiteHeadlight() const
   {
@@ -54,6 +105,14 @@ template <typename Real>
 struct BasicLighting
 {
   std::vector<BasicLight<Real>> lights{ BasicLight<Real>() };
+
+  BasicLighting() = default;
+  /// The same lights in another precision.
+  template <typename Other>
+  explicit BasicLighting(const BasicLighting<Other>& o)
+    : lights(o.lights.begin(), o.lights.end())
+  {
+  }
 
   /// One white headlight of intensity 1: the fast, two-vector shading of shadeHeadlight applies.
   bool oneWhiteHeadlight() const
@@ -83,32 +142,9 @@ glm::vec<3, Real> shadeLights(const glm::vec<3, Real>& color, const glm::vec<3, 
   Vec sum = s.ambient * color;
   for (const BasicLight<Real>& light : lighting.lights)
   {
-    Vec l = e;
-    Real attenuation = Real(1);
-    if (light.kind == BasicLight<Real>::Kind::Directional)
-    {
-      l = light.toLight;
-    }
-    else if (light.kind == BasicLight<Real>::Kind::Positional)
-    {
-      const Vec d = light.position - x;
-      const Real distance = glm::length(d);
-      if (!(distance > Real(0)))
-      {
-        continue;
-      }
-      l = d / distance;
-      const Real denominator = light.attenuation.x +
-        distance * (light.attenuation.y + distance * light.attenuation.z);
-      attenuation = denominator > Real(0) ? Real(1) / denominator : Real(0);
-      if (light.coneCos > Real(-1))
-      {
-        const Real spot = glm::dot(-l, light.axis);
-        attenuation =
-          spot >= light.coneCos ? attenuation * std::pow(spot, light.exponent) : Real(0);
-      }
-    }
-    if (!(attenuation > Real(0)))
+    Vec l;
+    Real attenuation;
+    if (!light.reaches(x, e, l, attenuation))
     {
       continue;
     }
@@ -143,24 +179,11 @@ glm::vec<3, Real> shadeFlatLights(const glm::vec<3, Real>& color, const glm::vec
   Vec sum = s.ambient * color;
   for (const BasicLight<Real>& light : lighting.lights)
   {
-    Real attenuation = Real(1);
-    if (light.kind == BasicLight<Real>::Kind::Positional)
+    Vec l;
+    Real attenuation;
+    if (!light.reaches(x, Vec(Real(0)), l, attenuation))
     {
-      const Vec d = light.position - x;
-      const Real distance = glm::length(d);
-      if (!(distance > Real(0)))
-      {
-        continue;
-      }
-      const Real denominator = light.attenuation.x +
-        distance * (light.attenuation.y + distance * light.attenuation.z);
-      attenuation = denominator > Real(0) ? Real(1) / denominator : Real(0);
-      if (light.coneCos > Real(-1))
-      {
-        const Real spot = glm::dot(-d / distance, light.axis);
-        attenuation =
-          spot >= light.coneCos ? attenuation * std::pow(spot, light.exponent) : Real(0);
-      }
+      continue;
     }
     sum += attenuation * s.diffuse * color * light.diffuse;
   }

@@ -1255,21 +1255,7 @@ void makeReference(Random& r, Case& c, std::ostream& log)
   f.shading.specularPower = c.frame.shading.specularPower;
   if (c.useLights)
   {
-    f.lighting.lights.clear();
-    for (const hv::Light& l : c.lighting.lights)
-    {
-      hv::BasicLight<double> d;
-      d.kind = static_cast<hv::BasicLight<double>::Kind>(l.kind);
-      d.toLight = glm::dvec3(l.toLight);
-      d.position = glm::dvec3(l.position);
-      d.axis = glm::dvec3(l.axis);
-      d.diffuse = glm::dvec3(l.diffuse);
-      d.specular = glm::dvec3(l.specular);
-      d.attenuation = glm::dvec3(l.attenuation);
-      d.coneCos = l.coneCos;
-      d.exponent = l.exponent;
-      f.lighting.lights.push_back(d);
-    }
+    f.lighting = hv::BasicLighting<double>(c.lighting);
   }
   if (!c.gradientOpacity.empty())
   {
