@@ -22,6 +22,37 @@ double PiecewiseLinear::operator()(double v) const
 namespace
 {
 /// The intensity modes along [tEnter, tExit]: premultiplied RGBA (optical model, "Blend modes").
+/**
+ * Calls f(segmentStart, segmentLength) for each segment of the reference, in order: segment m is
+ * [t0 + m d, t0 + (m + 1) d], cut to each kept piece of the ray (the whole crossing where nothing
+ * is cropped or clipped: the last segment cut at the exit); each is sampled at its midpoint and
+ * weighted by its length, so a homogeneous slab of any thickness is integrated exactly, and
+ * nothing outside the kept region is sampled.
+ */
+template <typename F>
+void forEachSegment(
+  const KeptInterval* pieces, int pieceCount, double tEnter, double step, const F& f)
+{
+  for (int piece = 0; piece < pieceCount; ++piece)
+  {
+    const double pieceStart = pieces[piece].start;
+    const double pieceStop = pieces[piece].stop;
+    for (long m = static_cast<long>(std::floor((pieceStart - tEnter) / step));; ++m)
+    {
+      const double segmentStart = std::max(tEnter + m * step, pieceStart);
+      const double segmentStop = std::min(tEnter + (m + 1) * step, pieceStop);
+      if (segmentStart >= pieceStop)
+      {
+        break;
+      }
+      if (segmentStop > segmentStart)
+      {
+        f(segmentStart, segmentStop - segmentStart);
+      }
+    }
+  }
+}
+
 template <typename T>
 glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame,
   const glm::dvec3& origin, const glm::dvec3& direction, double tEnter,
@@ -44,44 +75,32 @@ glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame
   };
   double weight = 0.0;
   double length = 0.0;
-  // The segments of the composite reference, cut to each kept piece of the ray; the extremum
-  // modes also take each piece's two ends.
-  for (int piece = 0; piece < pieceCount; ++piece)
+  // The segments of the composite reference; the extremum modes also take each kept piece's two
+  // ends.
+  for (int piece = 0; extremum && piece < pieceCount; ++piece)
   {
-    const double pieceStart = pieces[piece].start;
-    const double pieceStop = pieces[piece].stop;
-    if (extremum && pieceStop > pieceStart)
+    if (pieces[piece].stop > pieces[piece].start)
     {
-      consider(field.sample(origin + pieceStart * direction));
-      consider(field.sample(origin + pieceStop * direction));
+      consider(field.sample(origin + pieces[piece].start * direction));
+      consider(field.sample(origin + pieces[piece].stop * direction));
     }
-    for (long m = static_cast<long>(std::floor((pieceStart - tEnter) / step));; ++m)
-    {
-      const double segmentStart = std::max(tEnter + m * step, pieceStart);
-      const double segmentStop = std::min(tEnter + (m + 1) * step, pieceStop);
-      if (segmentStart >= pieceStop)
-      {
-        break;
-      }
-      if (!(segmentStop > segmentStart))
-      {
-        continue;
-      }
-      const double segmentLength = segmentStop - segmentStart;
+  }
+  forEachSegment(pieces, pieceCount, tEnter, step, [&](double segmentStart, double segmentLength)
+  {
       const double v = field.sample(origin + (segmentStart + 0.5 * segmentLength) * direction);
       if (extremum)
       {
         consider(v);
-        continue;
+        return;
       }
       if (!std::isfinite(v))
       {
-        continue; // a non-finite scalar adds nothing (optical model)
+        return; // a non-finite scalar adds nothing (optical model)
       }
       if (frame.blendMode == BlendMode::AverageIntensity &&
         !(v >= frame.averageRange[0] && v <= frame.averageRange[1]))
       {
-        continue;
+        return;
       }
       // f' in [0, 1] (a value beyond the range counts as its end, as the tables clamp it).
       const double normalized = range > 0.0 && std::isfinite(range)
@@ -89,8 +108,7 @@ glm::dvec4 referenceIntensity(const Field<T>& field, const ReferenceFrame& frame
         : (std::isfinite(range) ? 1.0 : 0.0);
       weight += normalized * opacity(v) * segmentLength;
       length += segmentLength;
-    }
-  }
+  });
   if (extremum)
   {
     if (!found)
@@ -135,10 +153,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
       {
         tExit = std::min(tExit, view.depthToDistance(ray, px, py, frame.sceneDepth[pixel]));
       }
-      // Segment m is [t0 + m d, t0 + (m + 1) d], cut to each kept piece of the ray (the whole
-      // crossing where nothing is cropped or clipped: the last segment cut at the exit); each is
-      // sampled at its midpoint and weighted by its length, so a homogeneous slab of any
-      // thickness is integrated exactly, and nothing outside the kept region is sampled.
+      // The kept pieces of the ray, sampled segment by segment (forEachSegment).
       KeptInterval pieces[IndexKeptRegion::MaxIntervals];
       int pieceCount = kept.intervals(origin, direction, tEnter, tExit, pieces);
       if (frame.blendMode != BlendMode::Composite)
@@ -149,23 +164,9 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
         acc.alpha = rgba.a;
         pieceCount = 0; // nothing left to composite
       }
-      for (int piece = 0; piece < pieceCount; ++piece)
-      {
-        const double pieceStart = pieces[piece].start;
-        const double pieceStop = pieces[piece].stop;
-        for (long m = static_cast<long>(std::floor((pieceStart - tEnter) / step));; ++m)
+      forEachSegment(pieces, pieceCount, tEnter, step,
+        [&](double segmentStart, double segmentLength)
         {
-          const double segmentStart = std::max(tEnter + m * step, pieceStart);
-          const double segmentStop = std::min(tEnter + (m + 1) * step, pieceStop);
-          if (segmentStart >= pieceStop)
-          {
-            break;
-          }
-          if (!(segmentStop > segmentStart))
-          {
-            continue;
-          }
-          const double segmentLength = segmentStop - segmentStart;
           const double t = segmentStart + 0.5 * segmentLength;
           const glm::dvec3 p = origin + t * direction;
           const glm::dvec3 x = ray.origin + t * ray.direction;
@@ -222,17 +223,17 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
             {
               acc.add(emission / extinction, -std::expm1(-extinction * segmentLength));
             }
-            continue;
+            return;
           }
           const double v = field.sample(p);
           if (!std::isfinite(v))
           {
-            continue; // a non-finite scalar adds nothing (optical model)
+            return; // a non-finite scalar adds nothing (optical model)
           }
           double a = frame.opacity(v);
           if (a <= 0.0)
           {
-            continue;
+            return;
           }
           glm::dvec3 g(0.0);
           double magnitude = 0.0;
@@ -249,7 +250,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
               1.0);
             if (!(a > 0.0))
             {
-              continue;
+              return;
             }
           }
           const double alpha = correctOpacity(a, segmentLength, frame.unitDistance);
@@ -283,8 +284,7 @@ void referenceRow(const Field<T>& field, const ReferenceFrame& frame, const View
               : shadeFlatLights(c, x, frame.shading, frame.lighting);
           }
           acc.add(c, alpha);
-        }
-      }
+        });
     }
     const glm::dvec3 color = acc.color + (1.0 - acc.alpha) * frame.background;
     for (int channel = 0; channel < 3; ++channel)
