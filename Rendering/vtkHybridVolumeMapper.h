@@ -638,10 +638,11 @@ public:
    * rendering, each process its piece, the images composited in visibility order):
    * PieceExtent is the part of the input this mapper integrates (a point extent inside the
    * input's; the input's points around it are the ghost layer that gradients and interpolation
-   * read, one layer at least where a neighbour piece follows), WholeExtent the extent of the
-   * whole data set, with the input's origin, spacing and direction. Rays integrate exactly from
-   * their entry into PieceExtent's box to their exit (partial steps at both), and their samples
-   * lie on the lattice anchored at their entry into WholeExtent's box, shared by all pieces, so
+   * read, two layers where a neighbour piece follows), WholeExtent the extent of the whole
+   * data set, with the input's origin, spacing and direction. Rays integrate exactly from
+   * their entry into PieceExtent's box to their exit (partial steps at both; a step of the whole
+   * ray that a seam cuts is shaded at the middle of the whole step, as one piece would shade it),
+   * and their samples lie on the lattice anchored at their entry into WholeExtent's box, shared by all pieces, so
    * that the composited pieces make the image of the whole up to rounding; the classification
    * tables span the transfer functions' range (the same for every piece) instead of the piece's
    * scalar range. An empty extent (min > max on an axis, the default) or one equal to the input's:

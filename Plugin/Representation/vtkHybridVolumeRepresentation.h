@@ -34,7 +34,12 @@ public:
   /// The mapper that draws the volume (for its statistics and settings).
   vtkHybridVolumeMapper* GetHybridVolumeMapper();
 
-  /// The ghost layers asked for around each piece in parallel rendering (default 1).
+  /**
+   * The ghost layers asked for around each piece in parallel rendering (default 2): a step of
+   * the whole ray that a seam between pieces cuts is shaded at its middle, up to half a step
+   * past the seam, and the gradient there reads one layer more (two for sample distances up to
+   * 2 voxels; cell scalars, sampled at the cell centres, need the two as well).
+   */
   vtkSetClampMacro(GhostLevels, int, 0, 4);
   vtkGetMacro(GhostLevels, int);
 
@@ -81,8 +86,8 @@ protected:
   void UpdateMapperParameters() override;
 
   /**
-   * Parallel rendering: asks for one ghost layer around each process's piece (ParaView asks for
-   * none), which the gradients and the interpolation at the piece's faces read.
+   * Parallel rendering: asks for GhostLevels ghost layers around each process's piece (ParaView
+   * asks for none), which the gradients and the interpolation at the piece's faces read.
    */
   int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
@@ -120,7 +125,7 @@ protected:
     int FrameWasPreview = 0;
   };
   Statistics Kept;
-  int GhostLevels = 1;
+  int GhostLevels = 2;
   unsigned long RendererObserver = 0;
   vtkRenderer* ObservedRenderer = nullptr;
 

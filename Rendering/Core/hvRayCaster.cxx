@@ -29,6 +29,19 @@ struct Segment
   /// kept material starts (possibly before `start`) and ends at min(its end, stop).
   KeptInterval pieces[IndexKeptRegion::MaxIntervals];
   int pieceCount = 0;
+  /// One piece of a whole (RayCastFrame::piece): the traversal starts (ends) at a seam, a face
+  /// of the piece's own box inside the whole box, which cuts a lattice step of the whole in two.
+  /// Both parts are shaded at that lattice step's middle, as the whole ray shades the uncut step
+  /// (shading is discontinuous where the gradient vanishes: shading the parts at their own
+  /// middles would make seams).
+  bool seamStart = false;
+  bool seamEnd = false;
+  double seamIn = 0.0;  ///< the seam where the traversal starts (seamStart)
+  double seamOut = 0.0; ///< the seam where it ends (seamEnd)
+  /// Sample parameters of the middles of the whole ray's steps that the seams cut (the lattice
+  /// step, itself cut where the whole ray's kept material starts or ends inside it).
+  double seamInMiddle = 0.0;
+  double seamOutMiddle = 0.0;
 };
 
 /**
@@ -49,6 +62,25 @@ struct PieceSteps
   double endParameter = 0.0;
   bool partialStart = true;
   bool truncated = false;
+  bool seamStart = false; ///< the piece starts at a seam (Segment::seamStart)
+  bool seamEnd = false;   ///< it ends at one
+  double seamStartMiddle = 0.0; ///< Segment::seamInMiddle
+  double seamEndMiddle = 0.0;   ///< Segment::seamOutMiddle
+
+  /// Where the step from parameter `from` to `to` is shaded: `middle` (its own middle), or, for
+  /// the part of a step of the whole ray that a seam cuts, the middle of that step.
+  double shadingParameter(double from, double to, double middle) const
+  {
+    if (this->seamStart && from == this->startParameter)
+    {
+      return this->seamStartMiddle;
+    }
+    if (this->seamEnd && to == this->endParameter)
+    {
+      return this->seamEndMiddle;
+    }
+    return middle;
+  }
 
   bool hasSamples() const { return this->endSample > this->firstSample; }
 };
@@ -196,6 +228,7 @@ public:
     double anchor = tEnter;
     double ownEnter = tEnter;
     double ownExit = tExit;
+    double wholeExit = tExit;
     const RayCastFrame::Piece& piece = this->Frame.piece;
     if (piece.enabled)
     {
@@ -206,13 +239,14 @@ public:
       {
         return false;
       }
-      double wholeExit = 0.0;
       if (!clipSegmentToBox(indexOrigin, indexDirection, piece.wholeLow, piece.wholeHigh, 0.0,
             ray.length, anchor, wholeExit))
       {
         anchor = ownEnter;
+        wholeExit = ownExit;
       }
       anchor = std::min(anchor, ownEnter);
+      wholeExit = std::max(wholeExit, ownExit);
     }
     double tEnd = ownExit;
     if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
@@ -222,6 +256,14 @@ public:
     seg.entry = anchor;
     seg.start = ownEnter;
     seg.stop = tEnd;
+    seg.seamStart = piece.enabled && ownEnter > anchor;
+    seg.seamEnd = piece.enabled && tEnd == ownExit && ownExit < wholeExit;
+    seg.seamIn = ownEnter;
+    seg.seamOut = ownExit;
+    if (seg.seamStart || seg.seamEnd)
+    {
+      this->seamMiddles(indexOrigin, indexDirection, anchor, wholeExit, pixel, ray, px, py, seg);
+    }
     if (this->Frame.usePassOneBounds)
     {
       this->applyBounds(pixel, ray, indexOrigin, indexDirection, tEnter, tExit, seg);
@@ -249,6 +291,54 @@ public:
       }
     }
     return seg.pieceCount > 0;
+  }
+
+  /**
+   * The middles of the whole ray's steps that the piece's seams cut (Segment::seamInMiddle,
+   * seamOutMiddle): the lattice step holding the seam, cut by the whole ray's ends (its entry
+   * into the whole box at `anchor`, its exit or the opaque depth) and by the kept material
+   * around the seam (cropping, clipping planes), as the one-piece ray cuts it.
+   */
+  void seamMiddles(const glm::dvec3& origin, const glm::dvec3& direction, double anchor,
+    double wholeExit, std::size_t pixel, const Ray& ray, int px, int py, Segment& seg) const
+  {
+    double stop = wholeExit;
+    if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
+    {
+      stop = std::min(stop, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
+    }
+    KeptInterval kept[IndexKeptRegion::MaxIntervals];
+    int keptCount = 1;
+    kept[0] = { anchor, stop };
+    if (!this->Kept.keepsEverything())
+    {
+      keptCount = this->Kept.intervals(origin, direction, anchor, stop, kept);
+    }
+    const double step = this->Frame.sampleDistance;
+    auto parameter = [&](double t) { return (t - anchor) / step - 0.5 - seg.shift; };
+    // The middle of the whole ray's step from lattice sample `low` on, cut to the kept interval
+    // that holds distance t (the seam's own middle where none does: nothing is there to shade).
+    auto middle = [&](double t, double low)
+    {
+      for (int i = 0; i < keptCount; ++i)
+      {
+        if (kept[i].start <= t && t <= kept[i].stop)
+        {
+          const double from = std::max(low, parameter(kept[i].start));
+          const double to = std::min(low + 1.0, parameter(kept[i].stop));
+          return from + 0.5 * (to - from);
+        }
+      }
+      return parameter(t);
+    };
+    if (seg.seamStart)
+    {
+      seg.seamInMiddle = middle(seg.seamIn, std::floor(parameter(seg.seamIn)));
+    }
+    if (seg.seamEnd)
+    {
+      seg.seamOutMiddle = middle(seg.seamOut, std::ceil(parameter(seg.seamOut)) - 1.0);
+    }
   }
 
   void applyBounds(std::size_t pixel, const Ray& ray, const glm::dvec3& origin,
@@ -349,11 +439,11 @@ public:
         glm::dvec3 origin;
         glm::dvec3 direction;
         Segment seg;
+        seg.shift = this->Frame.jitter ? jitterOffset(px, py) - 0.5 : 0.0;
         if (!this->segment(px, py, ray, origin, direction, seg))
         {
           continue;
         }
-        seg.shift = this->Frame.jitter ? jitterOffset(px, py) - 0.5 : 0.0;
         if (this->Frame.blendMode != BlendMode::Composite)
         {
           this->castIntensityRay(field, origin, direction, seg, out, hitDistance, stats);
@@ -694,7 +784,8 @@ public:
 
     // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
     // in sub-steps of the true field where the opacity changes sharply across it.
-    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    auto integrateStep =
+      [&](const Point& a, double ma, const Point& b, double mb, long m, double shadeAt)
     {
       stepStart = samples - 1;
       stepVisible = false;
@@ -727,7 +818,7 @@ public:
       }
       else
       {
-        add(a, b, step * span, ma + 0.5 * span, m);
+        add(a, b, step * span, shadeAt, m);
       }
       oracle += stepVisible ? samples - stepStart : 0;
     };
@@ -763,17 +854,21 @@ public:
       // material right at a face is integrated up to the face.
       const double startParameter = steps[piece].startParameter;
       const double endParameter = steps[piece].endParameter;
-      if (!steps[piece].hasSamples())
+      const PieceSteps& piecesSteps = steps[piece];
+      if (!piecesSteps.hasSamples())
       {
         integrateStep(classify(startParameter), startParameter, classify(endParameter),
-          endParameter, firstSample);
+          endParameter, firstSample, piecesSteps.shadingParameter(startParameter, endParameter,
+            startParameter + 0.5 * (endParameter - startParameter)));
         continue;
       }
       Point current = classify(static_cast<double>(firstSample));
-      if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
+      if (piecesSteps.partialStart && static_cast<double>(firstSample) > startParameter)
       {
-        integrateStep(classify(startParameter), startParameter, current,
-          static_cast<double>(firstSample), firstSample);
+        const double first = static_cast<double>(firstSample);
+        integrateStep(classify(startParameter), startParameter, current, first, firstSample,
+          piecesSteps.shadingParameter(startParameter, first,
+            startParameter + 0.5 * (first - startParameter)));
       }
       long nextCheck = firstSample;
       long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
@@ -797,7 +892,8 @@ public:
           break;
         }
         const Point next = classify(mNext);
-        integrateStep(current, sm, next, mNext, m);
+        integrateStep(
+          current, sm, next, mNext, m, piecesSteps.shadingParameter(sm, mNext, sm + 0.5 * (mNext - sm)));
         current = next;
       }
     }
@@ -945,6 +1041,10 @@ public:
       if (pieceSteps(seg.pieces[i], seg.entry, seg.start, this->Frame.sampleDistance, seg.shift,
             budget, steps[stepped]))
       {
+        steps[stepped].seamStart = seg.seamStart && seg.pieces[i].start == seg.seamIn;
+        steps[stepped].seamEnd = seg.seamEnd && seg.pieces[i].stop == seg.seamOut;
+        steps[stepped].seamStartMiddle = seg.seamInMiddle;
+        steps[stepped].seamEndMiddle = seg.seamOutMiddle;
         truncated = truncated || steps[stepped].truncated;
         budget -= steps[stepped].endSample - steps[stepped].firstSample;
         ++stepped;
@@ -1326,10 +1426,11 @@ public:
     };
     Accumulator acc;
     long long firstVisible = -1;
+    const PieceSteps* piecesSteps = nullptr;
     auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
     {
       const double length = step * (mb - ma);
-      const glm::vec3 p = position(0.5 * (ma + mb));
+      const glm::vec3 p = position(piecesSteps->shadingParameter(ma, mb, 0.5 * (ma + mb)));
       double extinction = 0.0;
       glm::dvec3 emission(0.0);
       for (int c = 0; c < count; ++c)
@@ -1450,6 +1551,7 @@ public:
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
     // A piece's ends are points of their own, as in castRay.
+    piecesSteps = &steps[piece];
     const long firstSample = steps[piece].firstSample;
     endSample = steps[piece].endSample;
     const double startParameter = steps[piece].startParameter;

@@ -1,8 +1,10 @@
 """The plugin under MPI (issue 10): neghip as "Hybrid Volume" rendered by `mpiexec -n N pvbatch`
 for N = 1, 2, 3; the N-rank images must equal the 1-rank image (at least 50 dB, no pixel off by
 more than 4/255). Then a 3 x 3 x 3-point part of it on 3 ranks, where one rank holds only ghost
-cells (nothing of its own): it must draw nothing, the image again that of 1 rank. And cell
-scalars (PointDatatoCellData) on 2 ranks. Run by /usr/bin/python3 (numpy, VTK's PNG reader):
+cells (nothing of its own): it must draw nothing, the image again that of 1 rank. Cell scalars
+(PointDatatoCellData) on 2 ranks. A thin 3 x 3 x 25-point part on 3 ranks, point and cell scalars:
+its grazing rays cross the seams inside steps where the gradient vanishes, so a step cut by a seam
+must be shaded as the whole ray shades it. Run by /usr/bin/python3 (numpy, VTK's PNG reader):
 
 TestHybridVolumeParallel.py --pvbatch PVBATCH --mpiexec MPIEXEC --plugin HybridVolume.so
   --data DIR --work DIR
@@ -74,6 +76,10 @@ cells = ["--cells"]
 compare("cell scalars", 2, render(2, "cells", cells), render(1, "cells", cells))
 small = ["--voi", "20,22,20,22,30,32"]
 compare("3x3x3 part, an empty rank", 3, render(3, "small", small), render(1, "small", small))
+for name, extra in (("thin part", []), ("thin part, cell scalars", ["--cells"])):
+    thin = ["--voi", "20,22,20,22,5,29"] + extra
+    compare(name, 3, render(3, name.replace(" ", "_").replace(",", ""), thin),
+            render(1, name.replace(" ", "_").replace(",", ""), thin))
 sphere = ["--sphere"]
 compare("an opaque sphere through the volume", 2, render(2, "sphere", sphere),
         render(1, "sphere", sphere))
