@@ -68,7 +68,7 @@ add_test(NAME Benchmarks.Smoke
     --cache-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-cache"
     --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-smoke")
 set_tests_properties(Benchmarks.Smoke PROPERTIES LABELS "HybridVolume;benchmark" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
+  PASS_REGULAR_EXPRESSION "ParaView row: 2 rank.*GPU Based.*Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
   FAIL_REGULAR_EXPRESSION "PROBLEM")
 # The features mode (blend modes, cropping, two components), a tiny run likewise.
 add_test(NAME Benchmarks.SmokeFeatures

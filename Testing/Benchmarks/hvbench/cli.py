@@ -19,7 +19,7 @@ import time
 import traceback
 
 from . import BenchmarkError, RESULTS_SCHEMA
-from . import analysis, machine, measurement, peers, renderers, scenes
+from . import analysis, machine, measurement, paraview, peers, renderers, scenes
 
 BENCHMARK_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REPOSITORY_ROOT = os.path.abspath(os.path.join(BENCHMARK_DIR, "..", ".."))
@@ -38,6 +38,8 @@ MODES = {
         "rounds": 2,
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results"),
+        # The ParaView row (hvbench/paraview.py): the MR head under pvbatch, 1 and 2 ranks.
+        "paraview": True,
     },
     "quick": {
         "datasets": ["aneurism", "engine"],
@@ -50,6 +52,7 @@ MODES = {
         # Debian's GPU mapper (the slowest renderer here, and not a headline peer) is left out.
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results-quick"),
+        "paraview": True,
     },
     # The features of a drop-in mapper (issue 9): maximum-intensity projection and cropping of
     # two data sets, and two-component data, against the same peers.
@@ -63,6 +66,7 @@ MODES = {
         "rounds": 2,
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results-features"),
+        "paraview": False,
     },
 }
 # In the features mode: the transfer functions each data set gets (the derived data set is there
@@ -142,6 +146,7 @@ class RunSettings:
         self.peer_python = arguments.peer_python
         self.peer_venv = os.path.abspath(arguments.peer_venv)
         self.fresh_process_memory = not arguments.no_fresh_process_memory
+        self.paraview = plan["paraview"] and not arguments.no_paraview
         # The distance of the paper's Table 1 (0.5 voxel), or the nearest one run.
         self.table1_distance = min(self.sample_distances,
                                    key=lambda d: abs(d - analysis.TABLE1_SAMPLE_DISTANCE))
@@ -569,6 +574,8 @@ def run_benchmark(settings, arguments):
                 write_json(report, settings.output_dir)  # what a long run has so far
         del image
 
+    if settings.paraview:
+        paraview_row(context, settings)
     shutil.rmtree(context.work_dir, ignore_errors=True)
     report["benchmark"]["partial"] = False
     report["benchmark"]["finished"] = datetime.datetime.now().isoformat(timespec="seconds")
@@ -582,6 +589,23 @@ def run_benchmark(settings, arguments):
     for problem in report["problems"]:
         progress("PROBLEM: " + problem)
     return 1 if report["problems"] else 0
+
+
+def paraview_row(context, settings):
+    """The ParaView row (ParaView's "Volume" against "Hybrid Volume" under pvbatch, 1 and 2
+    ranks) into the report; a note where this build or machine cannot run it."""
+    why = paraview.available(settings.build_dir)
+    if why:
+        context.note("no ParaView row: %s" % why)
+        return
+    progress("ParaView row: mrhead under pvbatch, 1 and 2 ranks")
+    try:
+        context.report["paraview"] = paraview.measure(
+            os.path.join(settings.data_dir, "mrhead.vti"), settings.size,
+            max(3, settings.frames), context.report["machine"]["cores_available_to_process"],
+            settings.build_dir, os.path.join(context.work_dir, "paraview"), progress)
+    except BenchmarkError as error:
+        context.problem("ParaView row: %s" % error)
 
 
 def write_json(report, output_dir):
@@ -703,6 +727,10 @@ def parse_arguments(argv):
                         "pip peers instead of --peer-venv; nothing is installed")
     parser.add_argument("--no-pip-peers", action="store_true",
                         help="leave out the pip peers (no headline comparison)")
+    parser.add_argument("--no-paraview", action="store_true",
+                        help="leave out the ParaView row (pvbatch, 'Volume' against 'Hybrid "
+                             "Volume', 1 and 2 ranks; measured in the full and quick runs where "
+                             "the plugin is built)")
     parser.add_argument("--no-fresh-process-memory", action="store_true",
                         help="skip the fresh-process memory runs of ours and the pip "
                              "fixed-point mapper")

@@ -1,5 +1,5 @@
 """results.md: the Markdown report of a run, from its results alone (no VTK)."""
-from . import analysis, measurement, renderers
+from . import analysis, measurement, paraview, renderers
 from .analysis import (format_distance, format_psnr, format_ratio, format_seconds,
                        HEADLINE_RENDERER)
 
@@ -344,7 +344,8 @@ def markdown_report(report):
     out += ["- **Note:** %s\n" % note for note in report["notes"]]
     sections = [headline_section(report), equal_step_section(report), table1_section(report),
                 shares_section(report), thread_section(report), memory_section(report),
-                tf_edit_section(report), preview_section(report), every_run_section(report)]
+                tf_edit_section(report), preview_section(report),
+                paraview.section(report.get("paraview")), every_run_section(report)]
     out += ["\n" + section for section in sections if section]
     if report["problems"]:
         out.append("\n## Problems\n\n" + "".join("- %s\n" % p for p in report["problems"]))
