@@ -328,17 +328,39 @@ public:
   }
 
   /// Index-space gradient of the trilinear field by central differences of one voxel at p itself
-  /// (the optical model's reference gradient), in double precision.
+  /// (the optical model's reference gradient), in double precision. Within a voxel of a face the
+  /// differences read the field continued linearly past the face (the slope of its last cell
+  /// along that axis), so that a face keeps the field's own slope: clamping the field there
+  /// instead would halve the gradient's component across the face and tilt the normals of cut
+  /// surfaces towards it. (Inside, this equals the grid points' central differences
+  /// interpolated; at a face, their one-sided differences.)
   glm::dvec3 centralDifference(const glm::dvec3& p) const
   {
-    glm::dvec3 g;
+    glm::dvec3 g(0.0);
     for (int axis = 0; axis < 3; ++axis)
     {
-      glm::dvec3 lo = p;
-      glm::dvec3 hi = p;
-      lo[axis] -= 1.0;
-      hi[axis] += 1.0;
-      g[axis] = 0.5 * (this->sample(hi) - this->sample(lo));
+      const double last = static_cast<double>(this->Dims[axis] - 1);
+      if (last < 1.0)
+      {
+        continue; // one grid plane: no slope along this axis
+      }
+      // The field at coordinate x along `axis` (p's other coordinates), continued linearly.
+      auto continued = [&](double x)
+      {
+        glm::dvec3 q = p;
+        const double face = x > last ? last : x < 0.0 ? 0.0 : x;
+        q[axis] = face;
+        const double value = this->sample(q);
+        if (face == x)
+        {
+          return value;
+        }
+        // Outwards, the field changes by (its value at the face - at the grid plane inside)
+        // per voxel.
+        q[axis] = face == last ? last - 1.0 : 1.0;
+        return value + std::abs(x - face) * (value - this->sample(q));
+      };
+      g[axis] = 0.5 * (continued(p[axis] + 1.0) - continued(p[axis] - 1.0));
     }
     return g;
   }

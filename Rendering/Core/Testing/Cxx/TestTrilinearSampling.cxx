@@ -210,6 +210,16 @@ int TestTrilinearSampling(int, char*[])
   // trilinear field, at x = 1.5: (f(2.5) - f(0.5)) / 2 = (6.5 - 0.5) / 2 = 3.
   HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 1.5, 0.5, 0.5 }).x, 3.0, 1e-12);
   HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 1.5, 0.5, 0.5 }).y, 0.0, 1e-12);
+  // Within a voxel of a face the field is continued with its last cell's slope: at x = 2.5,
+  // f(3.5) = 9 + 0.5 (9 - 4) = 11.5, f(1.5) = 2.5: (11.5 - 2.5) / 2 = 4.5, the grid gradients
+  // 4 and 5 interpolated (clamping f(3.5) to 9 would give 3.25); at x = 0.25, f(-0.75) =
+  // 0 - 0.75 (1 - 0) = -0.75, f(1.25) = 1.75: 1.25, the grid gradients 1 and 2 interpolated.
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 2.5, 0.5, 0.5 }).x, 4.5, 1e-12);
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 2.5, 0.5, 0.5 }).x,
+    squareField.gradient(glm::vec3{ 2.5f, 0.5f, 0.5f }).x, 1e-5);
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 0.25, 0.5, 0.5 }).x, 1.25, 1e-12);
+  HV_CHECK_NEAR(squareField.centralDifference(glm::dvec3{ 0.25, 0.5, 0.5 }).x,
+    squareField.gradient(glm::vec3{ 0.25f, 0.5f, 0.5f }).x, 1e-5);
 
   // unsigned short dispatch reads the right type.
   std::vector<std::uint16_t> wide(8, 60000);
