@@ -10,7 +10,8 @@ set(core_tests
   TestIsoSurface
   TestIntensityModes
   TestParallelFor
-  TestKeptRegion)
+  TestKeptRegion
+  TestPieces)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
