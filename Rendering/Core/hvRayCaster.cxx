@@ -16,6 +16,13 @@ namespace
 {
 constexpr int TileSize = 16;
 
+// Keeps a rarely taken path (a lambda: after its parameter list) out of the hot loop around it.
+#if defined(__GNUC__)
+#define HV_NOINLINE __attribute__((noinline))
+#else
+#define HV_NOINLINE
+#endif
+
 /// The part of one ray that pass 2 traverses, as world distances along the ray.
 struct Segment
 {
@@ -604,7 +611,9 @@ public:
     const float termination = this->Frame.earlyTerminationOpacity;
     const float refinement = this->Frame.refinementThreshold;
     const double shift = seg.shift;
-    auto position = [&](double m) { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
+    // By value: the hot loop keeps the lattice in registers.
+    auto position = [entryPoint, delta, shift](double m)
+    { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
 
     // A classified point of the ray: its table coordinate (-1 where the scalar is not finite)
     // and the extinction integral up to it.
@@ -632,7 +641,7 @@ public:
     // True where no value between the two points' has any extinction (the running integral does
     // not grow between two different values, or the one value is transparent).
     auto transparent = [&](const Point& a, const Point& b)
-    { return a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f); };
+    { return a.e == b.e && (a.x != b.x || table.opacity(a.x) <= 0.0f); };
     Accumulator acc;
     long long firstVisible = -1;
     // Samples taken when the current step began (its end point included), and whether the step
@@ -640,26 +649,20 @@ public:
     long long stepStart = 0;
     bool stepVisible = false;
     long long oracle = 0;
+    // A step that adds something, pre-integrated between two points (at least one finite) that
+    // are not transparent() together: its colour, shaded at p = position(middle).
     auto add = [&](const Point& a, const Point& b, double length, double middle, long m)
     {
       glm::vec4 classified;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
-        if (transparent(a, b))
-        {
-          return;
-        }
         classified = table.integrate(a.x, b.x, a.e, b.e, length);
       }
-      else if (a.x >= 0.0f || b.x >= 0.0f)
+      else
       {
         const Point& finite = a.x >= 0.0f ? a : b;
         length *= 0.5;
         classified = table.integrate(finite.x, finite.x, finite.e, finite.e, length);
-      }
-      else
-      {
-        return;
       }
       if (!(classified.a > 0.0f))
       {
@@ -691,10 +694,18 @@ public:
       firstVisible = firstVisible < 0 ? m : firstVisible;
       stepVisible = true;
     };
+    // Whether the step between two points adds nothing, however it is integrated: both ends
+    // non-finite, or both finite and transparent() together.
+    auto empty = [&](const Point& a, const Point& b)
+    {
+      return a.x >= 0.0f ? b.x >= 0.0f && transparent(a, b) : !(b.x >= 0.0f);
+    };
 
-    // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
-    // in sub-steps of the true field where the opacity changes sharply across it.
-    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    // One step from point a (at sample parameter ma) to point b (at mb) that is not empty():
+    // pre-integrated whole, or in sub-steps of the true field where the opacity changes sharply
+    // across it. Out of line: most steps are empty, and the loop over them stays small.
+    auto integrateVisible = [&](const Point& a, double ma, const Point& b, double mb,
+                              long m) HV_NOINLINE
     {
       stepStart = samples - 1;
       stepVisible = false;
@@ -704,7 +715,7 @@ public:
       // step's colour changes: the pre-integrated colour is the step's mean, without the
       // self-attenuation that makes its front count more (of the order of alpha x the change).
       float change = 0.0f;
-      if (finite && !transparent(a, b))
+      if (finite)
       {
         const glm::vec4 ea = table.entry(a.x);
         const glm::vec4 eb = table.entry(b.x);
@@ -721,7 +732,10 @@ public:
         for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
-          add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+          if (!empty(from, to))
+          {
+            add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+          }
           from = to;
         }
       }
@@ -730,6 +744,14 @@ public:
         add(a, b, step * span, ma + 0.5 * span, m);
       }
       oracle += stepVisible ? samples - stepStart : 0;
+    };
+    // Any step: an empty one adds nothing and is not visible to the oracle.
+    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    {
+      if (!empty(a, b))
+      {
+        integrateVisible(a, ma, b, mb, m);
+      }
     };
 
     // Empty-space leaping: where sample m lies in an invisible brick, every step to another

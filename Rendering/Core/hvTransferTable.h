@@ -61,6 +61,16 @@ public:
     return this->Entries[i] + w * (this->Entries[i + 1] - this->Entries[i]);
   }
 
+  /// The step opacity of entry(x) alone (the same bits as entry(x).a), for the tests that need
+  /// no colour.
+  float opacity(float x) const
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const float w = x - static_cast<float>(i);
+    const float a0 = this->Entries[i].a;
+    return a0 + w * (this->Entries[i + 1].a - a0);
+  }
+
   /// rgb colour and step opacity at scalar value v; zero where v is not finite.
   glm::vec4 lookup(float v) const
   {
