@@ -108,21 +108,23 @@ public:
       }
       this->Current = &job;
       this->Helpers = helpers;
-      this->Busy = helpers;
       ++this->Generation;
     }
     this->Wake.notify_all();
     job.drain(0);
+    // Every item has been handed out. Close the job to helpers that have not woken up yet (they
+    // would find nothing left) and wait only for those that took part.
     std::unique_lock<std::mutex> lock(this->Mutex);
-    this->Done.wait(lock, [this] { return this->Busy == 0; });
     this->Current = nullptr;
+    this->Done.wait(lock, [this] { return this->Busy == 0; });
     return true;
   }
 
 private:
   ThreadPool() = default;
 
-  /// Pool thread `index`: participant index + 1 of every job that wants more than index + 1.
+  /// Pool thread `index`: participant index + 1 of every job that wants more than index + 1 and
+  /// is still open when the thread wakes up.
   void serve(int index)
   {
     InsideParallelFor = true;
@@ -132,11 +134,12 @@ private:
     {
       this->Wake.wait(lock, [&] { return this->Generation != seen; });
       seen = this->Generation;
-      if (index >= this->Helpers)
-      {
-        continue; // not needed by this job
-      }
       Job* job = this->Current;
+      if (!job || index >= this->Helpers)
+      {
+        continue; // not needed by this job, or it is over
+      }
+      ++this->Busy;
       lock.unlock();
       job->drain(index + 1);
       lock.lock();
@@ -152,9 +155,9 @@ private:
   std::condition_variable Wake;
   std::condition_variable Done;
   std::vector<std::thread> Threads;
-  Job* Current = nullptr;
+  Job* Current = nullptr;     ///< the job helpers may still join; null once it is closed
   int Helpers = 0;            ///< pool threads the current job uses
-  int Busy = 0;               ///< of those, the ones not finished yet
+  int Busy = 0;               ///< of those, the ones that joined and have not finished
   std::uint64_t Generation = 0; ///< one more for every job
 #if HV_PARALLEL_HAS_FORK
   pid_t Owner = getpid();

@@ -527,7 +527,8 @@ BENCHMARK_TEMPLATE(BM_GradientShade, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_GradientShade, std::int16_t);
 BENCHMARK_TEMPLATE(BM_Gradient, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_IntegrateComposite, std::uint8_t);
-BENCHMARK(BM_ParallelForOverhead)->Arg(1)->Arg(2);
+// Wall time: the cost is mostly waiting for (and waking) the other thread.
+BENCHMARK(BM_ParallelForOverhead)->Arg(1)->Arg(2)->UseRealTime();
 // Frames take a large fraction of a second: wall time (the workers are other threads), and the
 // median over repetitions (the machine is noisy).
 BENCHMARK(BM_CastRays)
