@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace hv
@@ -612,23 +613,55 @@ public:
     const float refinement = this->Frame.refinementThreshold;
     const double shift = seg.shift;
     // By value: the hot loop keeps the lattice in registers.
-    auto position = [entryPoint, delta, shift](double m)
-    { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
+    const RayPoints points(entryPoint, delta);
+    auto position = [points, shift](double m) { return points.at((m + 0.5) + shift); };
 
     // A classified point of the ray: its table coordinate (-1 where the scalar is not finite)
     // and the extinction integral up to it.
+    // Also the run of extinction-free table cells that holds it (TransferTable::transparentRun;
+    // -1: none, or not finite): two points of one run make an empty step at once.
     struct Point
     {
       float x = -1.0f;
+      int run = -1;
       double e = 0.0;
     };
     long long samples = 0;
-    auto classify = [&](double m)
+    // The values of lattice samples [bufferStart, bufferStart + 4), sampled four at a time: the
+    // loop walks the lattice, and sampleAlong4 gives each sample's bits (a leap or a piece's
+    // start refills it at its sample; the few samples past a ray's end cost a little work).
+    // (Samples lie in [-1, max / 4]: far from this start, no difference overflows.)
+    long bufferStart = std::numeric_limits<long>::min() / 2;
+    float buffer[4];
+    // Point at sample parameter m: a lattice sample (m a whole number of type long) or any
+    // other (double: a piece's end, a sub-step); field.sample(position(m)) either way, bit for bit.
+    auto classify = [&](auto m)
     {
       ++samples;
+      float value;
+      if constexpr (std::is_integral<decltype(m)>::value)
+      {
+        if (static_cast<unsigned long>(m - bufferStart) >= 4)
+        {
+          bufferStart = m;
+          const double base = static_cast<double>(m);
+          const double t[4] = { (base + 0.5) + shift, ((base + 1.0) + 0.5) + shift,
+            ((base + 2.0) + 0.5) + shift, ((base + 3.0) + 0.5) + shift };
+          field.sampleAlong4(points, t, buffer);
+        }
+        value = buffer[m - bufferStart];
+      }
+      else
+      {
+        value = field.sampleAlong(points, (m + 0.5) + shift);
+      }
       Point q;
-      q.x = table.coordinate(field.sample(position(m)));
-      q.e = q.x < 0.0f ? 0.0 : table.extinctionIntegral(q.x);
+      q.x = table.coordinate(value);
+      if (q.x >= 0.0f)
+      {
+        q.run = table.transparentRun(q.x);
+        q.e = table.extinctionIntegral(q.x, q.run);
+      }
       return q;
     };
 
@@ -698,6 +731,10 @@ public:
     // non-finite, or both finite and transparent() together.
     auto empty = [&](const Point& a, const Point& b)
     {
+      if (a.run == b.run && a.run >= 0)
+      {
+        return true; // (what the test below says, without its reads)
+      }
       return a.x >= 0.0f ? b.x >= 0.0f && transparent(a, b) : !(b.x >= 0.0f);
     };
 
@@ -791,7 +828,7 @@ public:
           endParameter, firstSample);
         continue;
       }
-      Point current = classify(static_cast<double>(firstSample));
+      Point current = classify(firstSample);
       if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
         integrateStep(classify(startParameter), startParameter, current,
@@ -808,7 +845,7 @@ public:
           if (land > m)
           {
             m = land;
-            current = classify(static_cast<double>(m));
+            current = classify(m);
           }
         }
         const double sm = static_cast<double>(m);
@@ -818,7 +855,7 @@ public:
         {
           break;
         }
-        const Point next = classify(mNext);
+        const Point next = mNext == sm + 1.0 ? classify(m + 1) : classify(mNext);
         integrateStep(current, sm, next, mNext, m);
         current = next;
       }

@@ -71,6 +71,17 @@ void TransferTable::build(const float* rgb, const float* opacity, int size, doub
   {
     this->ExtinctCount[i + 1] = this->ExtinctCount[i] + (extinction[i] > 0.0 ? 1 : 0);
   }
+  // Runs of consecutive cells whose two entries have no extinction (numbered in order).
+  this->Runs.assign(size - 1, -1);
+  int runs = 0;
+  for (int i = 0; i + 1 < size; ++i)
+  {
+    if (extinction[i] == 0.0 && extinction[i + 1] == 0.0)
+    {
+      runs += i > 0 && this->Runs[i - 1] >= 0 ? 0 : 1;
+      this->Runs[i] = runs - 1;
+    }
+  }
   this->Low = low;
   this->High = high;
   this->Step = step;

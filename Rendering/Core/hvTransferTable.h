@@ -78,6 +78,26 @@ public:
     return x < 0.0f ? glm::vec4(0.0f) : this->entry(x);
   }
 
+  /// The run of extinction-free cells that holds table coordinate x >= 0 (a cell: [i, i + 1]
+  /// between two entries, both without extinction; a run: consecutive such cells), -1 where x's
+  /// cell has extinction. The extinction integral is constant over a run and no step between
+  /// two values of one run adds anything: equal runs (>= 0) say a step is transparent.
+  int transparentRun(float x) const
+  {
+    return this->Runs[std::min(static_cast<int>(x), this->LastCell)];
+  }
+
+  /// extinctionIntegral(x) (x >= 0), bit for bit, where transparentRun(x) is `run`: over a
+  /// run it is the run's constant (the formula adds exactly zero to its first term there).
+  double extinctionIntegral(float x, int run) const
+  {
+    if (run >= 0)
+    {
+      return this->ExtinctionNodes[std::min(static_cast<int>(x), this->LastCell)].sum;
+    }
+    return this->extinctionIntegral(x);
+  }
+
   /// Integral of the extinction (per world unit) over the table coordinate, from 0 to x >= 0.
   double extinctionIntegral(float x) const
   {
@@ -131,6 +151,7 @@ private:
   std::vector<ExtinctionNode> ExtinctionNodes;
   std::vector<EmissionNode> EmissionNodes;
   std::vector<int> ExtinctCount; ///< entries with extinction > 0 among [0, i)
+  std::vector<int> Runs;         ///< per cell: its run of extinction-free cells, or -1
   double Low = 0.0;
   double High = 1.0;
   double Step = 1.0;

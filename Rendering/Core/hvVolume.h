@@ -250,6 +250,41 @@ struct VolumeView
   glm::dvec3 boxHigh() const { return glm::dvec3(this->dims - 1) + this->boxMargin; }
 };
 
+/// The points e + t d of a ray in double precision, rounded to float where they are sampled:
+/// at(t) is glm::vec3(e + t * d), and atSse2(t) the same three floats in lanes 0-2 (lane 3 zero).
+struct RayPoints
+{
+  glm::dvec3 entry{ 0.0 };
+  glm::dvec3 delta{ 0.0 };
+
+  RayPoints() = default;
+  RayPoints(const glm::dvec3& e, const glm::dvec3& d)
+    : entry(e)
+    , delta(d)
+  {
+#if HV_VOLUME_SSE2
+    this->EntryXY = _mm_set_pd(e.y, e.x);
+    this->DeltaXY = _mm_set_pd(d.y, d.x);
+#endif
+  }
+
+  glm::vec3 at(double t) const { return glm::vec3(this->entry + t * this->delta); }
+
+#if HV_VOLUME_SSE2
+  /// The same operations as at(t) lane by lane (x and y packed, z alone): the same bits.
+  __m128 atSse2(double t) const
+  {
+    const __m128d xy = _mm_add_pd(this->EntryXY, _mm_mul_pd(_mm_set1_pd(t), this->DeltaXY));
+    const __m128d z = _mm_set_sd(this->entry.z + t * this->delta.z);
+    return _mm_movelh_ps(_mm_cvtpd_ps(xy), _mm_cvtsd_ss(_mm_setzero_ps(), z));
+  }
+
+private:
+  __m128d EntryXY = _mm_setzero_pd();
+  __m128d DeltaXY = _mm_setzero_pd();
+#endif
+};
+
 /**
  * A scalar field over a voxel grid, sampled in index space (voxel (i,j,k) at (i,j,k)). Values are
  * trilinearly interpolated; gradients are central differences at the eight grid points around the
@@ -301,6 +336,75 @@ public:
     const Real x01 = lerp<Real>(c[sz], c[sz + 1], w[0]);
     const Real x11 = lerp<Real>(c[sy + sz], c[sy + sz + 1], w[0]);
     return lerp<Real>(lerp<Real>(x00, x10, w[1]), lerp<Real>(x01, x11, w[1]), w[2]);
+  }
+
+  /// sample(points.at(t)), bit for bit: the point of a ray at parameter t, converted to float
+  /// and sampled, without leaving SSE registers on the way.
+  float sampleAlong(const RayPoints& points, double t) const
+  {
+#if HV_VOLUME_SSE2
+    return this->sampleSse2(points.atSse2(t));
+#else
+    return this->sample(points.at(t));
+#endif
+  }
+
+  /// sampleAlong(points, t[k]) for k = 0..3, bit for bit: four points of a ray sampled at once
+  /// (with SSE2 the positions, cells, weights and interpolations of the four share registers,
+  /// one lane each; every lane does the scalar code's operations in its order).
+  void sampleAlong4(const RayPoints& points, const double t[4], float out[4]) const
+  {
+#if HV_VOLUME_SSE2
+    // Positions per axis, lanes = the four points: e + t d in double, then rounded to float.
+    const __m128d t01 = _mm_loadu_pd(t);
+    const __m128d t23 = _mm_loadu_pd(t + 2);
+    auto axis = [&](double e, double d)
+    {
+      const __m128d ev = _mm_set1_pd(e);
+      const __m128d dv = _mm_set1_pd(d);
+      return _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(ev, _mm_mul_pd(t01, dv))),
+        _mm_cvtpd_ps(_mm_add_pd(ev, _mm_mul_pd(t23, dv))));
+    };
+    const __m128 p[3] = { axis(points.entry.x, points.delta.x), axis(points.entry.y, points.delta.y),
+      axis(points.entry.z, points.delta.z) };
+    // locateSse2 per axis.
+    __m128 w[3];
+    alignas(16) std::int32_t cell[3][4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const __m128 x =
+        _mm_min_ps(_mm_set1_ps(this->LastF[a]), _mm_max_ps(_mm_setzero_ps(), p[a]));
+      const __m128i c = _mm_cvttps_epi32(_mm_min_ps(_mm_set1_ps(this->LastCellF[a]), x));
+      w[a] = _mm_sub_ps(x, _mm_cvtepi32_ps(c));
+      _mm_store_si128(reinterpret_cast<__m128i*>(cell[a]), c);
+    }
+    const std::ptrdiff_t sy = this->StrideY;
+    const std::ptrdiff_t sz = this->StrideZ;
+    // Each point's eight corners as sampleSse2 reads them: z0 = c000 c100 c010 c110 and
+    // z1 = c001 c101 c011 c111; then transposed, so that each vector holds one corner of the four.
+    __m128 z0[4];
+    __m128 z1[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const T* c = this->Values + cell[0][k] + cell[1][k] * sy + cell[2][k] * sz;
+      z0[k] = simd::pairs(c, c + sy);
+      z1[k] = simd::pairs(c + sz, c + sy + sz);
+    }
+    _MM_TRANSPOSE4_PS(z0[0], z0[1], z0[2], z0[3]); // c000, c100, c010, c110 of the four points
+    _MM_TRANSPOSE4_PS(z1[0], z1[1], z1[2], z1[3]); // c001, c101, c011, c111
+    const __m128 x00 = simd::lerp(z0[0], z0[1], w[0]);
+    const __m128 x10 = simd::lerp(z0[2], z0[3], w[0]);
+    const __m128 x01 = simd::lerp(z1[0], z1[1], w[0]);
+    const __m128 x11 = simd::lerp(z1[2], z1[3], w[0]);
+    const __m128 y0 = simd::lerp(x00, x10, w[1]);
+    const __m128 y1 = simd::lerp(x01, x11, w[1]);
+    _mm_storeu_ps(out, simd::lerp(y0, y1, w[2]));
+#else
+    for (int k = 0; k < 4; ++k)
+    {
+      out[k] = this->sampleAlong(points, t[k]);
+    }
+#endif
   }
 
   /// Index-space gradient (scalar units per voxel) at p: central differences at the grid points,
@@ -461,12 +565,17 @@ private:
   /// Returns the cell's first voxel; cell and w are written, w as (w0, w1, w2, 0).
   const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
   {
+    return this->locateSse2(_mm_set_ps(0.0f, p.z, p.y, p.x), cell, w);
+  }
+
+  /// locateSse2 of the point (x, y, z, 0) in the lanes of p.
+  const T* locateSse2(__m128 p, int cell[4], __m128& w) const
+  {
     const __m128 last = _mm_loadu_ps(this->LastF);
     const __m128 lastCell = _mm_loadu_ps(this->LastCellF);
     // _mm_max_ps(a, b) is (a > b ? a : b) and _mm_min_ps(a, b) (a < b ? a : b): with these
     // operand orders, std::max(p, 0) and std::min(x, last) exactly.
-    const __m128 x =
-      _mm_min_ps(last, _mm_max_ps(_mm_setzero_ps(), _mm_set_ps(0.0f, p.z, p.y, p.x)));
+    const __m128 x = _mm_min_ps(last, _mm_max_ps(_mm_setzero_ps(), p));
     const __m128i c = _mm_cvttps_epi32(_mm_min_ps(lastCell, x));
     w = _mm_sub_ps(x, _mm_cvtepi32_ps(c));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(cell), c);
@@ -475,6 +584,12 @@ private:
 
   /// sample<float> with SSE2: the same operations in the same order, so the same bits.
   float sampleSse2(const glm::vec3& p) const
+  {
+    return this->sampleSse2(_mm_set_ps(0.0f, p.z, p.y, p.x));
+  }
+
+  /// sampleSse2 at the point (x, y, z, 0) in the lanes of p.
+  float sampleSse2(__m128 p) const
   {
     int cell[4];
     __m128 w;
