@@ -644,10 +644,7 @@ public:
         if (static_cast<unsigned long>(m - bufferStart) >= 4)
         {
           bufferStart = m;
-          const double base = static_cast<double>(m);
-          const double t[4] = { (base + 0.5) + shift, ((base + 1.0) + 0.5) + shift,
-            ((base + 2.0) + 0.5) + shift, ((base + 3.0) + 0.5) + shift };
-          field.sampleAlong4(points, t, buffer);
+          field.sampleLattice4(points, static_cast<double>(m), shift, buffer);
         }
         value = buffer[m - bufferStart];
       }

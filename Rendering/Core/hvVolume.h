@@ -265,6 +265,11 @@ struct RayPoints
 #if HV_VOLUME_SSE2
     this->EntryXY = _mm_set_pd(e.y, e.x);
     this->DeltaXY = _mm_set_pd(d.y, d.x);
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Entry[a] = _mm_set1_pd(e[a]);
+      this->Delta[a] = _mm_set1_pd(d[a]);
+    }
 #endif
   }
 
@@ -279,9 +284,19 @@ struct RayPoints
     return _mm_movelh_ps(_mm_cvtpd_ps(xy), _mm_cvtsd_ss(_mm_setzero_ps(), z));
   }
 
+  /// Axis a of the points at t (two lanes) and u (two lanes): the four coordinates as floats.
+  __m128 axisSse2(int a, __m128d t, __m128d u) const
+  {
+    return _mm_movelh_ps(
+      _mm_cvtpd_ps(_mm_add_pd(this->Entry[a], _mm_mul_pd(t, this->Delta[a]))),
+      _mm_cvtpd_ps(_mm_add_pd(this->Entry[a], _mm_mul_pd(u, this->Delta[a]))));
+  }
+
 private:
   __m128d EntryXY = _mm_setzero_pd();
   __m128d DeltaXY = _mm_setzero_pd();
+  __m128d Entry[3] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() }; ///< per axis, twice
+  __m128d Delta[3] = { _mm_setzero_pd(), _mm_setzero_pd(), _mm_setzero_pd() };
 #endif
 };
 
@@ -304,6 +319,10 @@ public:
     {
       this->LastF[axis] = static_cast<float>(view.dims[axis] - 1);
       this->LastCellF[axis] = static_cast<float>(view.dims[axis] - 2);
+#if HV_VOLUME_SSE2
+      this->LastV[axis] = _mm_set1_ps(this->LastF[axis]);
+      this->LastCellV[axis] = _mm_set1_ps(this->LastCellF[axis]);
+#endif
     }
   }
 
@@ -349,48 +368,68 @@ public:
 #endif
   }
 
-  /// sampleAlong(points, t[k]) for k = 0..3, bit for bit: four points of a ray sampled at once
-  /// (with SSE2 the positions, cells, weights and interpolations of the four share registers,
-  /// one lane each; every lane does the scalar code's operations in its order).
-  void sampleAlong4(const RayPoints& points, const double t[4], float out[4]) const
+  /// sampleAlong(points, ((first + k) + 0.5) + shift) for k = 0..3, bit for bit: four samples
+  /// of a ray's lattice (`first` a whole number) at once. With SSE2 the positions, cells, weights
+  /// and interpolations of the four share registers, one lane each; every lane does the scalar
+  /// code's operations in its order.
+  void sampleLattice4(const RayPoints& points, double first, double shift, float out[4]) const
   {
 #if HV_VOLUME_SSE2
-    // Positions per axis, lanes = the four points: e + t d in double, then rounded to float.
-    const __m128d t01 = _mm_loadu_pd(t);
-    const __m128d t23 = _mm_loadu_pd(t + 2);
-    auto axis = [&](double e, double d)
+    if (this->StrideZ > static_cast<std::ptrdiff_t>(0xffffffffLL))
     {
-      const __m128d ev = _mm_set1_pd(e);
-      const __m128d dv = _mm_set1_pd(d);
-      return _mm_movelh_ps(_mm_cvtpd_ps(_mm_add_pd(ev, _mm_mul_pd(t01, dv))),
-        _mm_cvtpd_ps(_mm_add_pd(ev, _mm_mul_pd(t23, dv))));
-    };
-    const __m128 p[3] = { axis(points.entry.x, points.delta.x), axis(points.entry.y, points.delta.y),
-      axis(points.entry.z, points.delta.z) };
-    // locateSse2 per axis.
+      // Strides beyond 32 bits (a slice of more than 2^32 voxels): one sample at a time.
+      for (int k = 0; k < 4; ++k)
+      {
+        out[k] = this->sampleAlong(points, ((first + k) + 0.5) + shift);
+      }
+      return;
+    }
+    const __m128d half = _mm_set1_pd(0.5);
+    const __m128d phase = _mm_set1_pd(shift);
+    const __m128d base = _mm_set1_pd(first);
+    const __m128d t01 =
+      _mm_add_pd(_mm_add_pd(_mm_add_pd(base, _mm_set_pd(1.0, 0.0)), half), phase);
+    const __m128d t23 =
+      _mm_add_pd(_mm_add_pd(_mm_add_pd(base, _mm_set_pd(3.0, 2.0)), half), phase);
+    // locateSse2 per axis, lanes = the four samples.
     __m128 w[3];
-    alignas(16) std::int32_t cell[3][4];
+    __m128i cell[3];
     for (int a = 0; a < 3; ++a)
     {
-      const __m128 x =
-        _mm_min_ps(_mm_set1_ps(this->LastF[a]), _mm_max_ps(_mm_setzero_ps(), p[a]));
-      const __m128i c = _mm_cvttps_epi32(_mm_min_ps(_mm_set1_ps(this->LastCellF[a]), x));
-      w[a] = _mm_sub_ps(x, _mm_cvtepi32_ps(c));
-      _mm_store_si128(reinterpret_cast<__m128i*>(cell[a]), c);
+      const __m128 x = _mm_min_ps(
+        this->LastV[a], _mm_max_ps(_mm_setzero_ps(), points.axisSse2(a, t01, t23)));
+      cell[a] = _mm_cvttps_epi32(_mm_min_ps(this->LastCellV[a], x));
+      w[a] = _mm_sub_ps(x, _mm_cvtepi32_ps(cell[a]));
     }
+    // The cells' first voxels, i + j sy + k sz, in 64 bits (cells >= 0, strides < 2^32): lanes
+    // 0 and 2, then 1 and 3, of the cells' 32-bit lanes.
+    const __m128i sy2 = _mm_set1_epi64x(static_cast<long long>(this->StrideY));
+    const __m128i sz2 = _mm_set1_epi64x(static_cast<long long>(this->StrideZ));
+    const __m128i low32 = _mm_set1_epi64x(0xffffffffLL);
+    auto offsets = [&](__m128i i, __m128i j, __m128i k)
+    {
+      return _mm_add_epi64(_mm_and_si128(i, low32),
+        _mm_add_epi64(_mm_mul_epu32(j, sy2), _mm_mul_epu32(k, sz2)));
+    };
+    alignas(16) std::int64_t offset[4];
+    const __m128i even = offsets(cell[0], cell[1], cell[2]); // samples 0, 2
+    const __m128i odd = offsets(_mm_srli_epi64(cell[0], 32), _mm_srli_epi64(cell[1], 32),
+      _mm_srli_epi64(cell[2], 32)); // samples 1, 3
+    _mm_store_si128(reinterpret_cast<__m128i*>(offset), _mm_unpacklo_epi64(even, odd));
+    _mm_store_si128(reinterpret_cast<__m128i*>(offset + 2), _mm_unpackhi_epi64(even, odd));
     const std::ptrdiff_t sy = this->StrideY;
     const std::ptrdiff_t sz = this->StrideZ;
-    // Each point's eight corners as sampleSse2 reads them: z0 = c000 c100 c010 c110 and
+    // Each sample's eight corners as sampleSse2 reads them: z0 = c000 c100 c010 c110 and
     // z1 = c001 c101 c011 c111; then transposed, so that each vector holds one corner of the four.
     __m128 z0[4];
     __m128 z1[4];
     for (int k = 0; k < 4; ++k)
     {
-      const T* c = this->Values + cell[0][k] + cell[1][k] * sy + cell[2][k] * sz;
+      const T* c = this->Values + offset[k];
       z0[k] = simd::pairs(c, c + sy);
       z1[k] = simd::pairs(c + sz, c + sy + sz);
     }
-    _MM_TRANSPOSE4_PS(z0[0], z0[1], z0[2], z0[3]); // c000, c100, c010, c110 of the four points
+    _MM_TRANSPOSE4_PS(z0[0], z0[1], z0[2], z0[3]); // c000, c100, c010, c110 of the four
     _MM_TRANSPOSE4_PS(z1[0], z1[1], z1[2], z1[3]); // c001, c101, c011, c111
     const __m128 x00 = simd::lerp(z0[0], z0[1], w[0]);
     const __m128 x10 = simd::lerp(z0[2], z0[3], w[0]);
@@ -402,7 +441,7 @@ public:
 #else
     for (int k = 0; k < 4; ++k)
     {
-      out[k] = this->sampleAlong(points, t[k]);
+      out[k] = this->sampleAlong(points, ((first + k) + 0.5) + shift);
     }
 #endif
   }
@@ -676,6 +715,10 @@ private:
   std::ptrdiff_t StrideZ;
   float LastF[4] = { 0.0f, 0.0f, 0.0f, 0.0f };     ///< dims - 1 per axis, as float
   float LastCellF[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; ///< dims - 2 per axis, as float
+#if HV_VOLUME_SSE2
+  __m128 LastV[3];     ///< LastF[axis] in every lane
+  __m128 LastCellV[3]; ///< LastCellF[axis] in every lane
+#endif
 };
 
 /// Calls f(Field<T>) with the field type matching view.type.

@@ -68,6 +68,29 @@ int checkFastGradient(double scale)
       HV_CHECK_NEAR(fast[axis], definition[axis], 1e-6 * scale);
     }
   }
+  // The ray caster's lattice samples, four at a time (sampleLattice4) and one at a time
+  // (sampleAlong), give sample(points.at(t)) bit for bit, inside the grid and outside it.
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int ray = 0; ray < 200; ++ray)
+  {
+    const glm::dvec3 entry(x(random), y(random), z(random));
+    const glm::dvec3 delta(0.7 * unit(random), 0.7 * unit(random), 0.7 * unit(random));
+    const hv::RayPoints points(entry, delta);
+    const double shift = ray % 2 ? 0.0 : 0.5 * unit(random);
+    for (long first = -1; first < 12; first += 3)
+    {
+      float four[4];
+      field.sampleLattice4(points, static_cast<double>(first), shift, four);
+      for (int k = 0; k < 4; ++k)
+      {
+        const double t = ((static_cast<double>(first) + k) + 0.5) + shift;
+        const float expected = field.sample(points.at(t));
+        const float along = field.sampleAlong(points, t);
+        HV_CHECK(std::memcmp(&four[k], &expected, sizeof(float)) == 0);
+        HV_CHECK(std::memcmp(&along, &expected, sizeof(float)) == 0);
+      }
+    }
+  }
   return failures;
 }
 
