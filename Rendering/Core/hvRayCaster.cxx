@@ -738,7 +738,7 @@ public:
     // One step from point a (at sample parameter ma) to point b (at mb) that is not empty():
     // pre-integrated whole, or in sub-steps of the true field where the opacity changes sharply
     // across it. Out of line: most steps are empty, and the loop over them stays small.
-    auto integrateVisible = [&](const Point& a, double ma, const Point& b, double mb,
+    auto integrateVisible = [&](const Point a, double ma, const Point b, double mb,
                               long m) HV_NOINLINE
     {
       stepStart = samples - 1;
