@@ -628,7 +628,7 @@ public:
     };
     long long samples = 0;
     // The values of lattice samples [bufferStart, bufferStart + 4), sampled four at a time: the
-    // loop walks the lattice, and sampleAlong4 gives each sample's bits (a leap or a piece's
+    // loop walks the lattice, and sampleLattice4 gives each sample's bits (a leap or a piece's
     // start refills it at its sample; the few samples past a ray's end cost a little work).
     // (Samples lie in [-1, max / 4]: far from this start, no difference overflows.)
     long bufferStart = std::numeric_limits<long>::min() / 2;
