@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace hv
@@ -15,6 +16,13 @@ namespace hv
 namespace
 {
 constexpr int TileSize = 16;
+
+// Keeps a rarely taken path (a lambda: after its parameter list) out of the hot loop around it.
+#if defined(__GNUC__)
+#define HV_NOINLINE __attribute__((noinline))
+#else
+#define HV_NOINLINE
+#endif
 
 /// The part of one ray that pass 2 traverses, as world distances along the ray.
 struct Segment
@@ -694,22 +702,53 @@ public:
     const float termination = this->Frame.earlyTerminationOpacity;
     const float refinement = this->Frame.refinementThreshold;
     const double shift = seg.shift;
-    auto position = [&](double m) { return glm::vec3(entryPoint + ((m + 0.5) + shift) * delta); };
+    // By value: the hot loop keeps the lattice in registers.
+    const RayPoints points(entryPoint, delta);
+    auto position = [points, shift](double m) { return points.at((m + 0.5) + shift); };
 
     // A classified point of the ray: its table coordinate (-1 where the scalar is not finite)
     // and the extinction integral up to it.
+    // Also the run of extinction-free table cells that holds it (TransferTable::transparentRun;
+    // -1: none, or not finite): two points of one run make an empty step at once.
     struct Point
     {
       float x = -1.0f;
+      int run = -1;
       double e = 0.0;
     };
     long long samples = 0;
-    auto classify = [&](double m)
+    // The values of lattice samples [bufferStart, bufferStart + 4), sampled four at a time: the
+    // loop walks the lattice, and sampleLattice4 gives each sample's bits (a leap or a piece's
+    // start refills it at its sample; the few samples past a ray's end cost a little work).
+    // (Samples lie in [-1, max / 4]: far from this start, no difference overflows.)
+    long bufferStart = std::numeric_limits<long>::min() / 2;
+    float buffer[4];
+    // Point at sample parameter m: a lattice sample (m a whole number of type long) or any
+    // other (double: a piece's end, a sub-step); field.sample(position(m)) either way, bit for bit.
+    auto classify = [&](auto m)
     {
       ++samples;
+      float value;
+      if constexpr (std::is_integral<decltype(m)>::value)
+      {
+        if (static_cast<unsigned long>(m - bufferStart) >= 4)
+        {
+          bufferStart = m;
+          field.sampleLattice4(points, static_cast<double>(m), shift, buffer);
+        }
+        value = buffer[m - bufferStart];
+      }
+      else
+      {
+        value = field.sampleAlong(points, (m + 0.5) + shift);
+      }
       Point q;
-      q.x = table.coordinate(field.sample(position(m)));
-      q.e = q.x < 0.0f ? 0.0 : table.extinctionIntegral(q.x);
+      q.x = table.coordinate(value);
+      if (q.x >= 0.0f)
+      {
+        q.run = table.transparentRun(q.x);
+        q.e = table.extinctionIntegral(q.x, q.run);
+      }
       return q;
     };
 
@@ -722,7 +761,7 @@ public:
     // True where no value between the two points' has any extinction (the running integral does
     // not grow between two different values, or the one value is transparent).
     auto transparent = [&](const Point& a, const Point& b)
-    { return a.e == b.e && (a.x != b.x || table.entry(a.x).a <= 0.0f); };
+    { return a.e == b.e && (a.x != b.x || table.opacity(a.x) <= 0.0f); };
     Accumulator acc;
     long long firstVisible = -1;
     // Samples taken when the current step began (its end point included), and whether the step
@@ -730,26 +769,20 @@ public:
     long long stepStart = 0;
     bool stepVisible = false;
     long long oracle = 0;
+    // A step that adds something, pre-integrated between two points (at least one finite) that
+    // are not transparent() together: its colour, shaded at p = position(middle).
     auto add = [&](const Point& a, const Point& b, double length, double middle, long m)
     {
       glm::vec4 classified;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
-        if (transparent(a, b))
-        {
-          return;
-        }
         classified = table.integrate(a.x, b.x, a.e, b.e, length);
       }
-      else if (a.x >= 0.0f || b.x >= 0.0f)
+      else
       {
         const Point& finite = a.x >= 0.0f ? a : b;
         length *= 0.5;
         classified = table.integrate(finite.x, finite.x, finite.e, finite.e, length);
-      }
-      else
-      {
-        return;
       }
       if (!(classified.a > 0.0f))
       {
@@ -781,11 +814,25 @@ public:
       firstVisible = firstVisible < 0 ? m : firstVisible;
       stepVisible = true;
     };
+    // Whether the step between two points adds nothing, however it is integrated: both ends
+    // non-finite, or both finite and transparent() together.
+    auto empty = [&](const Point& a, const Point& b)
+    {
+      if (a.run == b.run && a.run >= 0)
+      {
+        return true; // (what the test below says, without its reads)
+      }
+      return a.x >= 0.0f ? b.x >= 0.0f && transparent(a, b) : !(b.x >= 0.0f);
+    };
 
-    // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
-    // in sub-steps of the true field where the opacity changes sharply across it.
-    auto integrateStep =
-      [&](const Point& a, double ma, const Point& b, double mb, long m, double shadeAt)
+    // The kept piece being traversed: where a seam cuts its first or last step, that step is
+    // shaded at the middle of the whole ray's step (PieceSteps::shadingParameter).
+    const PieceSteps* pieceNow = nullptr;
+    // One step from point a (at sample parameter ma) to point b (at mb) that is not empty():
+    // pre-integrated whole, or in sub-steps of the true field where the opacity changes sharply
+    // across it. Out of line: most steps are empty, and the loop over them stays small.
+    auto integrateVisible = [&](const Point a, double ma, const Point b, double mb,
+                              long m) HV_NOINLINE
     {
       stepStart = samples - 1;
       stepVisible = false;
@@ -795,7 +842,7 @@ public:
       // step's colour changes: the pre-integrated colour is the step's mean, without the
       // self-attenuation that makes its front count more (of the order of alpha x the change).
       float change = 0.0f;
-      if (finite && !transparent(a, b))
+      if (finite)
       {
         const glm::vec4 ea = table.entry(a.x);
         const glm::vec4 eb = table.entry(b.x);
@@ -812,15 +859,26 @@ public:
         for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
-          add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+          if (!empty(from, to))
+          {
+            add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+          }
           from = to;
         }
       }
       else
       {
-        add(a, b, step * span, shadeAt, m);
+        add(a, b, step * span, pieceNow->shadingParameter(ma, mb, ma + 0.5 * span), m);
       }
       oracle += stepVisible ? samples - stepStart : 0;
+    };
+    // Any step: an empty one adds nothing and is not visible to the oracle.
+    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    {
+      if (!empty(a, b))
+      {
+        integrateVisible(a, ma, b, mb, m);
+      }
     };
 
     // Empty-space leaping: where sample m lies in an invisible brick, every step to another
@@ -854,21 +912,18 @@ public:
       // material right at a face is integrated up to the face.
       const double startParameter = steps[piece].startParameter;
       const double endParameter = steps[piece].endParameter;
-      const PieceSteps& piecesSteps = steps[piece];
-      if (!piecesSteps.hasSamples())
+      pieceNow = &steps[piece];
+      if (!steps[piece].hasSamples())
       {
         integrateStep(classify(startParameter), startParameter, classify(endParameter),
-          endParameter, firstSample, piecesSteps.shadingParameter(startParameter, endParameter,
-            startParameter + 0.5 * (endParameter - startParameter)));
+          endParameter, firstSample);
         continue;
       }
-      Point current = classify(static_cast<double>(firstSample));
-      if (piecesSteps.partialStart && static_cast<double>(firstSample) > startParameter)
+      Point current = classify(firstSample);
+      if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
-        const double first = static_cast<double>(firstSample);
-        integrateStep(classify(startParameter), startParameter, current, first, firstSample,
-          piecesSteps.shadingParameter(startParameter, first,
-            startParameter + 0.5 * (first - startParameter)));
+        integrateStep(classify(startParameter), startParameter, current,
+          static_cast<double>(firstSample), firstSample);
       }
       long nextCheck = firstSample;
       long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
@@ -881,7 +936,7 @@ public:
           if (land > m)
           {
             m = land;
-            current = classify(static_cast<double>(m));
+            current = classify(m);
           }
         }
         const double sm = static_cast<double>(m);
@@ -891,9 +946,8 @@ public:
         {
           break;
         }
-        const Point next = classify(mNext);
-        integrateStep(
-          current, sm, next, mNext, m, piecesSteps.shadingParameter(sm, mNext, sm + 0.5 * (mNext - sm)));
+        const Point next = mNext == sm + 1.0 ? classify(m + 1) : classify(mNext);
+        integrateStep(current, sm, next, mNext, m);
         current = next;
       }
     }
