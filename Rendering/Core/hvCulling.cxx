@@ -140,6 +140,20 @@ BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int 
   return grid;
 }
 
+void binCoordinates(const ValueBins& bins, const TransferTable& table, float* from, float* to)
+{
+  // The end bins also hold every value beyond the bins' range (ValueBins::bin clamps): they
+  // reach the ends of the table. Two table entries of margin elsewhere: a float trilinear sample
+  // may round a little outside the values it interpolates.
+  const int n = ValueBins::Count;
+  for (int b = 0; b < n; ++b)
+  {
+    from[b] = b == 0 ? 0.0f : table.coordinate(static_cast<float>(bins.binLow(b))) - 2.0f;
+    to[b] = b == n - 1 ? std::numeric_limits<float>::max()
+                       : table.coordinate(static_cast<float>(bins.binHigh(b))) + 2.0f;
+  }
+}
+
 std::vector<std::uint8_t> rangeVisibility(const ValueBins& bins, const TransferTable& table)
 {
   const int n = ValueBins::Count;
@@ -148,17 +162,9 @@ std::vector<std::uint8_t> rangeVisibility(const ValueBins& bins, const TransferT
   {
     return visible;
   }
-  // The end bins also hold every value beyond the bins' range (ValueBins::bin clamps): they
-  // reach the ends of the table. Two table entries of margin elsewhere: a float trilinear sample
-  // may round a little outside the values it interpolates.
   std::vector<float> from(n);
   std::vector<float> to(n);
-  for (int b = 0; b < n; ++b)
-  {
-    from[b] = b == 0 ? 0.0f : table.coordinate(static_cast<float>(bins.binLow(b))) - 2.0f;
-    to[b] = b == n - 1 ? std::numeric_limits<float>::max()
-                       : table.coordinate(static_cast<float>(bins.binHigh(b))) + 2.0f;
-  }
+  binCoordinates(bins, table, from.data(), to.data());
   for (int high = 0; high < n; ++high)
   {
     for (int low = 0; low <= high; ++low)

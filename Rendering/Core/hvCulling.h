@@ -89,6 +89,15 @@ HVRENDERINGCORE_EXPORT BrickGrid computeBrickGrid(const VolumeView& volume, cons
   int coarseSize, int fineSize, int threads);
 
 /**
+ * The table coordinates a float trilinear sample of a value in bin b can take: from[b] to to[b]
+ * (the bin's ends in table coordinates, with a margin of two table entries for the rounding of
+ * float samples; the end bins reach the ends of the table, as they hold every value beyond the
+ * bins' range). A sample in a brick whose bins are [low, high] lies in [from[low], to[high]].
+ */
+HVRENDERINGCORE_EXPORT void binCoordinates(
+  const ValueBins& bins, const TransferTable& table, float* from, float* to);
+
+/**
  * Visibility of every range of bins, entry [highBin * 256 + lowBin]: 1 where a value in
  * [binLow(low), binHigh(high)] has non-zero extinction in `table` (exactly as the ray caster
  * classifies, with a margin of two table entries for the rounding of float samples), 0 where

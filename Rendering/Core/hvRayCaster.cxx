@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+
 namespace hv
 {
 namespace
@@ -127,6 +128,10 @@ public:
     const double range = frame.table->high() - frame.table->low();
     this->GradientMagnitudeScale =
       static_cast<float>(range > 0.0 && spacing > 0.0 ? range / spacing : 1.0);
+    if (frame.bricks && frame.table && !frame.table->empty())
+    {
+      binCoordinates(frame.bricks->bins, *frame.table, this->BinFrom, this->BinTo);
+    }
     const bool extremum = frame.blendMode == BlendMode::MaximumIntensity ||
       frame.blendMode == BlendMode::MinimumIntensity;
     if (extremum && frame.bricks)
@@ -506,7 +511,8 @@ public:
      * The brick of `level` holding the cell of index-space sample position p (as Field::sample
      * locates it): whether it is visible, and the index of the ray's last sample inside it.
      */
-    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible) const
+    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
+      const std::uint8_t** rangeOut = nullptr) const
     {
       const glm::ivec3& dims = this->grid->dims;
       glm::ivec3 brick;
@@ -526,6 +532,10 @@ public:
         }
       }
       const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
+      if (rangeOut)
+      {
+        *rangeOut = range;
+      }
       visible = range[0] <= range[1] &&
         this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
       const double last = std::floor((exit - this->entry) / this->step - 0.5 - this->shift);
@@ -540,27 +550,37 @@ public:
      * samples of the run is transparent, and so is one into a touching invisible brick
      * (`bricksTouch`: no step reaches beyond a touching brick). `position(m)` gives sample m;
      * samples before coarseEnd lie in a visible coarse brick, nextCheck is where to look again;
-     * `leapt` counts the bricks leapt over.
+     * `leapt` counts the bricks leapt over. Where sample m lies in an invisible brick, `run`
+     * says so and gives the bin ranges of the run's first brick (holding m) and last brick
+     * (holding the sample returned).
      */
+    struct Run
+    {
+      bool invisible = false;
+      const std::uint8_t* first = nullptr;
+      const std::uint8_t* last = nullptr;
+    };
     template <typename Position>
     long leap(long m, long endSample, bool bricksTouch, const Position& position,
-      long& coarseEnd, long& nextCheck, long long& leapt) const
+      long& coarseEnd, long& nextCheck, long long& leapt, Run& run) const
     {
       long target = m; // the sample being examined
       long land = m;   // the last sample of the run of invisible bricks so far
+      run.invisible = false;
       for (;;)
       {
         const glm::vec3 p = position(static_cast<double>(target));
         bool visible = true;
         long lastInside = 0;
+        const std::uint8_t* range = nullptr;
         if (target >= coarseEnd)
         {
-          lastInside = this->examine(this->grid->coarse, p, visible);
+          lastInside = this->examine(this->grid->coarse, p, visible, &range);
           coarseEnd = visible ? lastInside + 1 : target;
         }
         if (visible)
         {
-          lastInside = this->examine(this->grid->fine, p, visible);
+          lastInside = this->examine(this->grid->fine, p, visible, &range);
         }
         if (visible || lastInside < target)
         {
@@ -569,6 +589,9 @@ public:
           return target > m ? target - 1 : m;
         }
         ++leapt;
+        run.first = run.invisible ? run.first : range;
+        run.last = range;
+        run.invisible = true;
         land = std::min(lastInside, endSample - 1);
         nextCheck = land + 1;
         if (!bricksTouch || lastInside + 1 >= endSample)
@@ -579,6 +602,23 @@ public:
       }
     }
   };
+
+  /**
+   * Whether every step between table coordinate x (< 0: not finite) and a sample of a brick
+   * whose bins are range[0..1] adds nothing: x is not finite (the step keeps the half next to
+   * the brick's sample, which is transparent), or no table entry between x and the brick's
+   * coordinates has any extinction.
+   */
+  bool transparentWithBins(float x, const std::uint8_t* range) const
+  {
+    if (x < 0.0f)
+    {
+      return true;
+    }
+    const float from = this->BinFrom[range[0]];
+    const float to = this->BinTo[range[1]];
+    return this->Frame.table->transparentBetween(std::min(x, from), std::max(x, to));
+  }
 
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
@@ -769,26 +809,41 @@ public:
           endParameter, firstSample);
         continue;
       }
-      Point current = classify(static_cast<double>(firstSample));
+      // Sample m is taken only where a step needs it: where it lies in an invisible brick
+      // (haveCurrent false), every value it may hold is within that brick's bins (`pending`), and
+      // a step from it to a point whose value is transparent together with those bins adds
+      // nothing; likewise a step into an invisible brick from a point transparent with its bins.
+      Point current;
+      bool haveCurrent = false;
+      const std::uint8_t* pending = nullptr;
       if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
+        current = classify(static_cast<double>(firstSample));
+        haveCurrent = true;
         integrateStep(classify(startParameter), startParameter, current,
           static_cast<double>(firstSample), firstSample);
       }
       long nextCheck = firstSample;
       long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
-      for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+      long m = firstSample;
+      if (leap && !haveCurrent)
       {
-        if (leap && m >= nextCheck)
+        BrickWalk::Run run;
+        const long land = walk.leap(
+          m, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
+        if (run.invisible)
         {
-          const long land = walk.leap(
-            m, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
-          if (land > m)
-          {
-            m = land;
-            current = classify(static_cast<double>(m));
-          }
+          m = land;
+          pending = run.last;
         }
+      }
+      if (!pending && !haveCurrent)
+      {
+        current = classify(static_cast<double>(m));
+        haveCurrent = true;
+      }
+      for (; m < endSample && acc.alpha < termination; ++m)
+      {
         const double sm = static_cast<double>(m);
         const bool last = m + 1 >= endSample;
         const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
@@ -796,9 +851,40 @@ public:
         {
           break;
         }
-        const Point next = classify(mNext);
-        integrateStep(current, sm, next, mNext, m);
-        current = next;
+        // The brick of the step's end, where it is due for a look.
+        BrickWalk::Run run;
+        long land = m + 1;
+        if (leap && !last && m + 1 >= nextCheck)
+        {
+          land = walk.leap(
+            m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
+        }
+        if (run.invisible && haveCurrent && this->transparentWithBins(current.x, run.first))
+        {
+          // The step into the invisible run adds nothing, whatever its end holds.
+          haveCurrent = false;
+        }
+        else
+        {
+          const Point next = classify(mNext);
+          if (haveCurrent)
+          {
+            integrateStep(current, sm, next, mNext, m);
+          }
+          else if (!this->transparentWithBins(next.x, pending))
+          {
+            integrateStep(classify(sm), sm, next, mNext, m);
+          }
+          current = next;
+          haveCurrent = true;
+        }
+        if (run.invisible)
+        {
+          // Leap to the run's last sample; it is taken where the step out of the run needs it.
+          haveCurrent = haveCurrent && land == m + 1;
+          pending = run.last;
+          m = land - 1;
+        }
       }
     }
     stats.samples += samples;
@@ -1226,8 +1312,9 @@ public:
     {
       if (leap && j >= firstSample && j >= nextCheck && j < endSample)
       {
+        BrickWalk::Run run;
         const long land = walk.leap(
-          j, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
+          j, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
         j = std::max(j, land);
       }
       const float xa = table->coordinate(value(j));
@@ -1516,6 +1603,9 @@ private:
   /// Maximum / minimum intensity with bricks: per coarse brick, its most leapable fine brick's
   /// top (bottom) bin.
   std::vector<std::uint8_t> CoarseBest;
+  /// Per value bin of the brick grid, the table coordinates its samples may take (binCoordinates).
+  float BinFrom[ValueBins::Count] = {};
+  float BinTo[ValueBins::Count] = {};
   ShadingParameters ComponentShading[4];   ///< independent components: theirs, likewise
   glm::mat3 ComponentGradientToWorld[4];   ///< independent components: each by its own range
   float ComponentGradientScale[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; ///< as GradientMagnitudeScale
