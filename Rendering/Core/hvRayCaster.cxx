@@ -544,6 +544,20 @@ public:
                            : std::numeric_limits<long>::max() - 1;
     }
 
+    /// The bins of an invisible brick (coarse, or fine) that holds the cell of index-space
+    /// position p, or null where both are visible.
+    const std::uint8_t* invisibleRange(const glm::vec3& p) const
+    {
+      bool visible = true;
+      const std::uint8_t* range = nullptr;
+      this->examine(this->grid->coarse, p, visible, &range);
+      if (visible)
+      {
+        this->examine(this->grid->fine, p, visible, &range);
+      }
+      return visible ? nullptr : range;
+    }
+
     /**
      * The last sample of the run of invisible bricks (coarse, then fine inside a visible coarse
      * one) that holds sample m, or m itself where its brick is visible: every step between two
@@ -618,6 +632,15 @@ public:
     const float from = this->BinFrom[range[0]];
     const float to = this->BinTo[range[1]];
     return this->Frame.table->transparentBetween(std::min(x, from), std::max(x, to));
+  }
+
+  /// Whether every step between a sample of a brick whose bins are a[0..1] and one of a brick
+  /// whose bins are b[0..1] adds nothing (no extinction between their coordinates).
+  bool transparentBins(const std::uint8_t* a, const std::uint8_t* b) const
+  {
+    const float from = std::min(this->BinFrom[a[0]], this->BinFrom[b[0]]);
+    const float to = std::max(this->BinTo[a[1]], this->BinTo[b[1]]);
+    return this->Frame.table->transparentBetween(from, to);
   }
 
   template <typename T>
@@ -851,17 +874,30 @@ public:
         {
           break;
         }
-        // The brick of the step's end, where it is due for a look.
+        // The brick of the step's end, where it is due for a look; the piece's end point, where
+        // the last sample lies in an invisible brick or the end point may.
         BrickWalk::Run run;
         long land = m + 1;
+        const std::uint8_t* endRange = nullptr;
         if (leap && !last && m + 1 >= nextCheck)
         {
           land = walk.leap(
             m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
         }
+        else if (leap && last && (!haveCurrent || m + 1 >= nextCheck))
+        {
+          endRange = walk.invisibleRange(position(mNext));
+        }
         if (run.invisible && haveCurrent && this->transparentWithBins(current.x, run.first))
         {
           // The step into the invisible run adds nothing, whatever its end holds.
+          haveCurrent = false;
+        }
+        else if (endRange &&
+          (haveCurrent ? this->transparentWithBins(current.x, endRange)
+                       : this->transparentBins(pending, endRange)))
+        {
+          // The last step, to the piece's end in an invisible brick, adds nothing.
           haveCurrent = false;
         }
         else
