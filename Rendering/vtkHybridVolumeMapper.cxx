@@ -354,10 +354,10 @@ void vtkHybridVolumeMapper::UpdateVolume(
   }
   if (in.BricksBuildTime == 0 || in.Bricks.coarse.size != this->BrickSize)
   {
-    // Fine bricks of two cells inside the coarse ones where the size allows.
+    // Fine bricks of two cells inside the coarse ones where the size allows, and the cells.
     in.Bricks = hv::computeBrickGrid(in.Data.view,
       hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
-      this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads);
+      this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads, true);
     // Independent components (component 0 is the view): the others' bricks, for pass 1.
     in.ComponentBricks.clear();
     for (int c = 1; in.Data.mainComponent == 0 && c < in.Data.components; ++c)

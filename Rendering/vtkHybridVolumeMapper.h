@@ -432,6 +432,10 @@ public:
    * Pass 2 leaps over the invisible bricks between a ray's first and last hit (a 3D DDA over the
    * brick grid, landing on the ray's own sample lattice: the image does not change). Default on;
    * composite and the intensity modes (each with its own exact rule: see the class description).
+   * Composite rays leap at three levels: the BrickSize bricks, bricks of two cells inside them,
+   * and single cells (one byte per cell: each cell's value bins within its two-cell brick's,
+   * where the step is under a voxel); a ray takes the samples next to a leapt run only where the
+   * step across its border could add something.
    */
   vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);

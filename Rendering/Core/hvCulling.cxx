@@ -89,8 +89,101 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
 }
 }
 
+/// The cell level: per plane of cells, the bins of each cell's finite corners (the lowest and
+/// highest over its four corner columns of two voxels), encoded within its fine brick's bins.
+/// Slabs of planes in parallel; each voxel plane's bins once per slab.
+template <typename T>
+void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, int threads)
+{
+  const glm::ivec3 dims = field.dims();
+  const glm::ivec3 cells = dims - 1;
+  const int f = grid.fine.size;
+  const std::size_t plane = static_cast<std::size_t>(dims.x) * dims.y;
+  // x 16 / span for span 1..256, exactly, by a multiplication: (x * 16 * reciprocal) >> 24 is
+  // floor(x * 16 / span) for x < 256 (the error, under 2^12 / 2^24, never reaches 1 / span).
+  std::uint32_t reciprocal[ValueBins::Count + 1];
+  for (int span = 1; span <= ValueBins::Count; ++span)
+  {
+    reciprocal[span] = static_cast<std::uint32_t>(((1u << 24) + span - 1) / span);
+  }
+  const int slabs = std::min(cells.z, 8 * std::max(threads, 1));
+  parallelFor(slabs, threads,
+    [&](int slab, int)
+    {
+      const int k0 = static_cast<int>(static_cast<long long>(cells.z) * slab / slabs);
+      const int k1 = static_cast<int>(static_cast<long long>(cells.z) * (slab + 1) / slabs);
+      // The bins of voxel planes k and k + 1 (EmptyLow where not finite, for the low side;
+      // EmptyHigh for the high side).
+      std::vector<std::uint8_t> binLow[2] = { std::vector<std::uint8_t>(plane),
+        std::vector<std::uint8_t>(plane) };
+      std::vector<std::uint8_t> binHigh[2] = { std::vector<std::uint8_t>(plane),
+        std::vector<std::uint8_t>(plane) };
+      auto planeBins = [&](int z, int into)
+      {
+        for (int j = 0; j < dims.y; ++j)
+        {
+          for (int i = 0; i < dims.x; ++i)
+          {
+            const float v = field.value(i, j, z);
+            const bool finite = std::isfinite(v);
+            const int b = finite ? bins.bin(v) : 0;
+            const std::size_t at = i + static_cast<std::size_t>(dims.x) * j;
+            binLow[into][at] = static_cast<std::uint8_t>(finite ? b : EmptyLow);
+            binHigh[into][at] = static_cast<std::uint8_t>(finite ? b : EmptyHigh);
+          }
+        }
+      };
+      std::vector<std::uint8_t> low(plane);
+      std::vector<std::uint8_t> high(plane);
+      for (int k = k0; k < k1; ++k)
+      {
+        if (k == k0)
+        {
+          planeBins(k, k % 2);
+        }
+        planeBins(k + 1, (k + 1) % 2);
+        const std::uint8_t* la = binLow[0].data();
+        const std::uint8_t* lb = binLow[1].data();
+        const std::uint8_t* ha = binHigh[0].data();
+        const std::uint8_t* hb = binHigh[1].data();
+        for (std::size_t at = 0; at < plane; ++at)
+        {
+          low[at] = std::min(la[at], lb[at]);
+          high[at] = std::max(ha[at], hb[at]);
+        }
+        for (int j = 0; j < cells.y; ++j)
+        {
+          const std::uint8_t* l0 = &low[static_cast<std::size_t>(dims.x) * j];
+          const std::uint8_t* l1 = l0 + dims.x;
+          const std::uint8_t* h0 = &high[static_cast<std::size_t>(dims.x) * j];
+          const std::uint8_t* h1 = h0 + dims.x;
+          std::uint8_t* out = &grid.cells[grid.cellIndex(glm::ivec3(0, j, k))];
+          for (int bi = 0; bi < grid.fine.bricks.x; ++bi)
+          {
+            const std::uint8_t* fineRange =
+              &grid.fine.ranges[2 * grid.fine.index(glm::ivec3(bi, j / f, k / f))];
+            const int base = fineRange[0];
+            const int span = fineRange[1] - base + 1;
+            const std::uint32_t r = span > 0 ? reciprocal[span] : 0;
+            const int end = std::min((bi + 1) * f, cells.x);
+            for (int i = bi * f; i < end; ++i)
+            {
+              const int lo = std::min(std::min(l0[i], l0[i + 1]), std::min(l1[i], l1[i + 1]));
+              const int hi = std::max(std::max(h0[i], h0[i + 1]), std::max(h1[i], h1[i + 1]));
+              out[i] = lo > hi || span <= 0
+                ? BrickGrid::EmptyCell
+                : static_cast<std::uint8_t>(
+                    ((static_cast<std::uint32_t>(lo - base) * 16u * r) >> 24) << 4 |
+                    ((static_cast<std::uint32_t>(hi - base) * 16u * r) >> 24));
+            }
+          }
+        }
+      }
+    });
+}
+
 BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int coarseSize,
-  int fineSize, int threads)
+  int fineSize, int threads, bool withCells)
 {
   BrickGrid grid;
   grid.bins = bins;
@@ -102,6 +195,12 @@ BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int 
   const glm::ivec3 nf = grid.fine.bricks;
   grid.fine.ranges.assign(2 * static_cast<std::size_t>(nf.x) * nf.y * nf.z, 0);
   dispatchField(volume, [&](const auto& field) { fineRanges(field, bins, grid.fine, threads); });
+  if (withCells && volume.dims.x >= 2 && volume.dims.y >= 2 && volume.dims.z >= 2)
+  {
+    const glm::ivec3 cells = volume.dims - 1;
+    grid.cells.assign(static_cast<std::size_t>(cells.x) * cells.y * cells.z, BrickGrid::EmptyCell);
+    dispatchField(volume, [&](const auto& field) { cellCodes(field, bins, grid, threads); });
+  }
 
   // A coarse brick's voxels are those of the fine bricks inside it.
   grid.coarse.size = c;

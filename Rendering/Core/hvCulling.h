@@ -81,12 +81,64 @@ struct HVRENDERINGCORE_EXPORT BrickGrid
   glm::ivec3 dims{ 0 }; ///< voxels of the volume
   BrickLevel coarse;
   BrickLevel fine; ///< fine.size divides coarse.size
+  /**
+   * Optional third level, the cells themselves (pass 2 leaps over invisible cells inside a
+   * visible fine brick), one byte per cell, x fastest over (dims - 1) cells: the bins of the
+   * cell's finite corners in sixteenths of its fine brick's bins (cellRange decodes them, exactly
+   * where the fine brick spans at most 16 bins, conservatively otherwise). Empty where not asked
+   * for.
+   */
+  std::vector<std::uint8_t> cells;
+
+  bool hasCells() const { return !this->cells.empty(); }
+  std::size_t cellIndex(const glm::ivec3& c) const
+  {
+    return static_cast<std::size_t>(c.x) +
+      static_cast<std::size_t>(this->dims.x - 1) *
+      (static_cast<std::size_t>(c.y) + static_cast<std::size_t>(this->dims.y - 1) * c.z);
+  }
+  /// Bins [range[0], range[1]] that hold every finite corner of cell c (an empty range, low >
+  /// high, where it has none). Needs hasCells().
+  void cellRange(const glm::ivec3& c, std::uint8_t range[2]) const
+  {
+    const std::uint8_t* fineRange = &this->fine.ranges[2 * this->fine.index(c / this->fine.size)];
+    decodeCellRange(this->cells[this->cellIndex(c)], fineRange, range);
+  }
+  /// The code of a cell whose bins are [low, high] (low > high: empty) inside a fine brick whose
+  /// bins are fineRange, and its decoding: a range that holds [low, high].
+  static std::uint8_t encodeCellRange(int low, int high, const std::uint8_t* fineRange)
+  {
+    if (low > high || fineRange[0] > fineRange[1])
+    {
+      return EmptyCell;
+    }
+    const int base = fineRange[0];
+    const int span = fineRange[1] - base + 1;
+    const int lowCode = (low - base) * 16 / span;
+    const int highCode = (high - base) * 16 / span;
+    return static_cast<std::uint8_t>(lowCode << 4 | highCode);
+  }
+  static void decodeCellRange(
+    std::uint8_t code, const std::uint8_t* fineRange, std::uint8_t range[2])
+  {
+    const int base = fineRange[0];
+    const int span = fineRange[1] - base + 1;
+    if (code == EmptyCell || span <= 0)
+    {
+      range[0] = ValueBins::Count - 1;
+      range[1] = 0;
+      return;
+    }
+    range[0] = static_cast<std::uint8_t>(base + ((code >> 4) * span + 15) / 16);
+    range[1] = static_cast<std::uint8_t>(base + (((code & 15) + 1) * span + 15) / 16 - 1);
+  }
+  static constexpr std::uint8_t EmptyCell = 0xF0; ///< low code 15 above high code 0
 };
 
 /// The grid for bricks of coarseSize cells and, inside them, fineSize cells (a divisor of
-/// coarseSize; otherwise fineSize = coarseSize).
+/// coarseSize; otherwise fineSize = coarseSize); with withCells, also the cell level.
 HVRENDERINGCORE_EXPORT BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins,
-  int coarseSize, int fineSize, int threads);
+  int coarseSize, int fineSize, int threads, bool withCells = false);
 
 /**
  * The table coordinates a float trilinear sample of a value in bin b can take: from[b] to to[b]

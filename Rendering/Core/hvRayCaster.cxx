@@ -506,73 +506,100 @@ public:
     double entry = 0.0;
     double step = 1.0;
     double shift = 0.0; ///< the lattice's phase (Segment::shift)
+    bool cells = false; ///< whether to look at the cells inside visible fine bricks
+
+    bool visibleRange(const std::uint8_t* range) const
+    {
+      return range[0] <= range[1] &&
+        this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
+    }
 
     /**
-     * The brick of `level` holding the cell of index-space sample position p (as Field::sample
-     * locates it): whether it is visible, and the index of the ray's last sample inside it.
+     * The brick of `size` cells (`count` per axis) holding the cell of index-space sample
+     * position p (as Field::sample locates it), and the index of the ray's last sample inside it.
      */
-    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
-      const std::uint8_t** rangeOut = nullptr) const
+    long locate(int size, const glm::ivec3& count, const glm::vec3& p, glm::ivec3& brick) const
     {
       const glm::ivec3& dims = this->grid->dims;
-      glm::ivec3 brick;
       double exit = std::numeric_limits<double>::infinity();
       for (int axis = 0; axis < 3; ++axis)
       {
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
         const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
-        brick[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+        brick[axis] = std::min(cell / size, count[axis] - 1);
         const double w = this->inverseDirection[axis];
         if (w != 0.0 && std::isfinite(w))
         {
           // The face the ray leaves through along this axis.
-          const int face = w > 0.0 ? std::min((brick[axis] + 1) * level.size, dims[axis] - 1)
-                                   : brick[axis] * level.size;
+          const int face = w > 0.0 ? std::min((brick[axis] + 1) * size, dims[axis] - 1)
+                                   : brick[axis] * size;
           exit = std::min(exit, (face - this->origin[axis]) * w);
         }
       }
-      const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
-      if (rangeOut)
-      {
-        *rangeOut = range;
-      }
-      visible = range[0] <= range[1] &&
-        this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
       const double last = std::floor((exit - this->entry) / this->step - 0.5 - this->shift);
       // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
       return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
                            : std::numeric_limits<long>::max() - 1;
     }
 
-    /// The bins of an invisible brick (coarse, or fine) that holds the cell of index-space
-    /// position p, or null where both are visible.
-    const std::uint8_t* invisibleRange(const glm::vec3& p) const
+    /**
+     * The brick of `level` holding the cell of p: whether it is visible, its bins (`range`), and
+     * the index of the ray's last sample inside it.
+     */
+    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
+      std::uint8_t range[2]) const
+    {
+      glm::ivec3 brick;
+      const long last = this->locate(level.size, level.bricks, p, brick);
+      const std::uint8_t* r = &level.ranges[2 * level.index(brick)];
+      range[0] = r[0];
+      range[1] = r[1];
+      visible = this->visibleRange(range);
+      return last;
+    }
+
+    /// Likewise for the cell of p (the grid's cell level).
+    long examineCell(const glm::vec3& p, bool& visible, std::uint8_t range[2]) const
+    {
+      glm::ivec3 cell;
+      const long last = this->locate(1, this->grid->dims - 1, p, cell);
+      this->grid->cellRange(cell, range);
+      visible = this->visibleRange(range);
+      return last;
+    }
+
+    /// The bins of an invisible brick (coarse, fine or cell) that holds the cell of index-space
+    /// position p, in `range`; false where all are visible.
+    bool invisibleRange(const glm::vec3& p, std::uint8_t range[2]) const
     {
       bool visible = true;
-      const std::uint8_t* range = nullptr;
-      this->examine(this->grid->coarse, p, visible, &range);
+      this->examine(this->grid->coarse, p, visible, range);
       if (visible)
       {
-        this->examine(this->grid->fine, p, visible, &range);
+        this->examine(this->grid->fine, p, visible, range);
       }
-      return visible ? nullptr : range;
+      if (visible && this->cells)
+      {
+        this->examineCell(p, visible, range);
+      }
+      return !visible;
     }
 
     /**
      * The last sample of the run of invisible bricks (coarse, then fine inside a visible coarse
-     * one) that holds sample m, or m itself where its brick is visible: every step between two
-     * samples of the run is transparent, and so is one into a touching invisible brick
-     * (`bricksTouch`: no step reaches beyond a touching brick). `position(m)` gives sample m;
-     * samples before coarseEnd lie in a visible coarse brick, nextCheck is where to look again;
-     * `leapt` counts the bricks leapt over. Where sample m lies in an invisible brick, `run`
-     * says so and gives the bin ranges of the run's first brick (holding m) and last brick
-     * (holding the sample returned).
+     * one, then cells inside a visible fine one where `cells`) that holds sample m, or m itself
+     * where its brick is visible: every step between two samples of the run is transparent, and
+     * so is one into a touching invisible brick (`bricksTouch`: no step reaches beyond a
+     * touching brick). `position(m)` gives sample m; samples before coarseEnd lie in a visible
+     * coarse brick, nextCheck is where to look again; `leapt` counts the bricks leapt over.
+     * Where sample m lies in an invisible brick, `run` says so and gives the bins of the run's
+     * first brick (holding m) and last brick (holding the sample returned).
      */
     struct Run
     {
       bool invisible = false;
-      const std::uint8_t* first = nullptr;
-      const std::uint8_t* last = nullptr;
+      std::uint8_t first[2] = { 0, 0 };
+      std::uint8_t last[2] = { 0, 0 };
     };
     template <typename Position>
     long leap(long m, long endSample, bool bricksTouch, const Position& position,
@@ -586,15 +613,19 @@ public:
         const glm::vec3 p = position(static_cast<double>(target));
         bool visible = true;
         long lastInside = 0;
-        const std::uint8_t* range = nullptr;
+        std::uint8_t range[2] = { 0, 0 };
         if (target >= coarseEnd)
         {
-          lastInside = this->examine(this->grid->coarse, p, visible, &range);
+          lastInside = this->examine(this->grid->coarse, p, visible, range);
           coarseEnd = visible ? lastInside + 1 : target;
         }
         if (visible)
         {
-          lastInside = this->examine(this->grid->fine, p, visible, &range);
+          lastInside = this->examine(this->grid->fine, p, visible, range);
+        }
+        if (visible && this->cells && lastInside >= target)
+        {
+          lastInside = this->examineCell(p, visible, range);
         }
         if (visible || lastInside < target)
         {
@@ -603,8 +634,13 @@ public:
           return target > m ? target - 1 : m;
         }
         ++leapt;
-        run.first = run.invisible ? run.first : range;
-        run.last = range;
+        if (!run.invisible)
+        {
+          run.first[0] = range[0];
+          run.first[1] = range[1];
+        }
+        run.last[0] = range[0];
+        run.last[1] = range[1];
         run.invisible = true;
         land = std::min(lastInside, endSample - 1);
         nextCheck = land + 1;
@@ -815,6 +851,9 @@ public:
       walk.entry = seg.entry;
       walk.step = step;
       walk.shift = shift;
+      // Cells touch as bricks do where no step reaches a whole cell along any axis.
+      walk.cells = this->Frame.bricks->hasCells() &&
+        std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
     }
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
@@ -838,7 +877,7 @@ public:
       // nothing; likewise a step into an invisible brick from a point transparent with its bins.
       Point current;
       bool haveCurrent = false;
-      const std::uint8_t* pending = nullptr;
+      std::uint8_t pending[2] = { 0, 0 };
       if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
         current = classify(static_cast<double>(firstSample));
@@ -857,10 +896,16 @@ public:
         if (run.invisible)
         {
           m = land;
-          pending = run.last;
+          pending[0] = run.last[0];
+          pending[1] = run.last[1];
+        }
+        haveCurrent = !run.invisible;
+        if (haveCurrent)
+        {
+          current = classify(static_cast<double>(m));
         }
       }
-      if (!pending && !haveCurrent)
+      else if (!haveCurrent)
       {
         current = classify(static_cast<double>(m));
         haveCurrent = true;
@@ -878,7 +923,8 @@ public:
         // the last sample lies in an invisible brick or the end point may.
         BrickWalk::Run run;
         long land = m + 1;
-        const std::uint8_t* endRange = nullptr;
+        std::uint8_t endRange[2] = { 0, 0 };
+        bool endInvisible = false;
         if (leap && !last && m + 1 >= nextCheck)
         {
           land = walk.leap(
@@ -886,14 +932,14 @@ public:
         }
         else if (leap && last && (!haveCurrent || m + 1 >= nextCheck))
         {
-          endRange = walk.invisibleRange(position(mNext));
+          endInvisible = walk.invisibleRange(position(mNext), endRange);
         }
         if (run.invisible && haveCurrent && this->transparentWithBins(current.x, run.first))
         {
           // The step into the invisible run adds nothing, whatever its end holds.
           haveCurrent = false;
         }
-        else if (endRange &&
+        else if (endInvisible &&
           (haveCurrent ? this->transparentWithBins(current.x, endRange)
                        : this->transparentBins(pending, endRange)))
         {
@@ -918,7 +964,8 @@ public:
         {
           // Leap to the run's last sample; it is taken where the step out of the run needs it.
           haveCurrent = haveCurrent && land == m + 1;
-          pending = run.last;
+          pending[0] = run.last[0];
+          pending[1] = run.last[1];
           m = land - 1;
         }
       }
@@ -1548,8 +1595,9 @@ public:
           walk.grid = this->Frame.componentBricks[c];
           walk.rangeVisible = this->Frame.componentRangeVisible[c];
           bool visible = true;
+          std::uint8_t range[2];
           last = std::min(last,
-            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible));
+            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible, range));
           anyVisible = anyVisible || visible;
         }
         if (last < m)

@@ -83,9 +83,12 @@ struct RayCastFrame
 
   /// Empty-space leaping between the bounds (composite mode): the brick grid of the volume and
   /// the visibility of each range of its value bins for this frame's table (rangeVisibility). A
-  /// ray that reaches an invisible brick (coarse, or fine inside a visible coarse one) moves on to
-  /// its last sample inside it: the steps it leaps over are transparent, so the image is the same
-  /// as without leaping. nullptr: no leaping.
+  /// ray that reaches an invisible brick (coarse, or fine inside a visible coarse one, or, where
+  /// the grid has its cell level and no step reaches a whole cell, a cell inside a visible fine
+  /// one) moves on to its last sample inside it: the steps it leaps over are transparent, so the
+  /// image is the same as without leaping. A sample at either end of a run of invisible bricks
+  /// is taken only where the step across the run's border needs it: not where the value on the
+  /// other side and the brick's bins have no extinction between them. nullptr: no leaping.
   const BrickGrid* bricks = nullptr;
   const std::uint8_t* rangeVisible = nullptr;
 

@@ -90,6 +90,123 @@ int TestBrickGrid(int, char*[])
     HV_CHECK(apart == 0);
   }
 
+  // The cell level: every trilinear value in a cell lies within its decoded bins, touching
+  // cells' bins overlap, and a cell of a narrow fine brick keeps its exact bins.
+  {
+    const glm::ivec3 d(19, 14, 11);
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> value(-50.0f, 50.0f);
+    std::vector<float> data(d.x * d.y * d.z);
+    for (float& v : data)
+      v = value(random);
+    // A smooth corner (narrow ranges) and a non-finite voxel.
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+          data[i + d.x * (j + d.y * k)] = 0.5f * (i + j + k);
+    data[10 + d.x * (7 + d.y * 5)] = std::numeric_limits<float>::quiet_NaN();
+    const hv::VolumeView fv{ data.data(), hv::ScalarType::Float32, d };
+    const hv::Field<float> field(fv);
+    const hv::ValueBins fb(-50.0, 50.0);
+    HV_CHECK(!hv::computeBrickGrid(fv, fb, 4, 2, 2).hasCells());
+    const hv::BrickGrid g = hv::computeBrickGrid(fv, fb, 4, 2, 2, true);
+    HV_CHECK(g.cells.size() == static_cast<std::size_t>(d.x - 1) * (d.y - 1) * (d.z - 1));
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    int outside = 0;
+    int apart = 0;
+    int wider = 0;
+    for (int n = 0; n < 20000; ++n)
+    {
+      const glm::ivec3 c(static_cast<int>(unit(random) * (d.x - 1)),
+        static_cast<int>(unit(random) * (d.y - 1)), static_cast<int>(unit(random) * (d.z - 1)));
+      std::uint8_t range[2];
+      g.cellRange(c, range);
+      const glm::vec3 p(glm::dvec3(c) + glm::dvec3(unit(random), unit(random), unit(random)));
+      const float v = field.sample(p);
+      if (std::isfinite(v))
+      {
+        const int bin = fb.bin(v);
+        outside += (bin < range[0] || bin > range[1]) ? 1 : 0;
+      }
+      const glm::ivec3 t = glm::clamp(c + glm::ivec3(static_cast<int>(unit(random) * 3) - 1,
+                                        static_cast<int>(unit(random) * 3) - 1,
+                                        static_cast<int>(unit(random) * 3) - 1),
+        glm::ivec3(0), d - 2);
+      std::uint8_t other[2];
+      g.cellRange(t, other);
+      const bool finite = std::isfinite(field.sample(p)) && std::isfinite(field.sample(glm::vec3(t)));
+      apart += (finite && (other[1] < range[0] || other[0] > range[1])) ? 1 : 0;
+      // Within the fine brick's bins; exactly the corners' bins where they span at most 16.
+      const std::uint8_t* fine = &g.fine.ranges[2 * g.fine.index(c / g.fine.size)];
+      if (range[0] <= range[1] && (range[0] < fine[0] || range[1] > fine[1]))
+      {
+        ++wider;
+      }
+      if (fine[1] - fine[0] < 16)
+      {
+        int lo = 255;
+        int hi = 0;
+        for (int corner = 0; corner < 8; ++corner)
+        {
+          const float x = data[(c.x + (corner & 1)) +
+            d.x * ((c.y + (corner >> 1 & 1)) + d.y * (c.z + (corner >> 2)))];
+          if (std::isfinite(x))
+          {
+            lo = std::min(lo, fb.bin(x));
+            hi = std::max(hi, fb.bin(x));
+          }
+        }
+        wider += lo <= hi && (range[0] != lo || range[1] != hi) ? 1 : 0;
+      }
+    }
+    HV_CHECK(outside == 0);
+    HV_CHECK(apart == 0);
+    HV_CHECK(wider == 0);
+    // Every cell's code is the encoding of its corners' bins.
+    int miscoded = 0;
+    for (int k = 0; k + 1 < d.z; ++k)
+      for (int j = 0; j + 1 < d.y; ++j)
+        for (int i = 0; i + 1 < d.x; ++i)
+        {
+          int lo = 255;
+          int hi = 0;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            const float x =
+              data[(i + (corner & 1)) + d.x * ((j + (corner >> 1 & 1)) + d.y * (k + (corner >> 2)))];
+            if (std::isfinite(x))
+            {
+              lo = std::min(lo, fb.bin(x));
+              hi = std::max(hi, fb.bin(x));
+            }
+          }
+          const glm::ivec3 c(i, j, k);
+          const std::uint8_t* fine = &g.fine.ranges[2 * g.fine.index(c / g.fine.size)];
+          miscoded += g.cells[g.cellIndex(c)] != hv::BrickGrid::encodeCellRange(lo, hi, fine) ? 1 : 0;
+        }
+    HV_CHECK(miscoded == 0);
+    // The code holds every range of bins inside every fine brick's bins, and an empty one.
+    int lost = 0;
+    for (int low = 0; low < 256; low += 3)
+      for (int high = low; high < 256; high += 5)
+        for (int a = low; a <= high; a += 7)
+          for (int b = a; b <= high; b += 4)
+          {
+            const std::uint8_t fine[2] = { static_cast<std::uint8_t>(low),
+              static_cast<std::uint8_t>(high) };
+            std::uint8_t decoded[2];
+            hv::BrickGrid::decodeCellRange(
+              hv::BrickGrid::encodeCellRange(a, b, fine), fine, decoded);
+            lost += (decoded[0] > a || decoded[1] < b || decoded[0] < low || decoded[1] > high) ? 1 : 0;
+            lost += (high - low < 16 && (decoded[0] != a || decoded[1] != b)) ? 1 : 0;
+          }
+    HV_CHECK(lost == 0);
+    const std::uint8_t fine[2] = { 3, 40 };
+    std::uint8_t decoded[2];
+    hv::BrickGrid::decodeCellRange(hv::BrickGrid::encodeCellRange(9, 8, fine), fine, decoded);
+    HV_CHECK(decoded[0] > decoded[1]);
+  }
+
   // A brick of non-finite voxels only is empty; finite neighbours are not affected.
   {
     const glm::ivec3 d(17, 3, 3);

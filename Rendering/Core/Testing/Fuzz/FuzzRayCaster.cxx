@@ -1474,7 +1474,7 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   {
     watchdog.begin("brickVisibility");
     grid = hv::computeBrickGrid(c.frame.volume, hv::ValueBins(c.volume.finiteLow, c.volume.finiteHigh),
-      c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
+      c.brickSize * c.fineBricks, c.brickSize, c.brickThreads, true);
     visible = c.frame.blendMode == hv::BlendMode::AverageIntensity
       ? hv::averageRangeVisibility(grid.bins, c.intensity)
       : hv::rangeVisibility(grid.bins, c.table);
@@ -1597,9 +1597,47 @@ void checkBricks(const Case& c, Watchdog& watchdog, Failures& failures, double& 
   const hv::ValueBins bins(c.volume.finiteLow, c.volume.finiteHigh);
   watchdog.begin("computeBrickGrid");
   const hv::BrickGrid grid = hv::computeBrickGrid(
-    c.frame.volume, bins, c.brickSize * c.fineBricks, c.brickSize, c.brickThreads);
+    c.frame.volume, bins, c.brickSize * c.fineBricks, c.brickSize, c.brickThreads, true);
   seconds = std::max(seconds, watchdog.end());
   const glm::ivec3 dims = c.volume.dims;
+  // The cell level: every finite corner of a cell within its decoded bins.
+  if (glm::all(glm::greaterThanEqual(dims, glm::ivec3(2))))
+  {
+    const glm::ivec3 cells = dims - 1;
+    if (grid.cells.size() != static_cast<std::size_t>(cells.x) * cells.y * cells.z)
+    {
+      failures.add("computeBrickGrid: " + std::to_string(grid.cells.size()) + " cell codes for " +
+        std::to_string(cells.x) + "x" + std::to_string(cells.y) + "x" + std::to_string(cells.z) +
+        " cells");
+      return;
+    }
+    for (int k = 0; k < cells.z; ++k)
+      for (int j = 0; j < cells.y; ++j)
+        for (int i = 0; i < cells.x; ++i)
+        {
+          std::uint8_t range[2];
+          grid.cellRange(glm::ivec3(i, j, k), range);
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            const double v = c.volume.at(i + (corner & 1), j + (corner >> 1 & 1), k + (corner >> 2));
+            if (!std::isfinite(v))
+            {
+              continue;
+            }
+            const int bin = bins.bin(static_cast<float>(v));
+            if (bin < range[0] || bin > range[1])
+            {
+              std::ostringstream s;
+              s.precision(9);
+              s << "computeBrickGrid: corner " << corner << " = " << v << " of cell (" << i << ", "
+                << j << ", " << k << ") in bin " << bin << " outside its cell bins ["
+                << int(range[0]) << ", " << int(range[1]) << "]";
+              failures.add(s.str());
+              return;
+            }
+          }
+        }
+  }
   for (const hv::BrickLevel* level : { &grid.fine, &grid.coarse })
   {
     const int b = level->size;
