@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 namespace hv
 {
@@ -91,7 +92,8 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
 
 /// The cell level: per plane of cells, the bins of each cell's finite corners (the lowest and
 /// highest over its four corner columns of two voxels), encoded within its fine brick's bins.
-/// Slabs of planes in parallel; each voxel plane's bins once per slab.
+/// Slabs of planes in parallel; each voxel plane's bins once per slab (8- and 16-bit integers
+/// through a table of every value's bin).
 template <typename T>
 void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, int threads)
 {
@@ -99,9 +101,22 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
   const glm::ivec3 cells = dims - 1;
   const int f = grid.fine.size;
   const std::size_t plane = static_cast<std::size_t>(dims.x) * dims.y;
-  // x 16 / span for span 1..256, exactly, by a multiplication: (x * 16 * reciprocal) >> 24 is
-  // floor(x * 16 / span) for x < 256 (the error, under 2^12 / 2^24, never reaches 1 / span).
-  std::uint32_t reciprocal[ValueBins::Count + 1];
+  constexpr bool small = std::is_integral<T>::value && sizeof(T) <= 2;
+  std::vector<std::uint8_t> binOf;
+  if (small)
+  {
+    const long lowest = static_cast<long>(std::numeric_limits<T>::min());
+    const long count = static_cast<long>(std::numeric_limits<T>::max()) - lowest + 1;
+    binOf.resize(static_cast<std::size_t>(count));
+    for (long v = 0; v < count; ++v)
+    {
+      binOf[static_cast<std::size_t>(v)] =
+        static_cast<std::uint8_t>(bins.bin(static_cast<float>(static_cast<T>(v + lowest))));
+    }
+  }
+  // x 16 / span for span 1..256, exactly, by a multiplication: (x 16 reciprocal) >> 24 is
+  // floor(x 16 / span) for 0 <= x < span (the error, under 2^12 / 2^24, never reaches 1 / span).
+  std::uint32_t reciprocal[ValueBins::Count + 1] = {};
   for (int span = 1; span <= ValueBins::Count; ++span)
   {
     reciprocal[span] = static_cast<std::uint32_t>(((1u << 24) + span - 1) / span);
@@ -112,29 +127,42 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
     {
       const int k0 = static_cast<int>(static_cast<long long>(cells.z) * slab / slabs);
       const int k1 = static_cast<int>(static_cast<long long>(cells.z) * (slab + 1) / slabs);
-      // The bins of voxel planes k and k + 1 (EmptyLow where not finite, for the low side;
-      // EmptyHigh for the high side).
+      // The bins of voxel planes k and k + 1 (EmptyLow on the low side and EmptyHigh on the
+      // high side where not finite).
       std::vector<std::uint8_t> binLow[2] = { std::vector<std::uint8_t>(plane),
         std::vector<std::uint8_t>(plane) };
       std::vector<std::uint8_t> binHigh[2] = { std::vector<std::uint8_t>(plane),
         std::vector<std::uint8_t>(plane) };
       auto planeBins = [&](int z, int into)
       {
+        std::uint8_t* lo = binLow[into].data();
+        std::uint8_t* hi = binHigh[into].data();
         for (int j = 0; j < dims.y; ++j)
         {
           for (int i = 0; i < dims.x; ++i)
           {
-            const float v = field.value(i, j, z);
-            const bool finite = std::isfinite(v);
-            const int b = finite ? bins.bin(v) : 0;
             const std::size_t at = i + static_cast<std::size_t>(dims.x) * j;
-            binLow[into][at] = static_cast<std::uint8_t>(finite ? b : EmptyLow);
-            binHigh[into][at] = static_cast<std::uint8_t>(finite ? b : EmptyHigh);
+            if constexpr (small)
+            {
+              const long v = static_cast<long>(
+                static_cast<T>(field.value(i, j, z))) - static_cast<long>(std::numeric_limits<T>::min());
+              lo[at] = hi[at] = binOf[static_cast<std::size_t>(v)];
+            }
+            else
+            {
+              const float v = field.value(i, j, z);
+              const bool finite = std::isfinite(v);
+              const int b = finite ? bins.bin(v) : 0;
+              lo[at] = static_cast<std::uint8_t>(finite ? b : EmptyLow);
+              hi[at] = static_cast<std::uint8_t>(finite ? b : EmptyHigh);
+            }
           }
         }
       };
       std::vector<std::uint8_t> low(plane);
       std::vector<std::uint8_t> high(plane);
+      std::vector<std::uint8_t> cellLow(static_cast<std::size_t>(cells.x));
+      std::vector<std::uint8_t> cellHigh(cellLow.size());
       for (int k = k0; k < k1; ++k)
       {
         if (k == k0)
@@ -157,19 +185,24 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
           const std::uint8_t* l1 = l0 + dims.x;
           const std::uint8_t* h0 = &high[static_cast<std::size_t>(dims.x) * j];
           const std::uint8_t* h1 = h0 + dims.x;
+          for (int i = 0; i < cells.x; ++i)
+          {
+            cellLow[i] = std::min(std::min(l0[i], l0[i + 1]), std::min(l1[i], l1[i + 1]));
+            cellHigh[i] = std::max(std::max(h0[i], h0[i + 1]), std::max(h1[i], h1[i + 1]));
+          }
           std::uint8_t* out = &grid.cells[grid.cellIndex(glm::ivec3(0, j, k))];
+          const std::uint8_t* fineRow =
+            &grid.fine.ranges[2 * grid.fine.index(glm::ivec3(0, j / f, k / f))];
           for (int bi = 0; bi < grid.fine.bricks.x; ++bi)
           {
-            const std::uint8_t* fineRange =
-              &grid.fine.ranges[2 * grid.fine.index(glm::ivec3(bi, j / f, k / f))];
-            const int base = fineRange[0];
-            const int span = fineRange[1] - base + 1;
+            const int base = fineRow[2 * bi];
+            const int span = fineRow[2 * bi + 1] - base + 1;
             const std::uint32_t r = span > 0 ? reciprocal[span] : 0;
             const int end = std::min((bi + 1) * f, cells.x);
             for (int i = bi * f; i < end; ++i)
             {
-              const int lo = std::min(std::min(l0[i], l0[i + 1]), std::min(l1[i], l1[i + 1]));
-              const int hi = std::max(std::max(h0[i], h0[i + 1]), std::max(h1[i], h1[i + 1]));
+              const int lo = cellLow[i];
+              const int hi = cellHigh[i];
               out[i] = lo > hi || span <= 0
                 ? BrickGrid::EmptyCell
                 : static_cast<std::uint8_t>(

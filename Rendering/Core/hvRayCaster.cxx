@@ -11,6 +11,14 @@
 #include <vector>
 
 
+// The per-sample lambdas of the composite ray stay inlined into its loop (GCC and Clang would
+// otherwise outline them as the loop grows, and their hoisted loads with them).
+#if defined(__GNUC__)
+#define HV_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define HV_ALWAYS_INLINE
+#endif
+
 namespace hv
 {
 namespace
@@ -507,6 +515,9 @@ public:
     double step = 1.0;
     double shift = 0.0; ///< the lattice's phase (Segment::shift)
     bool cells = false; ///< whether to look at the cells inside visible fine bricks
+    /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
+    mutable long fineEnd = std::numeric_limits<long>::min();
+    int fineShift = -1; ///< log2 of the fine bricks' size where it is a power of two
 
     bool visibleRange(const std::uint8_t* range) const
     {
@@ -568,6 +579,22 @@ public:
       return last;
     }
 
+    /// Whether the cell of p is visible (its bins in `range`), without the ray's exit from it.
+    bool cellVisible(const glm::vec3& p, std::uint8_t range[2]) const
+    {
+      const glm::ivec3& dims = this->grid->dims;
+      glm::ivec3 cell;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+        cell[axis] = std::min(static_cast<int>(x), dims[axis] - 2);
+      }
+      const glm::ivec3 fine = this->fineShift >= 0 ? cell >> this->fineShift : cell / this->grid->fine.size;
+      BrickGrid::decodeCellRange(this->grid->cells[this->grid->cellIndex(cell)],
+        &this->grid->fine.ranges[2 * this->grid->fine.index(fine)], range);
+      return this->visibleRange(range);
+    }
+
     /// The bins of an invisible brick (coarse, fine or cell) that holds the cell of index-space
     /// position p, in `range`; false where all are visible.
     bool invisibleRange(const glm::vec3& p, std::uint8_t range[2]) const
@@ -603,8 +630,9 @@ public:
     };
     template <typename Position>
     long leap(long m, long endSample, bool bricksTouch, const Position& position,
-      long& coarseEnd, long& nextCheck, long long& leapt, Run& run) const
+      long& coarseEnd, long& nextCheck, long long& leapt, Run& run, bool lookAtCells = true) const
     {
+      const bool cellsNow = this->cells && lookAtCells;
       long target = m; // the sample being examined
       long land = m;   // the last sample of the run of invisible bricks so far
       run.invisible = false;
@@ -619,12 +647,24 @@ public:
           lastInside = this->examine(this->grid->coarse, p, visible, range);
           coarseEnd = visible ? lastInside + 1 : target;
         }
-        if (visible)
+        if (visible && this->cells && target < this->fineEnd)
+        {
+          lastInside = this->fineEnd - 1; // still in the visible fine brick looked at before
+        }
+        else if (visible)
         {
           lastInside = this->examine(this->grid->fine, p, visible, range);
+          this->fineEnd = visible && this->cells ? lastInside + 1 : target;
         }
-        if (visible && this->cells && lastInside >= target)
+        if (visible && cellsNow && lastInside >= target)
         {
+          // A visible cell: look again at the next sample (cheaper than the ray's exit from the
+          // cell); an invisible one: its last sample.
+          if (this->cellVisible(p, range))
+          {
+            nextCheck = target + 1;
+            return target > m ? target - 1 : m;
+          }
           lastInside = this->examineCell(p, visible, range);
         }
         if (visible || lastInside < target)
@@ -713,7 +753,7 @@ public:
       double e = 0.0;
     };
     long long samples = 0;
-    auto classify = [&](double m)
+    auto classify = [&](double m) HV_ALWAYS_INLINE
     {
       ++samples;
       Point q;
@@ -793,7 +833,7 @@ public:
 
     // One step from point a (at sample parameter ma) to point b (at mb): pre-integrated whole, or
     // in sub-steps of the true field where the opacity changes sharply across it.
-    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m)
+    auto integrateStep = [&](const Point& a, double ma, const Point& b, double mb, long m) HV_ALWAYS_INLINE
     {
       stepStart = samples - 1;
       stepVisible = false;
@@ -854,6 +894,11 @@ public:
       // Cells touch as bricks do where no step reaches a whole cell along any axis.
       walk.cells = this->Frame.bricks->hasCells() &&
         std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
+      const int fineSize = this->Frame.bricks->fine.size;
+      for (int shift = 0; shift < 30 && walk.fineShift < 0; ++shift)
+      {
+        walk.fineShift = (1 << shift) == fineSize ? shift : -1;
+      }
     }
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
@@ -927,8 +972,11 @@ public:
         bool endInvisible = false;
         if (leap && !last && m + 1 >= nextCheck)
         {
-          land = walk.leap(
-            m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
+          // The cells are looked at in transparent stretches only: after a step that added
+          // something, the next cells are most likely visible too, and looking costs more than
+          // the samples it would save.
+          land = walk.leap(m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck,
+            stats.bricksLeapt, run, !stepVisible);
         }
         else if (leap && last && (!haveCurrent || m + 1 >= nextCheck))
         {
@@ -949,13 +997,15 @@ public:
         else
         {
           const Point next = classify(mNext);
-          if (haveCurrent)
+          // Where sample m was not taken, the step needs it unless it adds nothing anyway.
+          const bool needed = haveCurrent || !this->transparentWithBins(next.x, pending);
+          if (!haveCurrent && needed)
+          {
+            current = classify(sm);
+          }
+          if (needed)
           {
             integrateStep(current, sm, next, mNext, m);
-          }
-          else if (!this->transparentWithBins(next.x, pending))
-          {
-            integrateStep(classify(sm), sm, next, mNext, m);
           }
           current = next;
           haveCurrent = true;

@@ -1,10 +1,17 @@
 // The brick grid of empty-space skipping is conservative: every trilinear value in a brick lies
 // within the brick's bins, and touching bricks' ranges overlap; visibility follows the table
 // exactly; the faces bound the visible region; the range-opacity table takes the largest bin
-// opacity.
+// opacity; composite leaping at every level (coarse, fine, cells) is bit-identical to no
+// leaping, the cells taking fewer samples where the step is under a cell and none otherwise.
 #include "hvCulling.h"
+#include "hvRayCaster.h"
 #include "hvTestCheck.h"
 #include "hvTransferTable.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cstring>
+#include <iostream>
 
 #include <cmath>
 #include <cstdint>
@@ -12,9 +19,101 @@
 #include <random>
 #include <vector>
 
-int TestBrickGrid(int, char*[])
+namespace
+{
+/// Composite rays through blobs (a steep and a smooth transfer function, a step under a cell and
+/// one over it, with jitter): without leaping, leaping over coarse and fine bricks, and over the
+/// cells too.
+int compositeLeapLevels()
 {
   int failures = 0;
+  const int n = 36;
+  std::vector<std::uint8_t> values(n * n * n);
+  const glm::dvec3 centres[3] = { { 9, 11, 26 }, { 25, 22, 10 }, { 18, 27, 20 } };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        double v = 0.0;
+        for (const glm::dvec3& c : centres)
+        {
+          const double r = glm::length(glm::dvec3(i, j, k) - c);
+          v += 250.0 * std::exp(-r * r / 14.0);
+        }
+        values[i + n * (j + n * k)] = static_cast<std::uint8_t>(std::min(v, 255.0));
+      }
+  const hv::VolumeView view{ values.data(), hv::ScalarType::UInt8, { n, n, n } };
+  const hv::ValueBins bins(0.0, 255.0);
+  const hv::BrickGrid bricks = hv::computeBrickGrid(view, bins, 8, 2, 2);
+  const hv::BrickGrid cells = hv::computeBrickGrid(view, bins, 8, 2, 2, true);
+  HV_CHECK(!bricks.hasCells() && cells.hasCells());
+  const glm::dmat4 camera =
+    glm::lookAt(glm::dvec3(65, 50, 55), glm::dvec3(18, 18, 18), glm::dvec3(0, 0, 1));
+  const int size = 48;
+  for (int tf = 0; tf < 2; ++tf)
+  {
+    for (double step : { 0.5, 2.0 })
+    {
+      for (bool jitter : { false, true })
+      {
+        const int table = 256;
+        std::vector<float> rgb(3 * table);
+        std::vector<float> alpha(table);
+        for (int i = 0; i < table; ++i)
+        {
+          rgb[3 * i] = i / 255.0f;
+          rgb[3 * i + 1] = 1.0f - i / 255.0f;
+          rgb[3 * i + 2] = 0.5f;
+          // Steep: a surface at 120; smooth: a ramp from 60 to 200.
+          alpha[i] = tf == 0 ? (i < 120 ? 0.0f : 1.0f)
+                             : std::min(std::max((i - 60.0f) / 140.0f, 0.0f), 1.0f) * 0.3f;
+        }
+        hv::TransferTable t;
+        t.build(rgb.data(), alpha.data(), table, 0.0, 255.0, step, 1.0);
+        const std::vector<std::uint8_t> visible = hv::rangeVisibility(bins, t);
+        hv::RayCastFrame frame;
+        frame.volume = view;
+        frame.worldToNdc = glm::perspective(glm::radians(35.0), 1.0, 5.0, 200.0) * camera;
+        frame.width = frame.height = size;
+        frame.table = &t;
+        frame.sampleDistance = step;
+        frame.jitter = jitter;
+        frame.threads = 2;
+        std::vector<float> plain(4 * size * size);
+        std::vector<float> coarse(plain.size());
+        std::vector<float> fine(plain.size());
+        const hv::RayCastStatistics full = hv::castRays(frame, plain.data());
+        frame.rangeVisible = visible.data();
+        frame.bricks = &bricks;
+        const hv::RayCastStatistics two = hv::castRays(frame, coarse.data());
+        frame.bricks = &cells;
+        const hv::RayCastStatistics three = hv::castRays(frame, fine.data());
+        std::cout << (tf == 0 ? "steep" : "smooth") << " step " << step
+                  << (jitter ? " jittered" : "") << ": samples " << full.samples
+                  << " without leaping, " << two.samples << " bricks, " << three.samples
+                  << " bricks and cells; oracle " << full.oracleSamples << "\n";
+        HV_CHECK(std::memcmp(plain.data(), coarse.data(), sizeof(float) * plain.size()) == 0);
+        HV_CHECK(std::memcmp(plain.data(), fine.data(), sizeof(float) * plain.size()) == 0);
+        HV_CHECK(two.samples < full.samples);
+        HV_CHECK(step < 1.0 ? three.samples < two.samples : three.samples == two.samples);
+        HV_CHECK(three.samples >= full.oracleSamples);
+        HV_CHECK(full.oracleSamples == two.oracleSamples && two.oracleSamples == three.oracleSamples);
+        float largest = 0.0f;
+        for (float v : plain)
+        {
+          largest = std::max(largest, v);
+        }
+        HV_CHECK(largest > 0.01f); // the view sees something
+      }
+    }
+  }
+  return failures;
+}
+}
+
+int TestBrickGrid(int, char*[])
+{
+  int failures = compositeLeapLevels();
   const glm::ivec3 dims(9, 7, 5);
   std::vector<std::uint8_t> values(dims.x * dims.y * dims.z, 0);
   // One bright voxel at (4, 3, 2).
@@ -179,6 +278,48 @@ int TestBrickGrid(int, char*[])
               lo = std::min(lo, fb.bin(x));
               hi = std::max(hi, fb.bin(x));
             }
+          }
+          const glm::ivec3 c(i, j, k);
+          const std::uint8_t* fine = &g.fine.ranges[2 * g.fine.index(c / g.fine.size)];
+          miscoded += g.cells[g.cellIndex(c)] != hv::BrickGrid::encodeCellRange(lo, hi, fine) ? 1 : 0;
+        }
+    HV_CHECK(miscoded == 0);
+  }
+
+  // The same codes from 8- and 16-bit integers (their bins through a table of every value's).
+  for (int bits : { 8, 16 })
+  {
+    const glm::ivec3 d(13, 10, 9);
+    std::mt19937 random(bits);
+    std::vector<std::uint8_t> small(d.x * d.y * d.z);
+    std::vector<std::uint16_t> wide(small.size());
+    for (std::size_t at = 0; at < small.size(); ++at)
+    {
+      // Smooth in part (narrow fine bricks), random elsewhere.
+      const int i = static_cast<int>(at % d.x);
+      const std::uint32_t v = i < 6 ? 20u * i + 3u : random();
+      small[at] = static_cast<std::uint8_t>(v);
+      wide[at] = static_cast<std::uint16_t>(bits == 8 ? v & 255u : v * 37u);
+    }
+    const hv::VolumeView view = bits == 8
+      ? hv::VolumeView{ small.data(), hv::ScalarType::UInt8, d }
+      : hv::VolumeView{ wide.data(), hv::ScalarType::UInt16, d };
+    const hv::ValueBins vb(bits == 8 ? 10.0 : 100.0, bits == 8 ? 200.0 : 60000.0);
+    const hv::BrickGrid g = hv::computeBrickGrid(view, vb, 4, 2, 1, true);
+    int miscoded = 0;
+    for (int k = 0; k + 1 < d.z; ++k)
+      for (int j = 0; j + 1 < d.y; ++j)
+        for (int i = 0; i + 1 < d.x; ++i)
+        {
+          int lo = 255;
+          int hi = 0;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            const std::size_t at =
+              (i + (corner & 1)) + d.x * ((j + (corner >> 1 & 1)) + d.y * (k + (corner >> 2)));
+            const float x = bits == 8 ? small[at] : wide[at];
+            lo = std::min(lo, vb.bin(x));
+            hi = std::max(hi, vb.bin(x));
           }
           const glm::ivec3 c(i, j, k);
           const std::uint8_t* fine = &g.fine.ranges[2 * g.fine.index(c / g.fine.size)];
