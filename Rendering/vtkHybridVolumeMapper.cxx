@@ -155,6 +155,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   std::vector<std::vector<std::uint8_t>> ComponentLeapVisible; // per component, as LeapVisible
   vtkTimeStamp BricksBuilt;
   vtkMTimeType BricksBuildTime = 0;
+  bool BricksWithCells = false; ///< whether Bricks has its cell level
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
   std::vector<std::uint8_t> PassOneVisible; // per coarse brick
   // Intensity modes: whether any fine brick could ever be leapt (where none can, the checks
@@ -352,12 +353,16 @@ void vtkHybridVolumeMapper::UpdateVolume(
                       << ": they are rendered as empty space.");
     }
   }
-  if (in.BricksBuildTime == 0 || in.Bricks.coarse.size != this->BrickSize)
+  // The cell level serves empty-space leaping only: built once leaping is on, kept after.
+  const bool withCells = this->UseEmptySpaceLeaping != 0;
+  if (in.BricksBuildTime == 0 || in.Bricks.coarse.size != this->BrickSize ||
+    (withCells && !in.BricksWithCells))
   {
     // Fine bricks of two cells inside the coarse ones where the size allows, and the cells.
     in.Bricks = hv::computeBrickGrid(in.Data.view,
       hv::ValueBins(in.Data.scalarRange[0], in.Data.scalarRange[1]), this->BrickSize,
-      this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads, true);
+      this->BrickSize % 2 == 0 ? 2 : this->BrickSize, this->NumberOfThreads, withCells);
+    in.BricksWithCells = withCells;
     // Independent components (component 0 is the view): the others' bricks, for pass 1.
     in.ComponentBricks.clear();
     for (int c = 1; in.Data.mainComponent == 0 && c < in.Data.components; ++c)

@@ -93,14 +93,20 @@ void fineRanges(const Field<T>& field, const ValueBins& bins, BrickLevel& level,
 /// The cell level: per plane of cells, the bins of each cell's finite corners (the lowest and
 /// highest over its four corner columns of two voxels), encoded within its fine brick's bins.
 /// Slabs of planes in parallel; each voxel plane's bins once per slab (8- and 16-bit integers
-/// through a table of every value's bin).
+/// through a table of every value's bin). Loop bounds and pointers are locals: byte stores may
+/// alias anything, and would make the compiler reload them at every store.
 template <typename T>
-void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, int threads)
+void cellCodes(const T* values, const glm::ivec3 dims, const ValueBins& bins, BrickGrid& grid,
+  int threads)
 {
-  const glm::ivec3 dims = field.dims();
-  const glm::ivec3 cells = dims - 1;
+  const int nx = dims.x;
+  const int ny = dims.y;
+  const int cx = dims.x - 1;
+  const int cy = dims.y - 1;
+  const int cz = dims.z - 1;
   const int f = grid.fine.size;
-  const std::size_t plane = static_cast<std::size_t>(dims.x) * dims.y;
+  const int fineBricksX = grid.fine.bricks.x;
+  const std::size_t plane = static_cast<std::size_t>(nx) * ny;
   constexpr bool small = std::is_integral<T>::value && sizeof(T) <= 2;
   std::vector<std::uint8_t> binOf;
   if (small)
@@ -114,6 +120,7 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
         static_cast<std::uint8_t>(bins.bin(static_cast<float>(static_cast<T>(v + lowest))));
     }
   }
+  const std::uint8_t* binTable = binOf.data();
   // x 16 / span for span 1..256, exactly, by a multiplication: (x 16 reciprocal) >> 24 is
   // floor(x 16 / span) for 0 <= x < span (the error, under 2^12 / 2^24, never reaches 1 / span).
   std::uint32_t reciprocal[ValueBins::Count + 1] = {};
@@ -121,48 +128,47 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
   {
     reciprocal[span] = static_cast<std::uint32_t>(((1u << 24) + span - 1) / span);
   }
-  const int slabs = std::min(cells.z, 8 * std::max(threads, 1));
+  std::uint8_t* const codes = grid.cells.data();
+  const std::uint8_t* const fineRanges = grid.fine.ranges.data();
+  const int slabs = std::min(cz, 8 * std::max(threads, 1));
   parallelFor(slabs, threads,
-    [&](int slab, int)
+    [&, codes, fineRanges, binTable](int slab, int)
     {
-      const int k0 = static_cast<int>(static_cast<long long>(cells.z) * slab / slabs);
-      const int k1 = static_cast<int>(static_cast<long long>(cells.z) * (slab + 1) / slabs);
+      const int k0 = static_cast<int>(static_cast<long long>(cz) * slab / slabs);
+      const int k1 = static_cast<int>(static_cast<long long>(cz) * (slab + 1) / slabs);
       // The bins of voxel planes k and k + 1 (EmptyLow on the low side and EmptyHigh on the
       // high side where not finite).
-      std::vector<std::uint8_t> binLow[2] = { std::vector<std::uint8_t>(plane),
-        std::vector<std::uint8_t>(plane) };
-      std::vector<std::uint8_t> binHigh[2] = { std::vector<std::uint8_t>(plane),
-        std::vector<std::uint8_t>(plane) };
+      std::vector<std::uint8_t> buffer(6 * plane + 2 * static_cast<std::size_t>(cx));
+      std::uint8_t* binLow[2] = { buffer.data(), buffer.data() + plane };
+      std::uint8_t* binHigh[2] = { buffer.data() + 2 * plane, buffer.data() + 3 * plane };
+      std::uint8_t* const low = buffer.data() + 4 * plane;
+      std::uint8_t* const high = buffer.data() + 5 * plane;
+      std::uint8_t* const cellLow = buffer.data() + 6 * plane;
+      std::uint8_t* const cellHigh = cellLow + cx;
       auto planeBins = [&](int z, int into)
       {
-        std::uint8_t* lo = binLow[into].data();
-        std::uint8_t* hi = binHigh[into].data();
-        for (int j = 0; j < dims.y; ++j)
+        const T* in = values + plane * static_cast<std::size_t>(z);
+        std::uint8_t* const lo = binLow[into];
+        std::uint8_t* const hi = binHigh[into];
+        for (std::size_t at = 0; at < plane; ++at)
         {
-          for (int i = 0; i < dims.x; ++i)
+          if constexpr (small)
           {
-            const std::size_t at = i + static_cast<std::size_t>(dims.x) * j;
-            if constexpr (small)
-            {
-              const long v = static_cast<long>(
-                static_cast<T>(field.value(i, j, z))) - static_cast<long>(std::numeric_limits<T>::min());
-              lo[at] = hi[at] = binOf[static_cast<std::size_t>(v)];
-            }
-            else
-            {
-              const float v = field.value(i, j, z);
-              const bool finite = std::isfinite(v);
-              const int b = finite ? bins.bin(v) : 0;
-              lo[at] = static_cast<std::uint8_t>(finite ? b : EmptyLow);
-              hi[at] = static_cast<std::uint8_t>(finite ? b : EmptyHigh);
-            }
+            const std::uint8_t b = binTable[static_cast<std::size_t>(
+              static_cast<long>(in[at]) - static_cast<long>(std::numeric_limits<T>::min()))];
+            lo[at] = b;
+            hi[at] = b;
+          }
+          else
+          {
+            const float v = static_cast<float>(in[at]);
+            const bool finite = std::isfinite(v);
+            const int b = finite ? bins.bin(v) : 0;
+            lo[at] = static_cast<std::uint8_t>(finite ? b : EmptyLow);
+            hi[at] = static_cast<std::uint8_t>(finite ? b : EmptyHigh);
           }
         }
       };
-      std::vector<std::uint8_t> low(plane);
-      std::vector<std::uint8_t> high(plane);
-      std::vector<std::uint8_t> cellLow(static_cast<std::size_t>(cells.x));
-      std::vector<std::uint8_t> cellHigh(cellLow.size());
       for (int k = k0; k < k1; ++k)
       {
         if (k == k0)
@@ -170,35 +176,37 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
           planeBins(k, k % 2);
         }
         planeBins(k + 1, (k + 1) % 2);
-        const std::uint8_t* la = binLow[0].data();
-        const std::uint8_t* lb = binLow[1].data();
-        const std::uint8_t* ha = binHigh[0].data();
-        const std::uint8_t* hb = binHigh[1].data();
+        const std::uint8_t* const la = binLow[0];
+        const std::uint8_t* const lb = binLow[1];
+        const std::uint8_t* const ha = binHigh[0];
+        const std::uint8_t* const hb = binHigh[1];
         for (std::size_t at = 0; at < plane; ++at)
         {
           low[at] = std::min(la[at], lb[at]);
           high[at] = std::max(ha[at], hb[at]);
         }
-        for (int j = 0; j < cells.y; ++j)
+        const int fk = k / f;
+        for (int j = 0; j < cy; ++j)
         {
-          const std::uint8_t* l0 = &low[static_cast<std::size_t>(dims.x) * j];
-          const std::uint8_t* l1 = l0 + dims.x;
-          const std::uint8_t* h0 = &high[static_cast<std::size_t>(dims.x) * j];
-          const std::uint8_t* h1 = h0 + dims.x;
-          for (int i = 0; i < cells.x; ++i)
+          const std::uint8_t* const l0 = low + static_cast<std::size_t>(nx) * j;
+          const std::uint8_t* const l1 = l0 + nx;
+          const std::uint8_t* const h0 = high + static_cast<std::size_t>(nx) * j;
+          const std::uint8_t* const h1 = h0 + nx;
+          for (int i = 0; i < cx; ++i)
           {
             cellLow[i] = std::min(std::min(l0[i], l0[i + 1]), std::min(l1[i], l1[i + 1]));
             cellHigh[i] = std::max(std::max(h0[i], h0[i + 1]), std::max(h1[i], h1[i + 1]));
           }
-          std::uint8_t* out = &grid.cells[grid.cellIndex(glm::ivec3(0, j, k))];
-          const std::uint8_t* fineRow =
-            &grid.fine.ranges[2 * grid.fine.index(glm::ivec3(0, j / f, k / f))];
-          for (int bi = 0; bi < grid.fine.bricks.x; ++bi)
+          std::uint8_t* const out =
+            codes + static_cast<std::size_t>(cx) * (j + static_cast<std::size_t>(cy) * k);
+          const std::uint8_t* const fineRow =
+            fineRanges + 2 * grid.fine.index(glm::ivec3(0, j / f, fk));
+          for (int bi = 0; bi < fineBricksX; ++bi)
           {
             const int base = fineRow[2 * bi];
             const int span = fineRow[2 * bi + 1] - base + 1;
             const std::uint32_t r = span > 0 ? reciprocal[span] : 0;
-            const int end = std::min((bi + 1) * f, cells.x);
+            const int end = std::min((bi + 1) * f, cx);
             for (int i = bi * f; i < end; ++i)
             {
               const int lo = cellLow[i];
@@ -213,6 +221,13 @@ void cellCodes(const Field<T>& field, const ValueBins& bins, BrickGrid& grid, in
         }
       }
     });
+}
+
+template <typename T>
+void cellCodesOf(
+  const Field<T>&, const VolumeView& volume, const ValueBins& bins, BrickGrid& grid, int threads)
+{
+  cellCodes(static_cast<const T*>(volume.data), volume.dims, bins, grid, threads);
 }
 
 BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int coarseSize,
@@ -232,7 +247,7 @@ BrickGrid computeBrickGrid(const VolumeView& volume, const ValueBins& bins, int 
   {
     const glm::ivec3 cells = volume.dims - 1;
     grid.cells.assign(static_cast<std::size_t>(cells.x) * cells.y * cells.z, BrickGrid::EmptyCell);
-    dispatchField(volume, [&](const auto& field) { cellCodes(field, bins, grid, threads); });
+    dispatchField(volume, [&](const auto& field) { cellCodesOf(field, volume, bins, grid, threads); });
   }
 
   // A coarse brick's voxels are those of the fine bricks inside it.
