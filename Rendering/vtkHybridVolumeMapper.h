@@ -675,8 +675,9 @@ public:
 
   ///@{
   /**
-   * Counts of the last frame: rays cast (pixels whose ray took at least one sample), samples
-   * taken, and their ratio.
+   * Counts of the last frame: rays cast (pixels whose ray has a stretch to traverse between its
+   * bounds; one that leaps over all of it counts too, with no sample), samples taken, and their
+   * ratio.
    */
   vtkGetMacro(LastRaysCast, vtkIdType);
   vtkGetMacro(LastSamples, vtkIdType);

@@ -166,7 +166,7 @@ struct RayCastFrame
 
 struct RayCastStatistics
 {
-  long long raysCast = 0; ///< rays that took at least one step inside their bounds
+  long long raysCast = 0; ///< rays with at least one step inside their bounds (taken or leapt)
   /// Samples taken: trilinear interpolations in composite and the intensity modes; shaded
   /// intersections (one per ray that hits) in iso-surface mode, as the paper's Table 1 counts them.
   long long samples = 0;
