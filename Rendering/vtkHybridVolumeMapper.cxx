@@ -353,10 +353,10 @@ void vtkHybridVolumeMapper::UpdateVolume(
                       << ": they are rendered as empty space.");
     }
   }
-  // The cell level serves empty-space leaping only: built once leaping is on, kept after.
-  const bool withCells = this->UseEmptySpaceLeaping != 0;
+  // The cell level (UseCellLeaping): built with the bricks, dropped with the setting.
+  const bool withCells = this->UseCellLeaping != 0;
   if (in.BricksBuildTime == 0 || in.Bricks.coarse.size != this->BrickSize ||
-    (withCells && !in.BricksWithCells))
+    withCells != in.BricksWithCells)
   {
     // Fine bricks of two cells inside the coarse ones where the size allows, and the cells.
     in.Bricks = hv::computeBrickGrid(in.Data.view,
@@ -1577,6 +1577,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SliceDistance: " << this->SliceDistance << " voxels\n";
   os << indent << "BrickSize: " << this->BrickSize << " cells\n";
   os << indent << "UseEmptySpaceLeaping: " << (this->UseEmptySpaceLeaping ? "On" : "Off") << "\n";
+  os << indent << "UseCellLeaping: " << (this->UseCellLeaping ? "On" : "Off") << "\n";
   os << indent << "CullingFunction: " << this->CullingFunction
      << (this->CullingFunction ? "" : " (the property's scalar opacity)") << "\n";
   os << indent

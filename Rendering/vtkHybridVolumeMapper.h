@@ -432,14 +432,27 @@ public:
    * Pass 2 leaps over the invisible bricks between a ray's first and last hit (a 3D DDA over the
    * brick grid, landing on the ray's own sample lattice: the image does not change). Default on;
    * composite and the intensity modes (each with its own exact rule: see the class description).
-   * Composite rays leap at three levels: the BrickSize bricks, bricks of two cells inside them,
-   * and single cells (one byte per cell: each cell's value bins within its two-cell brick's,
-   * where the step is under a voxel); a ray takes the samples next to a leapt run only where the
-   * step across its border could add something.
+   * Composite rays leap over the BrickSize bricks and bricks of two cells inside them (and the
+   * cells themselves with UseCellLeaping); a ray takes the samples next to a leapt run only where
+   * the step across its border could add something.
    */
   vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkBooleanMacro(UseEmptySpaceLeaping, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Composite rays also leap over single invisible cells inside visible two-cell bricks, where
+   * the step is under a voxel (with UseEmptySpaceLeaping): lossless, and fewer samples (about a
+   * third fewer on thin or steep material), for one byte per cell (each cell's value bins within
+   * its two-cell brick's, built with the bricks: about as long again as they take) and a look at
+   * the cell per sample in transparent stretches, which costs about what the samples it saves
+   * cost here. Default off.
+   */
+  vtkSetMacro(UseCellLeaping, vtkTypeBool);
+  vtkGetMacro(UseCellLeaping, vtkTypeBool);
+  vtkBooleanMacro(UseCellLeaping, vtkTypeBool);
   ///@}
 
   /// What pass 1 draws.
@@ -724,6 +737,7 @@ protected:
   int SliceDistance = 1;
   int BrickSize = 8;
   vtkTypeBool UseEmptySpaceLeaping = 1;
+  vtkTypeBool UseCellLeaping = 0;
   vtkPiecewiseFunction* CullingFunction = nullptr;
   int PassOneMode = BRICK_FACES;
   vtkTypeBool ViewIndependentSampling = 1;

@@ -2,7 +2,8 @@
 // iso-surface mode, under perspective and parallel projection, for several brick sizes, the frame
 // bounded by pass 1's brick faces and leaping over invisible bricks holds the same bits as the
 // frame of the same ray caster run from entry to exit without leaping, with fewer samples; with
-// jittering too (each ray's own shifted lattice), at brick size 8.
+// jittering too (each ray's own shifted lattice), at brick size 8; and leaping over cells too
+// (UseCellLeaping), with fewer samples than over bricks alone.
 #include "hvTestScenes.h"
 
 #include <array>
@@ -24,13 +25,16 @@ int TestHybridVolumeLossless(int argc, char* argv[])
     {
       for (bool parallel : { false, true })
       {
-        for (int run = 0; run < 4; ++run)
+        vtkIdType withoutCells = 0;
+        for (int run = 0; run < 5; ++run)
         {
           const int brickSize = run < 3 ? std::array<int, 3>{ 8, 3, 16 }[run] : 8;
           const bool jitter = run == 3;
+          const bool cells = run == 4;
           vtkNew<vtkHybridVolumeMapper> mapper;
           mapper->SetBrickSize(brickSize);
           mapper->SetUseJittering(jitter);
+          mapper->SetUseCellLeaping(cells);
           const bool iso = std::string(tf) == "iso";
           vtkSmartPointer<vtkVolume> volume =
             hvtest::makeVolume(image, mapper, data, iso ? "steep" : tf);
@@ -49,6 +53,7 @@ int TestHybridVolumeLossless(int argc, char* argv[])
           const int difference = hvtest::maxDifference(frames.full, frames.bounded);
           std::cout << data << " " << tf << (parallel ? " parallel" : " perspective")
                     << " brick size " << brickSize << (jitter ? " jittered" : "")
+                    << (cells ? " cells" : "")
                     << ": max difference " << difference
                     << "/255, samples " << boundedSamples << " bounded vs " << fullSamples
                     << " entry-to-exit\n";
@@ -62,6 +67,14 @@ int TestHybridVolumeLossless(int argc, char* argv[])
           if (iso ? boundedSamples != fullSamples : !(boundedSamples < fullSamples))
           {
             std::cerr << "  unexpected sample counts\n";
+            ++failures;
+          }
+          // Leaping over cells too takes fewer samples than over bricks alone (same lattice).
+          withoutCells = run == 0 ? boundedSamples : withoutCells;
+          if (cells && !iso && !(boundedSamples < withoutCells))
+          {
+            std::cerr << "  cell leaping took " << boundedSamples << " samples, not fewer than "
+                      << withoutCells << "\n";
             ++failures;
           }
         }

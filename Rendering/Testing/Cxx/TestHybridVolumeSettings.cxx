@@ -35,6 +35,7 @@ int TestHybridVolumeSettings(int argc, char* argv[])
       mapper->GetRefinementThreshold() == 1.0 / 16.0 &&
       mapper->GetPassOneMode() == vtkHybridVolumeMapper::BRICK_FACES &&
       mapper->GetBrickSize() == 8 && mapper->GetUseEmptySpaceLeaping() == 1 &&
+      mapper->GetUseCellLeaping() == 0 &&
       mapper->GetViewIndependentSampling() == 1 && mapper->GetPassOneSampleBound() == 0.5 &&
       mapper->GetInteractiveMode() == vtkHybridVolumeMapper::INTERACTIVE_AUTO &&
       mapper->GetInteractiveUpdateRate() == 1.0 &&
@@ -161,6 +162,16 @@ int TestHybridVolumeSettings(int argc, char* argv[])
       hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
     "leaping off: more samples, same image");
   mapper->UseEmptySpaceLeapingOn();
+  mapper->UseCellLeapingOn();
+  window->Render();
+  expect(mapper->GetLastSamples() < referenceSamples &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "cell leaping: fewer samples, same image");
+  mapper->UseCellLeapingOff();
+  window->Render();
+  expect(mapper->GetLastSamples() == referenceSamples &&
+      hvtest::maxDifference(hvtest::readPixels(window), reference) == 0,
+    "cell leaping off again: the samples and the image of the default");
 
   // The paper's own pass 1 (scalar slices) bounds the rays too: fewer samples than entry to exit,
   // nearly the same image on this data (it may miss thin material between slices).
