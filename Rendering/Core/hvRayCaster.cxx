@@ -11,6 +11,15 @@
 #include <type_traits>
 #include <vector>
 
+
+// The per-sample lambdas of the composite ray stay inlined into its loop (GCC and Clang would
+// otherwise outline them as the loop grows, and their hoisted loads with them).
+#if defined(__GNUC__)
+#define HV_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define HV_ALWAYS_INLINE
+#endif
+
 namespace hv
 {
 namespace
@@ -167,6 +176,10 @@ public:
     const double range = frame.table->high() - frame.table->low();
     this->GradientMagnitudeScale =
       static_cast<float>(range > 0.0 && spacing > 0.0 ? range / spacing : 1.0);
+    if (frame.bricks && frame.table && !frame.table->empty())
+    {
+      binCoordinates(frame.bricks->bins, *frame.table, this->BinFrom, this->BinTo);
+    }
     const bool extremum = frame.blendMode == BlendMode::MaximumIntensity ||
       frame.blendMode == BlendMode::MinimumIntensity;
     if (extremum && frame.bricks)
@@ -599,33 +612,39 @@ public:
     double entry = 0.0;
     double step = 1.0;
     double shift = 0.0; ///< the lattice's phase (Segment::shift)
+    bool cells = false; ///< whether to look at the cells inside visible fine bricks
+    /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
+    mutable long fineEnd = std::numeric_limits<long>::min();
+    int fineShift = -1; ///< log2 of the fine bricks' size where it is a power of two
+
+    bool visibleRange(const std::uint8_t* range) const
+    {
+      return range[0] <= range[1] &&
+        this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
+    }
 
     /**
-     * The brick of `level` holding the cell of index-space sample position p (as Field::sample
-     * locates it): whether it is visible, and the index of the ray's last sample inside it.
+     * The brick of `size` cells (`count` per axis) holding the cell of index-space sample
+     * position p (as Field::sample locates it), and the index of the ray's last sample inside it.
      */
-    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible) const
+    long locate(int size, const glm::ivec3& count, const glm::vec3& p, glm::ivec3& brick) const
     {
       const glm::ivec3& dims = this->grid->dims;
-      glm::ivec3 brick;
       double exit = std::numeric_limits<double>::infinity();
       for (int axis = 0; axis < 3; ++axis)
       {
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
         const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
-        brick[axis] = std::min(cell / level.size, level.bricks[axis] - 1);
+        brick[axis] = std::min(cell / size, count[axis] - 1);
         const double w = this->inverseDirection[axis];
         if (w != 0.0 && std::isfinite(w))
         {
           // The face the ray leaves through along this axis.
-          const int face = w > 0.0 ? std::min((brick[axis] + 1) * level.size, dims[axis] - 1)
-                                   : brick[axis] * level.size;
+          const int face = w > 0.0 ? std::min((brick[axis] + 1) * size, dims[axis] - 1)
+                                   : brick[axis] * size;
           exit = std::min(exit, (face - this->origin[axis]) * w);
         }
       }
-      const std::uint8_t* range = &level.ranges[2 * level.index(brick)];
-      visible = range[0] <= range[1] &&
-        this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
       const double last = std::floor((exit - this->entry) / this->step - 0.5 - this->shift);
       // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
       return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
@@ -633,32 +652,118 @@ public:
     }
 
     /**
-     * The last sample of the run of invisible bricks (coarse, then fine inside a visible coarse
-     * one) that holds sample m, or m itself where its brick is visible: every step between two
-     * samples of the run is transparent, and so is one into a touching invisible brick
-     * (`bricksTouch`: no step reaches beyond a touching brick). `position(m)` gives sample m;
-     * samples before coarseEnd lie in a visible coarse brick, nextCheck is where to look again;
-     * `leapt` counts the bricks leapt over.
+     * The brick of `level` holding the cell of p: whether it is visible, its bins (`range`), and
+     * the index of the ray's last sample inside it.
      */
+    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
+      std::uint8_t range[2]) const
+    {
+      glm::ivec3 brick;
+      const long last = this->locate(level.size, level.bricks, p, brick);
+      const std::uint8_t* r = &level.ranges[2 * level.index(brick)];
+      range[0] = r[0];
+      range[1] = r[1];
+      visible = this->visibleRange(range);
+      return last;
+    }
+
+    /// Likewise for the cell of p (the grid's cell level).
+    long examineCell(const glm::vec3& p, bool& visible, std::uint8_t range[2]) const
+    {
+      glm::ivec3 cell;
+      const long last = this->locate(1, this->grid->dims - 1, p, cell);
+      this->grid->cellRange(cell, range);
+      visible = this->visibleRange(range);
+      return last;
+    }
+
+    /// Whether the cell of p is visible (its bins in `range`), without the ray's exit from it.
+    bool cellVisible(const glm::vec3& p, std::uint8_t range[2]) const
+    {
+      const glm::ivec3& dims = this->grid->dims;
+      glm::ivec3 cell;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+        cell[axis] = std::min(static_cast<int>(x), dims[axis] - 2);
+      }
+      const glm::ivec3 fine = this->fineShift >= 0 ? cell >> this->fineShift : cell / this->grid->fine.size;
+      BrickGrid::decodeCellRange(this->grid->cells[this->grid->cellIndex(cell)],
+        &this->grid->fine.ranges[2 * this->grid->fine.index(fine)], range);
+      return this->visibleRange(range);
+    }
+
+    /// The bins of an invisible brick (coarse, fine or cell) that holds the cell of index-space
+    /// position p, in `range`; false where all are visible.
+    bool invisibleRange(const glm::vec3& p, std::uint8_t range[2]) const
+    {
+      bool visible = true;
+      this->examine(this->grid->coarse, p, visible, range);
+      if (visible)
+      {
+        this->examine(this->grid->fine, p, visible, range);
+      }
+      if (visible && this->cells)
+      {
+        this->examineCell(p, visible, range);
+      }
+      return !visible;
+    }
+
+    /**
+     * The last sample of the run of invisible bricks (coarse, then fine inside a visible coarse
+     * one, then cells inside a visible fine one where `cells`) that holds sample m, or m itself
+     * where its brick is visible: every step between two samples of the run is transparent, and
+     * so is one into a touching invisible brick (`bricksTouch`: no step reaches beyond a
+     * touching brick). `position(m)` gives sample m; samples before coarseEnd lie in a visible
+     * coarse brick, nextCheck is where to look again; `leapt` counts the bricks leapt over.
+     * Where sample m lies in an invisible brick, `run` says so and gives the bins of the run's
+     * first brick (holding m) and last brick (holding the sample returned).
+     */
+    struct Run
+    {
+      bool invisible = false;
+      std::uint8_t first[2] = { 0, 0 };
+      std::uint8_t last[2] = { 0, 0 };
+    };
     template <typename Position>
     long leap(long m, long endSample, bool bricksTouch, const Position& position,
-      long& coarseEnd, long& nextCheck, long long& leapt) const
+      long& coarseEnd, long& nextCheck, long long& leapt, Run& run, bool lookAtCells = true) const
     {
+      const bool cellsNow = this->cells && lookAtCells;
       long target = m; // the sample being examined
       long land = m;   // the last sample of the run of invisible bricks so far
+      run.invisible = false;
       for (;;)
       {
         const glm::vec3 p = position(static_cast<double>(target));
         bool visible = true;
         long lastInside = 0;
+        std::uint8_t range[2] = { 0, 0 };
         if (target >= coarseEnd)
         {
-          lastInside = this->examine(this->grid->coarse, p, visible);
+          lastInside = this->examine(this->grid->coarse, p, visible, range);
           coarseEnd = visible ? lastInside + 1 : target;
         }
-        if (visible)
+        if (visible && this->cells && target < this->fineEnd)
         {
-          lastInside = this->examine(this->grid->fine, p, visible);
+          lastInside = this->fineEnd - 1; // still in the visible fine brick looked at before
+        }
+        else if (visible)
+        {
+          lastInside = this->examine(this->grid->fine, p, visible, range);
+          this->fineEnd = visible && this->cells ? lastInside + 1 : target;
+        }
+        if (visible && cellsNow && lastInside >= target)
+        {
+          // A visible cell: look again at the next sample (cheaper than the ray's exit from the
+          // cell); an invisible one: its last sample.
+          if (this->cellVisible(p, range))
+          {
+            nextCheck = target + 1;
+            return target > m ? target - 1 : m;
+          }
+          lastInside = this->examineCell(p, visible, range);
         }
         if (visible || lastInside < target)
         {
@@ -667,6 +772,14 @@ public:
           return target > m ? target - 1 : m;
         }
         ++leapt;
+        if (!run.invisible)
+        {
+          run.first[0] = range[0];
+          run.first[1] = range[1];
+        }
+        run.last[0] = range[0];
+        run.last[1] = range[1];
+        run.invisible = true;
         land = std::min(lastInside, endSample - 1);
         nextCheck = land + 1;
         if (!bricksTouch || lastInside + 1 >= endSample)
@@ -677,6 +790,32 @@ public:
       }
     }
   };
+
+  /**
+   * Whether every step between table coordinate x (< 0: not finite) and a sample of a brick
+   * whose bins are range[0..1] adds nothing: x is not finite (the step keeps the half next to
+   * the brick's sample, which is transparent), or no table entry between x and the brick's
+   * coordinates has any extinction.
+   */
+  bool transparentWithBins(float x, const std::uint8_t* range) const
+  {
+    if (x < 0.0f)
+    {
+      return true;
+    }
+    const float from = this->BinFrom[range[0]];
+    const float to = this->BinTo[range[1]];
+    return this->Frame.table->transparentBetween(std::min(x, from), std::max(x, to));
+  }
+
+  /// Whether every step between a sample of a brick whose bins are a[0..1] and one of a brick
+  /// whose bins are b[0..1] adds nothing (no extinction between their coordinates).
+  bool transparentBins(const std::uint8_t* a, const std::uint8_t* b) const
+  {
+    const float from = std::min(this->BinFrom[a[0]], this->BinFrom[b[0]]);
+    const float to = std::max(this->BinTo[a[1]], this->BinTo[b[1]]);
+    return this->Frame.table->transparentBetween(from, to);
+  }
 
   template <typename T>
   void castRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
@@ -725,7 +864,7 @@ public:
     float buffer[4];
     // Point at sample parameter m: a lattice sample (m a whole number of type long) or any
     // other (double: a piece's end, a sub-step); field.sample(position(m)) either way, bit for bit.
-    auto classify = [&](auto m)
+    auto classify = [&](auto m) HV_ALWAYS_INLINE
     {
       ++samples;
       float value;
@@ -901,6 +1040,14 @@ public:
       walk.entry = seg.entry;
       walk.step = step;
       walk.shift = shift;
+      // Cells touch as bricks do where no step reaches a whole cell along any axis.
+      walk.cells = this->Frame.bricks->hasCells() &&
+        std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
+      const int fineSize = this->Frame.bricks->fine.size;
+      for (int shift = 0; shift < 30 && walk.fineShift < 0; ++shift)
+      {
+        walk.fineShift = (1 << shift) == fineSize ? shift : -1;
+      }
     }
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
@@ -919,26 +1066,47 @@ public:
           endParameter, firstSample);
         continue;
       }
-      Point current = classify(firstSample);
+      // Sample m is taken only where a step needs it: where it lies in an invisible brick
+      // (haveCurrent false), every value it may hold is within that brick's bins (`pending`), and
+      // a step from it to a point whose value is transparent together with those bins adds
+      // nothing; likewise a step into an invisible brick from a point transparent with its bins.
+      Point current;
+      bool haveCurrent = false;
+      std::uint8_t pending[2] = { 0, 0 };
       if (steps[piece].partialStart && static_cast<double>(firstSample) > startParameter)
       {
+        current = classify(firstSample);
+        haveCurrent = true;
         integrateStep(classify(startParameter), startParameter, current,
           static_cast<double>(firstSample), firstSample);
       }
       long nextCheck = firstSample;
       long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
-      for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+      long m = firstSample;
+      if (leap && !haveCurrent)
       {
-        if (leap && m >= nextCheck)
+        BrickWalk::Run run;
+        const long land = walk.leap(
+          m, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
+        if (run.invisible)
         {
-          const long land = walk.leap(
-            m, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
-          if (land > m)
-          {
-            m = land;
-            current = classify(m);
-          }
+          m = land;
+          pending[0] = run.last[0];
+          pending[1] = run.last[1];
         }
+        haveCurrent = !run.invisible;
+        if (haveCurrent)
+        {
+          current = classify(m);
+        }
+      }
+      else if (!haveCurrent)
+      {
+        current = classify(m);
+        haveCurrent = true;
+      }
+      for (; m < endSample && acc.alpha < termination; ++m)
+      {
         const double sm = static_cast<double>(m);
         const bool last = m + 1 >= endSample;
         const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
@@ -946,9 +1114,60 @@ public:
         {
           break;
         }
-        const Point next = mNext == sm + 1.0 ? classify(m + 1) : classify(mNext);
-        integrateStep(current, sm, next, mNext, m);
-        current = next;
+        // The brick of the step's end, where it is due for a look; the piece's end point, where
+        // the last sample lies in an invisible brick or the end point may.
+        BrickWalk::Run run;
+        long land = m + 1;
+        std::uint8_t endRange[2] = { 0, 0 };
+        bool endInvisible = false;
+        if (leap && !last && m + 1 >= nextCheck)
+        {
+          // The cells are looked at in transparent stretches only: after a step that added
+          // something, the next cells are most likely visible too, and looking costs more than
+          // the samples it would save.
+          land = walk.leap(m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck,
+            stats.bricksLeapt, run, !stepVisible);
+        }
+        else if (leap && last && (!haveCurrent || m + 1 >= nextCheck))
+        {
+          endInvisible = walk.invisibleRange(position(mNext), endRange);
+        }
+        if (run.invisible && haveCurrent && this->transparentWithBins(current.x, run.first))
+        {
+          // The step into the invisible run adds nothing, whatever its end holds.
+          haveCurrent = false;
+        }
+        else if (endInvisible &&
+          (haveCurrent ? this->transparentWithBins(current.x, endRange)
+                       : this->transparentBins(pending, endRange)))
+        {
+          // The last step, to the piece's end in an invisible brick, adds nothing.
+          haveCurrent = false;
+        }
+        else
+        {
+          const Point next = mNext == sm + 1.0 ? classify(m + 1) : classify(mNext);
+          // Where sample m was not taken, the step needs it unless it adds nothing anyway.
+          const bool needed = haveCurrent || !this->transparentWithBins(next.x, pending);
+          if (!haveCurrent && needed)
+          {
+            current = classify(m);
+          }
+          if (needed)
+          {
+            integrateStep(current, sm, next, mNext, m);
+          }
+          current = next;
+          haveCurrent = true;
+        }
+        if (run.invisible)
+        {
+          // Leap to the run's last sample; it is taken where the step out of the run needs it.
+          haveCurrent = haveCurrent && land == m + 1;
+          pending[0] = run.last[0];
+          pending[1] = run.last[1];
+          m = land - 1;
+        }
       }
     }
     stats.samples += samples;
@@ -1380,8 +1599,9 @@ public:
     {
       if (leap && j >= firstSample && j >= nextCheck && j < endSample)
       {
+        BrickWalk::Run run;
         const long land = walk.leap(
-          j, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt);
+          j, endSample, bricksTouch, position, coarseEnd, nextCheck, stats.bricksLeapt, run);
         j = std::max(j, land);
       }
       const float xa = table->coordinate(value(j));
@@ -1580,8 +1800,9 @@ public:
           walk.grid = this->Frame.componentBricks[c];
           walk.rangeVisible = this->Frame.componentRangeVisible[c];
           bool visible = true;
+          std::uint8_t range[2];
           last = std::min(last,
-            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible));
+            walk.examine(level == 0 ? walk.grid->coarse : walk.grid->fine, p, visible, range));
           anyVisible = anyVisible || visible;
         }
         if (last < m)
@@ -1672,6 +1893,9 @@ private:
   /// Maximum / minimum intensity with bricks: per coarse brick, its most leapable fine brick's
   /// top (bottom) bin.
   std::vector<std::uint8_t> CoarseBest;
+  /// Per value bin of the brick grid, the table coordinates its samples may take (binCoordinates).
+  float BinFrom[ValueBins::Count] = {};
+  float BinTo[ValueBins::Count] = {};
   ShadingParameters ComponentShading[4];   ///< independent components: theirs, likewise
   glm::mat3 ComponentGradientToWorld[4];   ///< independent components: each by its own range
   float ComponentGradientScale[4] = { 1.0f, 1.0f, 1.0f, 1.0f }; ///< as GradientMagnitudeScale
