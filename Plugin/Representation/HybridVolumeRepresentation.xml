@@ -91,6 +91,14 @@
         <BooleanDomain name="bool" />
         <Documentation>Whether rays leap over the invisible bricks between their first and last hit (the image does not change).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="HybridVolumeUseCellLeaping"
+                           label="Cell Leaping"
+                           command="SetHybridVolumeUseCellLeaping"
+                           number_of_elements="1"
+                           default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>Whether rays also leap over single invisible cells inside visible bricks: fewer samples, the same image, a byte per cell and a longer first frame.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="HybridVolumeLastPassOneTime"
                            command="GetHybridVolumeLastPassOneTime"
                            information_only="1">
@@ -196,6 +204,7 @@
             <Property name="HybridVolumeNumberOfThreads" />
             <Property name="HybridVolumeBrickSize" />
             <Property name="HybridVolumeUseEmptySpaceLeaping" />
+            <Property name="HybridVolumeUseCellLeaping" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

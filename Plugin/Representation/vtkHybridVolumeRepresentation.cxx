@@ -245,6 +245,11 @@ void vtkHybridVolumeRepresentation::SetHybridVolumeUseEmptySpaceLeaping(int use)
   this->GetHybridVolumeMapper()->SetUseEmptySpaceLeaping(use);
 }
 
+void vtkHybridVolumeRepresentation::SetHybridVolumeUseCellLeaping(int use)
+{
+  this->GetHybridVolumeMapper()->SetUseCellLeaping(use);
+}
+
 //------------------------------------------------------------------------------
 double vtkHybridVolumeRepresentation::GetHybridVolumeLastPassOneTime()
 {
@@ -310,6 +315,7 @@ int vtkHybridVolumeRepresentation::GetHybridVolumeLastFrameReused()
 void vtkHybridVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "GhostLevels: " << this->GhostLevels << "\n";
   os << indent << "Kept statistics: total " << this->Kept.TotalTime << " s, pass 1 "
      << this->Kept.PassOneTime << " s, rays " << this->Kept.RayCastTime << " s, "
      << this->Kept.RaysCast << " rays, " << this->Kept.Samples << " samples\n";

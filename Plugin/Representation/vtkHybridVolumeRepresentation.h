@@ -55,6 +55,7 @@ public:
   void SetHybridVolumeNumberOfThreads(int threads);
   void SetHybridVolumeBrickSize(int size);
   void SetHybridVolumeUseEmptySpaceLeaping(int use);
+  void SetHybridVolumeUseCellLeaping(int use);
   ///@}
 
   ///@{

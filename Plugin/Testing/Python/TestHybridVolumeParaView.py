@@ -65,6 +65,7 @@ settings = [
     ("HybridVolumeNumberOfThreads", 2, "GetNumberOfThreads", 2),
     ("HybridVolumeBrickSize", 4, "GetBrickSize", 4),
     ("HybridVolumeUseEmptySpaceLeaping", 0, "GetUseEmptySpaceLeaping", 0),
+    ("HybridVolumeUseCellLeaping", 1, "GetUseCellLeaping", 1),
 ]
 # The properties' defaults are the mapper's own defaults.
 fresh = hybridvolume.vtkHybridVolumeMapper()
