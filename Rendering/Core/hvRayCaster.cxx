@@ -170,6 +170,7 @@ public:
     , GradientOpacity(
         frame.gradientOpacity && !frame.gradientOpacity->empty() ? frame.gradientOpacity : nullptr)
   {
+    this->SkipUnhitPixels = this->boundsCloseEveryRay();
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
     // |grad f| in scalar units per world unit from the normalised gradient's length.
     const double spacing = smallestSpacing(frame.indexToWorld);
@@ -362,6 +363,45 @@ public:
     }
   }
 
+  /// Whether applyBounds closes both ends of every ray (SkipUnhitPixels): brick-face bounds, and
+  /// every corner of the volume's box grown by the faces' margin strictly between the near and
+  /// far planes in eye depth (rays run from the near plane to the far one).
+  bool boundsCloseEveryRay() const
+  {
+    const PassOneBounds& b = this->Frame.bounds;
+    if (!this->Frame.usePassOneBounds || b.stackAxis >= 0 || !b.firstHitEyeDepth ||
+      !b.lastHitEyeDepth || this->Frame.width <= 0 || this->Frame.height <= 0)
+    {
+      return false;
+    }
+    auto eyeDepth = [&](const glm::dvec3& x)
+    { return glm::dot(glm::dvec3(b.eyeDepthPlane), x) + b.eyeDepthPlane.w; };
+    const int cx = this->Frame.width / 2;
+    const int cy = this->Frame.height / 2;
+    const double nearDepth = eyeDepth(this->View.unproject(cx, cy, 0.0));
+    const double farDepth = eyeDepth(this->View.unproject(cx, cy, 1.0));
+    if (!(farDepth > nearDepth) || !std::isfinite(nearDepth) || !std::isfinite(farDepth))
+    {
+      return false;
+    }
+    // A margin of a millionth of the depth range for the rounding of the rays' clipping.
+    const double margin = 1e-6 * (farDepth - nearDepth);
+    const glm::dvec3 grow(b.faceMargin);
+    const glm::dvec3 low = this->BoxLow - grow;
+    const glm::dvec3 high = this->BoxMax + grow;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const glm::dvec3 index(corner & 1 ? high.x : low.x, corner & 2 ? high.y : low.y,
+        corner & 4 ? high.z : low.z);
+      const double depth = eyeDepth(glm::dvec3(this->IndexToWorld * glm::dvec4(index, 1.0)));
+      if (!(depth > nearDepth + margin && depth < farDepth - margin))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   void applyBounds(std::size_t pixel, const Ray& ray, const glm::dvec3& origin,
     const glm::dvec3& indexDirection, double tEnter, double tExit, Segment& seg) const
   {
@@ -455,6 +495,15 @@ public:
         if (hitDistance)
         {
           *hitDistance = -1.0f;
+        }
+        if (this->SkipUnhitPixels)
+        {
+          const std::size_t pixel = static_cast<std::size_t>(py) * this->Frame.width + px;
+          if (!(this->Frame.bounds.firstHitEyeDepth[pixel] <=
+                this->Frame.bounds.lastHitEyeDepth[pixel]))
+          {
+            continue; // pass 1 saw nothing here and no end of the ray is open: no ray
+          }
         }
         const Ray ray = this->View.pixelRay(px, py);
         glm::dvec3 origin;
@@ -1890,6 +1939,10 @@ private:
   glm::dmat4 IndexToWorld;
   const SampledFunction* GradientOpacity; ///< nullptr: none
   float GradientMagnitudeScale = 1.0f;    ///< normalised gradient length to scalar per world unit
+  /// Brick-face bounds with the volume's grown box wholly between the near and far planes: no
+  /// ray starts or ends inside it, so a pixel where pass 1 saw nothing casts no ray whatever
+  /// its segment (applyBounds), and the segment need not be computed.
+  bool SkipUnhitPixels = false;
   /// Maximum / minimum intensity with bricks: per coarse brick, its most leapable fine brick's
   /// top (bottom) bin.
   std::vector<std::uint8_t> CoarseBest;
