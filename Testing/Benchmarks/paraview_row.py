@@ -2,7 +2,7 @@
 """The benchmark's ParaView row alone (hvbench/paraview.py; the full and quick benchmark runs
 measure it too and put it in their report): ParaView's "Volume" against the plugin's "Hybrid
 Volume" under `mpiexec -n N pvbatch`, N = 1 and 2. Prints the medians and writes
-results-paraview/results.md and results.json.
+results.md and results.json in --output-dir (default /tmp/hybridvolume-paraview-row).
 
 Usage (from the repository root, after Scripts/build.sh; needs an X server, e.g. xvfb-run):
   /usr/bin/python3 Testing/Benchmarks/paraview_row.py [--data ../shared/data/mrhead.vti]
@@ -27,7 +27,7 @@ def main():
     parser.add_argument("--cores", type=int, default=len(os.sched_getaffinity(0)))
     parser.add_argument("--build-dir", default=os.path.join(ROOT, "build"))
     parser.add_argument("--work-dir", default="/tmp/hybridvolume-paraview-row")
-    parser.add_argument("--output-dir", default=os.path.join(HERE, "results-paraview"))
+    parser.add_argument("--output-dir", default="/tmp/hybridvolume-paraview-row")
     arguments = parser.parse_args()
     try:
         row = paraview.measure(arguments.data, arguments.size, arguments.frames, arguments.cores,
