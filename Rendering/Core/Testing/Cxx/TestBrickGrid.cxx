@@ -6,6 +6,7 @@
 #include "hvCulling.h"
 #include "hvRayCaster.h"
 #include "hvTestCheck.h"
+#include "hvTestFields.h"
 #include "hvTransferTable.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -28,20 +29,8 @@ int compositeLeapLevels()
 {
   int failures = 0;
   const int n = 36;
-  std::vector<std::uint8_t> values(n * n * n);
-  const glm::dvec3 centres[3] = { { 9, 11, 26 }, { 25, 22, 10 }, { 18, 27, 20 } };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        double v = 0.0;
-        for (const glm::dvec3& c : centres)
-        {
-          const double r = glm::length(glm::dvec3(i, j, k) - c);
-          v += 250.0 * std::exp(-r * r / 14.0);
-        }
-        values[i + n * (j + n * k)] = static_cast<std::uint8_t>(std::min(v, 255.0));
-      }
+  const std::vector<std::uint8_t> values = hvtest::blobField<std::uint8_t>(
+    n, { { 9, 11, 26 }, { 25, 22, 10 }, { 18, 27, 20 } }, 250.0, 14.0, 255.0);
   const hv::VolumeView view{ values.data(), hv::ScalarType::UInt8, { n, n, n } };
   const hv::ValueBins bins(0.0, 255.0);
   const hv::BrickGrid bricks = hv::computeBrickGrid(view, bins, 8, 2, 2);

@@ -13,6 +13,7 @@
 #include "hvRayGeometry.h"
 #include "hvReference.h"
 #include "hvTestCheck.h"
+#include "hvTestFields.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -183,20 +184,8 @@ int leapingIsLossless()
 {
   int failures = 0;
   const int n = 40;
-  std::vector<std::uint16_t> values(n * n * n);
-  const glm::dvec3 centres[3] = { { 10, 12, 30 }, { 28, 25, 12 }, { 20, 30, 22 } };
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        double v = 0.0;
-        for (const glm::dvec3& c : centres)
-        {
-          const double r = glm::length(glm::dvec3(i, j, k) - c);
-          v += 1000.0 * std::exp(-r * r / 18.0);
-        }
-        values[i + n * (j + n * k)] = static_cast<std::uint16_t>(v);
-      }
+  const std::vector<std::uint16_t> values = hvtest::blobField<std::uint16_t>(
+    n, { { 10, 12, 30 }, { 28, 25, 12 }, { 20, 30, 22 } }, 1000.0, 18.0);
   const hv::VolumeView view{ values.data(), hv::ScalarType::UInt16, { n, n, n } };
   auto color = [](double v) { return glm::dvec3(v / 1200.0, 1.0 - v / 1200.0, 0.5); };
   const double step = 0.4;

@@ -6,6 +6,7 @@
 // shades it. Shaded and unshaded, with leaping and without, pieces along each axis, perspective
 // and parallel views.
 #include "hvTestCheck.h"
+#include "hvTestFields.h"
 
 #include "hvCulling.h"
 #include "hvRayCaster.h"
@@ -27,23 +28,10 @@ constexpr int Ghost = 2;  // ghost layers (the plugin's default)
 
 std::vector<std::uint8_t> makeField()
 {
-  std::vector<std::uint8_t> values(N * N * N);
-  // The last one is cut by the face x = N - 1: rays enter its plateau there.
-  const glm::dvec3 centres[4] = { { 8, 9, 20 }, { 19, 17, 8 }, { 14, 22, 15 }, { 26, 12, 15 } };
-  for (int k = 0; k < N; ++k)
-    for (int j = 0; j < N; ++j)
-      for (int i = 0; i < N; ++i)
-      {
-        double v = 0.0;
-        for (const glm::dvec3& c : centres)
-        {
-          const double r = glm::length(glm::dvec3(i, j, k) - c);
-          v += 400.0 * std::exp(-r * r / 30.0);
-        }
-        // Saturated: flat plateaus inside the blobs (zero gradient), steep sides around them.
-        values[i + N * (j + N * k)] = static_cast<std::uint8_t>(std::min(v, 230.0));
-      }
-  return values;
+  // Saturated at 230: flat plateaus inside the blobs (zero gradient), steep sides around them;
+  // the last blob is cut by the face x = N - 1: rays enter its plateau there.
+  return hvtest::blobField<std::uint8_t>(
+    N, { { 8, 9, 20 }, { 19, 17, 8 }, { 14, 22, 15 }, { 26, 12, 15 } }, 400.0, 30.0, 230.0);
 }
 
 void buildTable(double step, hv::TransferTable& table)
