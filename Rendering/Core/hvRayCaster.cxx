@@ -270,11 +270,13 @@ public:
       anchor = std::min(anchor, ownEnter);
       wholeExit = std::max(wholeExit, ownExit);
     }
-    double tEnd = ownExit;
+    // Where opaque geometry already drawn stops the ray (+infinity: nowhere).
+    double opaque = std::numeric_limits<double>::infinity();
     if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
     {
-      tEnd = std::min(tEnd, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
+      opaque = this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]);
     }
+    const double tEnd = std::min(ownExit, opaque);
     seg.entry = anchor;
     seg.start = ownEnter;
     seg.stop = tEnd;
@@ -282,10 +284,6 @@ public:
     seg.seamEnd = piece.enabled && tEnd == ownExit && ownExit < wholeExit;
     seg.seamIn = ownEnter;
     seg.seamOut = ownExit;
-    if (seg.seamStart || seg.seamEnd)
-    {
-      this->seamMiddles(indexOrigin, indexDirection, anchor, wholeExit, pixel, ray, px, py, seg);
-    }
     if (this->Frame.usePassOneBounds)
     {
       this->applyBounds(pixel, ray, indexOrigin, indexDirection, tEnter, tExit, seg);
@@ -293,6 +291,10 @@ public:
     if (!(seg.stop > seg.start))
     {
       return false;
+    }
+    if (seg.seamStart || seg.seamEnd)
+    {
+      this->seamMiddles(indexOrigin, indexDirection, anchor, std::min(wholeExit, opaque), seg);
     }
     // The kept pieces of the whole crossing (whatever the bounds, so that a bounded ray has the
     // pieces of an unbounded one), those that reach into the traversal, cut at its stop.
@@ -318,17 +320,12 @@ public:
   /**
    * The middles of the whole ray's steps that the piece's seams cut (Segment::seamInMiddle,
    * seamOutMiddle): the lattice step holding the seam, cut by the whole ray's ends (its entry
-   * into the whole box at `anchor`, its exit or the opaque depth) and by the kept material
-   * around the seam (cropping, clipping planes), as the one-piece ray cuts it.
+   * into the whole box at `anchor`, and `stop`: its exit or the opaque depth) and by the kept
+   * material around the seam (cropping, clipping planes), as the one-piece ray cuts it.
    */
   void seamMiddles(const glm::dvec3& origin, const glm::dvec3& direction, double anchor,
-    double wholeExit, std::size_t pixel, const Ray& ray, int px, int py, Segment& seg) const
+    double stop, Segment& seg) const
   {
-    double stop = wholeExit;
-    if (this->Frame.sceneDepth && this->Frame.sceneDepth[pixel] < 1.0f)
-    {
-      stop = std::min(stop, this->View.depthToDistance(ray, px, py, this->Frame.sceneDepth[pixel]));
-    }
     KeptInterval kept[IndexKeptRegion::MaxIntervals];
     int keptCount = 1;
     kept[0] = { anchor, stop };
