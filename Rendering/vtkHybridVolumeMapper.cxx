@@ -1108,6 +1108,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.sampleDistance = this->LastSampleDistance;
   frame.earlyTerminationOpacity = static_cast<float>(this->EarlyRayTerminationOpacity);
   frame.refinementThreshold = static_cast<float>(this->RefinementThreshold);
+  frame.shadingPoints = this->ShadingPointsPerStep;
   frame.maxSamplesPerRay = this->MaximumSamplesPerRay;
   frame.threads = this->NumberOfThreads;
   frame.jitter = this->UseJittering != 0;
@@ -1599,6 +1600,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AlphaTestThreshold: " << this->AlphaTestThreshold << "\n";
   os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
   os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";
+  os << indent << "ShadingPointsPerStep: " << this->ShadingPointsPerStep << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads
      << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
   os << indent << "MaximumSamplesPerRay: " << this->MaximumSamplesPerRay << "\n";

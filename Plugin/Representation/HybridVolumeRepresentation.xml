@@ -51,6 +51,14 @@
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>Steps across which the opacity changes by more than this are integrated with sub-steps; 0 turns refinement off.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="HybridVolumeShadingPointsPerStep"
+                           label="Shading Points Per Step"
+                           command="SetHybridVolumeShadingPointsPerStep"
+                           number_of_elements="1"
+                           default_values="2">
+        <IntRangeDomain name="range" min="1" max="2" />
+        <Documentation>Where each step is shaded: 1 at its middle, 2 at its two Gauss points (closer to the exact image, one more gradient per visible step).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="HybridVolumeInteractiveMode"
                            label="Interaction Preview"
                            command="SetHybridVolumeInteractiveMode"
@@ -205,6 +213,7 @@
             <Property name="HybridVolumeBrickSize" />
             <Property name="HybridVolumeUseEmptySpaceLeaping" />
             <Property name="HybridVolumeUseCellLeaping" panel_visibility="advanced" />
+            <Property name="HybridVolumeShadingPointsPerStep" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

@@ -220,6 +220,11 @@ void vtkHybridVolumeRepresentation::SetHybridVolumeRefinementThreshold(double th
   this->GetHybridVolumeMapper()->SetRefinementThreshold(threshold);
 }
 
+void vtkHybridVolumeRepresentation::SetHybridVolumeShadingPointsPerStep(int points)
+{
+  this->GetHybridVolumeMapper()->SetShadingPointsPerStep(points);
+}
+
 void vtkHybridVolumeRepresentation::SetHybridVolumeInteractiveMode(int mode)
 {
   this->GetHybridVolumeMapper()->SetInteractiveMode(mode);

@@ -50,6 +50,7 @@ public:
   void SetHybridVolumeUsePassOneBounds(int use);
   void SetHybridVolumeEarlyRayTerminationOpacity(double opacity);
   void SetHybridVolumeRefinementThreshold(double threshold);
+  void SetHybridVolumeShadingPointsPerStep(int points);
   void SetHybridVolumeInteractiveMode(int mode);
   void SetHybridVolumeInteractiveUpdateRate(double rate);
   void SetHybridVolumeNumberOfThreads(int threads);

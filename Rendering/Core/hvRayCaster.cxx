@@ -59,6 +59,15 @@ struct Segment
   /// step, itself cut where the whole ray's kept material starts or ends inside it).
   double seamInMiddle = 0.0;
   double seamOutMiddle = 0.0;
+  double seamInHalf = 0.0; ///< half those steps' lengths, in sample parameters
+  double seamOutHalf = 0.0;
+};
+
+/// Where a step is shaded: around sample parameter `middle`, over `half` of its length either side.
+struct ShadingSpan
+{
+  double middle = 0.0;
+  double half = 0.0;
 };
 
 /**
@@ -83,6 +92,8 @@ struct PieceSteps
   bool seamEnd = false;   ///< it ends at one
   double seamStartMiddle = 0.0; ///< Segment::seamInMiddle
   double seamEndMiddle = 0.0;   ///< Segment::seamOutMiddle
+  double seamStartHalf = 0.0;   ///< Segment::seamInHalf
+  double seamEndHalf = 0.0;     ///< Segment::seamOutHalf
 
   /// Where the step from parameter `from` to `to` is shaded: `middle` (its own middle), or, for
   /// the part of a step of the whole ray that a seam cuts, the middle of that step.
@@ -97,6 +108,21 @@ struct PieceSteps
       return this->seamEndMiddle;
     }
     return middle;
+  }
+
+  /// shadingParameter with the half-length of the step shaded there: the step from `from` to
+  /// `to` itself (`middle`, `half`), or the seam-cut step of the whole ray.
+  ShadingSpan shadingSpan(double from, double to, double middle, double half) const
+  {
+    if (this->seamStart && from == this->startParameter)
+    {
+      return { this->seamStartMiddle, this->seamStartHalf };
+    }
+    if (this->seamEnd && to == this->endParameter)
+    {
+      return { this->seamEndMiddle, this->seamEndHalf };
+    }
+    return { middle, half };
   }
 
   bool hasSamples() const { return this->endSample > this->firstSample; }
@@ -337,7 +363,8 @@ public:
     auto parameter = [&](double t) { return (t - anchor) / step - 0.5 - seg.shift; };
     // The middle of the whole ray's step from lattice sample `low` on, cut to the kept interval
     // that holds distance t (the seam's own middle where none does: nothing is there to shade).
-    auto middle = [&](double t, double low)
+    // (And half its length.)
+    auto middle = [&](double t, double low, double& half)
     {
       for (int i = 0; i < keptCount; ++i)
       {
@@ -345,18 +372,21 @@ public:
         {
           const double from = std::max(low, parameter(kept[i].start));
           const double to = std::min(low + 1.0, parameter(kept[i].stop));
+          half = 0.5 * (to - from);
           return from + 0.5 * (to - from);
         }
       }
+      half = 0.0;
       return parameter(t);
     };
     if (seg.seamStart)
     {
-      seg.seamInMiddle = middle(seg.seamIn, std::floor(parameter(seg.seamIn)));
+      seg.seamInMiddle = middle(seg.seamIn, std::floor(parameter(seg.seamIn)), seg.seamInHalf);
     }
     if (seg.seamEnd)
     {
-      seg.seamOutMiddle = middle(seg.seamOut, std::ceil(parameter(seg.seamOut)) - 1.0);
+      seg.seamOutMiddle =
+        middle(seg.seamOut, std::ceil(parameter(seg.seamOut)) - 1.0, seg.seamOutHalf);
     }
   }
 
@@ -955,8 +985,23 @@ public:
     bool stepVisible = false;
     long long oracle = 0;
     // A step that adds something, pre-integrated between two points (at least one finite) that
-    // are not transparent() together: its colour, shaded at p = position(middle).
-    auto add = [&](const Point& a, const Point& b, double length, double middle, long m)
+    // are not transparent() together: its colour, shaded at p = position(middle), or (two-point
+    // shading) the mean of its colours shaded at the Gauss points middle -+ half / sqrt(3).
+    const bool twoPoints = this->Frame.shadingPoints == 2 &&
+      (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
+    // The gradient opacity at gradient g: |grad f| through the function, clamped to [0, 1] (a
+    // gradient that is not finite counts as zero).
+    auto gradientFactor = [&](const glm::vec3& g)
+    {
+      const float magnitude = glm::length(g);
+      return std::min(std::max((*this->GradientOpacity)(std::isfinite(magnitude)
+                                 ? magnitude * this->GradientMagnitudeScale
+                                 : 0.0f),
+                        0.0f),
+        1.0f);
+    };
+    auto add = [&](const Point& a, const Point& b, double length, double middle, double half,
+                 long m)
     {
       glm::vec4 classified;
       if (a.x >= 0.0f && b.x >= 0.0f)
@@ -973,28 +1018,35 @@ public:
       {
         return;
       }
-      const glm::vec3 p = position(middle);
+      const bool two = twoPoints && half > 0.0;
+      const double offset = two ? half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)
+      const glm::vec3 p = position(middle - offset);
+      const glm::vec3 q = two ? position(middle + offset) : p;
       if (this->GradientOpacity)
       {
-        // The material's opacity times the gradient opacity at |grad f| (a gradient that is not
-        // finite counts as zero); it only lowers opacities, so every skip stays lossless.
+        // The material's opacity times the gradient opacity at |grad f| (the mean over the
+        // shading points); it only lowers opacities, so every skip stays lossless.
         const glm::vec3 g = this->normalizedGradient(field, p);
-        const float magnitude = glm::length(g);
-        const float factor = std::min(std::max((*this->GradientOpacity)(std::isfinite(magnitude)
-                                                   ? magnitude * this->GradientMagnitudeScale
-                                                   : 0.0f),
-                                        0.0f),
-          1.0f);
+        const glm::vec3 h = two ? this->normalizedGradient(field, q) : g;
+        const float factor =
+          two ? 0.5f * (gradientFactor(g) + gradientFactor(h)) : gradientFactor(g);
         classified.a = scaleStepOpacity(classified.a, factor, length, this->Frame.unitDistance);
         if (!(classified.a > 0.0f))
         {
           return;
         }
-        acc.add(this->sampleColor(field, p, classified, worldDirection, &g), classified.a);
+        const glm::vec3 color = this->sampleColor(field, p, classified, worldDirection, &g);
+        acc.add(two
+            ? 0.5f * (color + this->sampleColor(field, q, classified, worldDirection, &h))
+            : color,
+          classified.a);
       }
       else
       {
-        acc.add(this->sampleColor(field, p, classified, worldDirection), classified.a);
+        const glm::vec3 color = this->sampleColor(field, p, classified, worldDirection);
+        acc.add(
+          two ? 0.5f * (color + this->sampleColor(field, q, classified, worldDirection)) : color,
+          classified.a);
       }
       firstVisible = firstVisible < 0 ? m : firstVisible;
       stepVisible = true;
@@ -1046,14 +1098,15 @@ public:
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
           if (!empty(from, to))
           {
-            add(from, to, step * inverse, ma + (j + 0.5) * inverse, m);
+            add(from, to, step * inverse, ma + (j + 0.5) * inverse, 0.5 * inverse, m);
           }
           from = to;
         }
       }
       else
       {
-        add(a, b, step * span, pieceNow->shadingParameter(ma, mb, ma + 0.5 * span), m);
+        const ShadingSpan shading = pieceNow->shadingSpan(ma, mb, ma + 0.5 * span, 0.5 * span);
+        add(a, b, step * span, shading.middle, shading.half, m);
       }
       oracle += stepVisible ? samples - stepStart : 0;
     };
@@ -1364,6 +1417,8 @@ public:
         steps[stepped].seamEnd = seg.seamEnd && seg.pieces[i].stop == seg.seamOut;
         steps[stepped].seamStartMiddle = seg.seamInMiddle;
         steps[stepped].seamEndMiddle = seg.seamOutMiddle;
+        steps[stepped].seamStartHalf = seg.seamInHalf;
+        steps[stepped].seamEndHalf = seg.seamOutHalf;
         truncated = truncated || steps[stepped].truncated;
         budget -= steps[stepped].endSample - steps[stepped].firstSample;
         ++stepped;

@@ -60,6 +60,11 @@ struct RayCastFrame
   /// A segment between two samples whose opacities differ by more than this is integrated with
   /// up to 16 sub-steps (change / threshold of them); 0 turns refinement off.
   float refinementThreshold = 1.0f / 16.0f;
+  /// Where a visible step of the composite mode is shaded (and its gradient opacity taken): 1 at
+  /// its middle (the midpoint rule, error of second order in the step), 2 at its two
+  /// Gauss-Legendre points, middle -+ half / sqrt(3), the mean of both (fourth order: the shading
+  /// that varies inside a voxel is integrated, not point-sampled). Independent components: 1.
+  int shadingPoints = 2;
   /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest
   /// voxel spacing (world space): the optical model's threshold, independent of the data's scale.
   float minimumGradient = 1e-6f;

@@ -124,7 +124,7 @@ glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, dou
     {
       return glm::vec4(0.0f);
     }
-    const float alpha = static_cast<float>(-std::expm1(-sigma * length));
+    const float alpha = static_cast<float>(opacityOfDepth(sigma * length));
     return glm::vec4(glm::vec3(this->entry(xm)), alpha);
   }
   const double extinction = e1 - e0; // same sign as dx
@@ -135,7 +135,7 @@ glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, dou
   }
   const glm::dvec3 color =
     glm::clamp((this->emissionIntegral(x1) - this->emissionIntegral(x0)) / extinction, 0.0, 1.0);
-  const float alpha = static_cast<float>(-std::expm1(-opticalDepth));
+  const float alpha = static_cast<float>(opacityOfDepth(opticalDepth));
   return glm::vec4(glm::vec3(color), alpha);
 }
 }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -16,6 +17,47 @@ namespace hv
 /// Opacity of a step of length `step` for a material whose slab of thickness `unitDistance` has
 /// opacity `opacity`: 1 - (1 - a)^(step / unit), exact for constant extinction over the step.
 HVRENDERINGCORE_EXPORT double correctOpacity(double opacity, double step, double unitDistance);
+
+/**
+ * The opacity 1 - exp(-d) of an optical depth d >= 0 (NaN stays NaN), within about 1e-9 relative
+ * of -std::expm1(-d): enough for the float opacity it becomes, and inline (no libm call: this is
+ * once per visible step). -d = k ln 2 + r with |r| <= ln(2) / 2; expm1(r) by its Taylor series to
+ * r^9 (remainder below 3e-10 relative); exp(-d) - 1 = 2^k expm1(r) + (2^k - 1), without
+ * cancellation for k < 0 (the result is then beyond 0.29 in magnitude).
+ */
+inline double opacityOfDepth(double d)
+{
+  if (!(d < 40.0))
+  {
+    return d >= 40.0 ? 1.0 : d; // exp(-40) is below half a double ulp of 1; NaN stays NaN
+  }
+  const double y = -d;
+  // k = round(y / ln 2) by the 1.5 * 2^52 trick (|y / ln 2| < 58: exact).
+  const double magic = 6755399441055744.0;
+  const double k = (y * 1.4426950408889634 + magic) - magic;
+  const double r = (y - k * 6.93147180369123816490e-01) - k * 1.90821492927058770002e-10;
+  const double p = r *
+    (1.0 +
+      r *
+        (1.0 / 2 +
+          r *
+            (1.0 / 6 +
+              r *
+                (1.0 / 24 +
+                  r *
+                    (1.0 / 120 +
+                      r * (1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 + r * (1.0 / 362880)))))))));
+  if (k == 0.0)
+  {
+    return -p;
+  }
+  // 2^k from its exponent bits (k in [-58, 0]).
+  const long long bits = static_cast<long long>(k + 1023.0) << 52;
+  double scale;
+  static_assert(sizeof(scale) == sizeof(bits), "double is 64 bits");
+  std::memcpy(&scale, &bits, sizeof(scale));
+  return -(scale * p + (scale - 1.0));
+}
 
 /**
  * Post-classification table: colour and step-corrected opacity sampled uniformly over the scalar

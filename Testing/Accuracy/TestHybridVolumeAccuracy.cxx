@@ -1,10 +1,13 @@
 // Accuracy against the optical model's reference (vtkHybridVolumeReference), measured with
 // vtkHybridVolumeImageCompare on 128x128 windows: the mapper at default settings reaches at least
-// 40 dB PSNR on the aneurism and the engine, steep and smooth, perspective and parallel; and
+// 40 dB PSNR on the aneurism and the engine, steep and smooth, perspective and parallel, at least
+// 2 dB more on the smooth ones than with each step shaded at its middle only
+// (ShadingPointsPerStep 1), and no less on the steep ones; and
 // skipping is lossless by the error filter (bounded against entry-to-exit: at most 1/255).
 #include "hvTestScenes.h"
 
 #include <cstdio>
+#include <string>
 
 using namespace hvtest;
 
@@ -37,6 +40,23 @@ int TestHybridVolumeAccuracy(int argc, char* argv[])
           parallel ? "parallel" : "perspective", psnr, filter->GetMaximumDifference(),
           100.0 * filter->GetBadPixelFraction());
         failures += psnr >= 40.0 ? 0 : 1;
+
+        // The default two-point shading of a step (its Gauss points) against one point (its
+        // middle): on the smooth functions (semi-transparent material, where the shading inside
+        // a step is most of the error) at least 2 dB closer to the reference; on the steep ones
+        // (surfaces, located by sub-steps) no further from it.
+        if (scene.mapper->GetShadingPointsPerStep() != 2)
+        {
+          std::printf("\nthe default ShadingPointsPerStep is not 2\n");
+          ++failures;
+        }
+        scene.mapper->SetShadingPointsPerStep(1);
+        compare(scene.render(), reference, filter);
+        const double midpoint = filter->GetPSNR();
+        scene.mapper->SetShadingPointsPerStep(2);
+        std::printf("; middle only: %.1f dB", midpoint);
+        const bool smooth = std::string(tf) == "smooth";
+        failures += psnr >= midpoint + (smooth ? 2.0 : -0.1) ? 0 : 1;
 
         scene.mapper->UsePassOneBoundsOff();
         vtkSmartPointer<vtkImageData> full = scene.render();

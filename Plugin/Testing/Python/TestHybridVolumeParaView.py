@@ -66,6 +66,7 @@ settings = [
     ("HybridVolumeBrickSize", 4, "GetBrickSize", 4),
     ("HybridVolumeUseEmptySpaceLeaping", 0, "GetUseEmptySpaceLeaping", 0),
     ("HybridVolumeUseCellLeaping", 1, "GetUseCellLeaping", 1),
+    ("HybridVolumeShadingPointsPerStep", 1, "GetShadingPointsPerStep", 1),
 ]
 # The properties' defaults are the mapper's own defaults.
 fresh = hybridvolume.vtkHybridVolumeMapper()

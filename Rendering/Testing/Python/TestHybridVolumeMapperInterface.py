@@ -311,7 +311,6 @@ def test_geometry_at_coarse_resolution():
     m.AutoAdjustSampleDistancesOff()
     s.renderer.SetBackground(0.0, 0.0, 0.0)
     alone = s.render()
-    alone_image = s.float_image()
     # An opaque square in front of the volume over the left half of the view, nearer than the
     # volume's nearest point.
     camera = s.renderer.GetActiveCamera()
@@ -347,6 +346,12 @@ def test_geometry_at_coarse_resolution():
               "behind it (%d do)" % (isd, leaked))
     m.SetImageSampleDistance(1.0)
     m.IntermixIntersectingGeometryOff()
+    # The volume alone with the same camera (the square moved the near plane: the rays' origins,
+    # and so the last bits of a few samples, are not those of the first image).
+    actor.VisibilityOff()
+    s.render()
+    alone_image = s.float_image()
+    actor.VisibilityOn()
     s.render()
     check(np.array_equal(s.float_image(), alone_image),
           "IntermixIntersectingGeometry off: the ray image ignores the square (bit for bit)")

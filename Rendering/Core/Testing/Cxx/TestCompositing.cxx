@@ -3,6 +3,9 @@
 #include "hvLighting.h"
 #include "hvTransferTable.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 int TestCompositing(int, char*[])
@@ -27,6 +30,33 @@ int TestCompositing(int, char*[])
   }
   HV_CHECK_NEAR(fog.alpha, 1.0 - std::pow(0.9, 10), 1e-6);
   HV_CHECK_NEAR(fog.color.r, fog.alpha, 1e-6); // white, premultiplied
+
+  // A step's opacity from its optical depth (the ray caster's inline 1 - exp(-d)): within 1e-9
+  // of -expm1(-d), relative, from depths far below a float's resolution to saturation; 0 at 0,
+  // 1 from 40 on and for +Inf, NaN for NaN, and never above 1.
+  {
+    double worst = 0.0;
+    for (double d = 1e-12; d < 60.0; d *= 1.01)
+    {
+      for (const double x : { d, d * 0.999999, std::nextafter(d, 0.0) })
+      {
+        const double exact = -std::expm1(-x);
+        const double fast = hv::opacityOfDepth(x);
+        worst = std::max(worst, std::abs(fast - exact) / exact);
+        HV_CHECK(fast <= 1.0);
+      }
+    }
+    for (const double x : { 0.34657359027997264, 0.34657359027997270, 0.69314718055994529,
+           1.0397207708399179, 39.999999, 40.0 })
+    {
+      const double exact = -std::expm1(-x);
+      worst = std::max(worst, std::abs(hv::opacityOfDepth(x) - exact) / exact);
+    }
+    HV_CHECK(worst < 1e-9);
+    HV_CHECK(hv::opacityOfDepth(0.0) == 0.0);
+    HV_CHECK(hv::opacityOfDepth(std::numeric_limits<double>::infinity()) == 1.0);
+    HV_CHECK(std::isnan(hv::opacityOfDepth(std::numeric_limits<double>::quiet_NaN())));
+  }
 
   // Opacity correction: two half steps compose to one full step exactly.
   const double full = hv::correctOpacity(0.4, 1.0, 1.0);
