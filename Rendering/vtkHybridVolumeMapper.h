@@ -626,8 +626,8 @@ public:
    * the default step), 2 (default) at its two Gauss-Legendre points, the mean of both: fourth
    * order, 4-5 dB closer to the optical model's image on the benchmark's shaded cases at the
    * same step, for one more gradient and shading per visible step. It also applies to the
-   * gradient opacity and to dependent colour components; independent components are shaded at
-   * the middle.
+   * gradient opacity and to dependent colour components; the sub-steps of a refined step (see
+   * RefinementThreshold) and independent components are shaded at their middles.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

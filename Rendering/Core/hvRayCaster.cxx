@@ -563,10 +563,15 @@ public:
 
   /// The world-space gradient at index-space p, normalised: the scalar range per smallest voxel
   /// spacing has length 1 (see normalizedGradientToWorld).
+  /// (Inlined, with the product written out: GCC otherwise calls glm's out of line from the
+  /// large loop, once or twice per visible step.)
   template <typename T>
-  glm::vec3 normalizedGradient(const Field<T>& field, const glm::vec3& p) const
+  HV_ALWAYS_INLINE glm::vec3 normalizedGradient(const Field<T>& field, const glm::vec3& p) const
   {
-    return this->GradientToWorld * field.gradient(p);
+    const glm::vec3 g = field.gradient(p);
+    const glm::mat3& m = this->GradientToWorld;
+    return glm::vec3(m[0][0] * g.x + m[1][0] * g.y + m[2][0] * g.z,
+      m[0][1] * g.x + m[1][1] * g.y + m[2][1] * g.z, m[0][2] * g.x + m[1][2] * g.y + m[2][2] * g.z);
   }
 
   /// World position of index-space p, where a positional light needs it.
@@ -580,7 +585,8 @@ public:
   /// Colour of a classified sample at p, shaded when shading is on (with `gradient`, the
   /// normalised gradient at p, where the caller has it already).
   template <typename T>
-  glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p, const glm::vec4& classified,
+  HV_ALWAYS_INLINE glm::vec3 sampleColor(const Field<T>& field, const glm::vec3& p,
+    const glm::vec4& classified,
     const glm::vec3& worldDirection, const glm::vec3* gradient = nullptr) const
   {
     const glm::vec3 color =
@@ -595,7 +601,7 @@ public:
   }
 
   /// `color` shaded with the normalised gradient g at index-space p under the frame's lights.
-  glm::vec3 shade(const glm::vec3& color, const glm::vec3& g, const glm::vec3& p,
+  HV_ALWAYS_INLINE glm::vec3 shade(const glm::vec3& color, const glm::vec3& g, const glm::vec3& p,
     const glm::vec3& worldDirection, const ShadingParameters& shading) const
   {
     const float magnitude = glm::length(g);
@@ -986,7 +992,9 @@ public:
     long long oracle = 0;
     // A step that adds something, pre-integrated between two points (at least one finite) that
     // are not transparent() together: its colour, shaded at p = position(middle), or (two-point
-    // shading) the mean of its colours shaded at the Gauss points middle -+ half / sqrt(3).
+    // shading, half > 0) the mean of its colours shaded at the Gauss points middle -+ half /
+    // sqrt(3). The sub-steps of a refined step are shaded at their middles (half 0): they are
+    // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
     // The gradient opacity at gradient g: |grad f| through the function, clamped to [0, 1] (a
@@ -1098,7 +1106,7 @@ public:
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
           if (!empty(from, to))
           {
-            add(from, to, step * inverse, ma + (j + 0.5) * inverse, 0.5 * inverse, m);
+            add(from, to, step * inverse, ma + (j + 0.5) * inverse, 0.0, m);
           }
           from = to;
         }

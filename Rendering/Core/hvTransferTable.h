@@ -12,6 +12,14 @@
 #include <limits>
 #include <vector>
 
+// The table's per-sample accessors are inlined into the ray caster's loop (GCC otherwise calls
+// some of them out of line from the large loop: a call per sample).
+#if defined(__GNUC__)
+#define HV_TABLE_INLINE __attribute__((always_inline))
+#else
+#define HV_TABLE_INLINE
+#endif
+
 namespace hv
 {
 /// Opacity of a step of length `step` for a material whose slab of thickness `unitDistance` has
@@ -36,17 +44,13 @@ inline double opacityOfDepth(double d)
   const double magic = 6755399441055744.0;
   const double k = (y * 1.4426950408889634 + magic) - magic;
   const double r = (y - k * 6.93147180369123816490e-01) - k * 1.90821492927058770002e-10;
-  const double p = r *
-    (1.0 +
-      r *
-        (1.0 / 2 +
-          r *
-            (1.0 / 6 +
-              r *
-                (1.0 / 24 +
-                  r *
-                    (1.0 / 120 +
-                      r * (1.0 / 720 + r * (1.0 / 5040 + r * (1.0 / 40320 + r * (1.0 / 362880)))))))));
+  // Horner, from the r^9 / 9! term down.
+  double p = 1.0 / 362880;
+  for (const double c : { 1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.0 / 120, 1.0 / 24, 1.0 / 6, 0.5, 1.0 })
+  {
+    p = c + r * p;
+  }
+  p *= r;
   if (k == 0.0)
   {
     return -p;
@@ -86,7 +90,7 @@ public:
   double step() const { return this->Step; }
 
   /// Table coordinate of scalar v in [0, size - 1] (clamped), or -1 where v is not finite.
-  float coordinate(float v) const
+  HV_TABLE_INLINE float coordinate(float v) const
   {
     if (!(std::abs(v) <= std::numeric_limits<float>::max()))
     {
@@ -96,7 +100,7 @@ public:
   }
 
   /// rgb colour and step opacity at table coordinate x (>= 0).
-  glm::vec4 entry(float x) const
+  HV_TABLE_INLINE glm::vec4 entry(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const float w = x - static_cast<float>(i);
@@ -105,7 +109,7 @@ public:
 
   /// The step opacity of entry(x) alone (the same bits as entry(x).a), for the tests that need
   /// no colour.
-  float opacity(float x) const
+  HV_TABLE_INLINE float opacity(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const float w = x - static_cast<float>(i);
@@ -124,14 +128,14 @@ public:
   /// between two entries, both without extinction; a run: consecutive such cells), -1 where x's
   /// cell has extinction. The extinction integral is constant over a run and no step between
   /// two values of one run adds anything: equal runs (>= 0) say a step is transparent.
-  int transparentRun(float x) const
+  HV_TABLE_INLINE int transparentRun(float x) const
   {
     return this->Runs[std::min(static_cast<int>(x), this->LastCell)];
   }
 
   /// extinctionIntegral(x) (x >= 0), bit for bit, where transparentRun(x) is `run`: over a
   /// run it is the run's constant (the formula adds exactly zero to its first term there).
-  double extinctionIntegral(float x, int run) const
+  HV_TABLE_INLINE double extinctionIntegral(float x, int run) const
   {
     if (run >= 0)
     {
@@ -141,7 +145,7 @@ public:
   }
 
   /// Integral of the extinction (per world unit) over the table coordinate, from 0 to x >= 0.
-  double extinctionIntegral(float x) const
+  HV_TABLE_INLINE double extinctionIntegral(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const double w = static_cast<double>(x) - i;
@@ -231,7 +235,7 @@ int integerSpecularPower(Real specularPower)
 
 /// x^n for a whole n >= 0 by repeated squaring.
 template <typename Real>
-Real integerPow(Real x, int n)
+HV_TABLE_INLINE inline Real integerPow(Real x, int n)
 {
   Real result = Real(1);
   while (n > 0)
@@ -247,27 +251,35 @@ Real integerPow(Real x, int n)
 }
 using ShadingParameters = BasicShading<float>;
 
+/// Each channel of v clamped to [0, 1] (glm::clamp's bits, written out so that it inlines).
+template <typename Real>
+HV_TABLE_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
+{
+  return glm::vec<3, Real>(std::min(std::max(v.x, Real(0)), Real(1)),
+    std::min(std::max(v.y, Real(0)), Real(1)), std::min(std::max(v.z, Real(0)), Real(1)));
+}
+
 /**
  * Shaded colour under a white headlight: light, eye and halfway vectors all point back along the
  * ray, so |n.l| = |n.h| = nDotL (two-sided). c (ka + kd |n.l|) + ks |n.h|^p, clamped to [0,1].
  */
 template <typename Real>
-glm::vec<3, Real> shadeHeadlight(
+HV_TABLE_INLINE inline glm::vec<3, Real> shadeHeadlight(
   const glm::vec<3, Real>& color, Real nDotL, const BasicShading<Real>& s)
 {
   const Real specular = s.specular > Real(0)
     ? s.specular *
       (s.integerPower >= 0 ? integerPow(nDotL, s.integerPower) : std::pow(nDotL, s.specularPower))
     : Real(0);
-  return glm::clamp(
-    color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular), Real(0), Real(1));
+  return clampUnit(color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular));
 }
 
 /// Colour of a sample where the gradient vanishes: ambient plus full diffuse, no specular.
 template <typename Real>
-glm::vec<3, Real> shadeFlat(const glm::vec<3, Real>& color, const BasicShading<Real>& s)
+HV_TABLE_INLINE inline glm::vec<3, Real> shadeFlat(
+  const glm::vec<3, Real>& color, const BasicShading<Real>& s)
 {
-  return glm::clamp(color * (s.ambient + s.diffuse), Real(0), Real(1));
+  return clampUnit(color * (s.ambient + s.diffuse));
 }
 
 /// Front-to-back compositing of opacity-weighted colours (section 3.2):
