@@ -30,9 +30,11 @@ MODES = {
         "datasets": scenes.ALL_DATA_SETS,
         "views": scenes.ALL_VIEWS,
         "transfer_functions": scenes.ALL_TRANSFER_FUNCTIONS,
-        # About an hour on 2 cores: three steps (each renderer's fastest setting at matched error
-        # lies among them), the GPU mappers at 0.5 voxel only, Debian's -O0 GPU mapper left out.
-        "sample_distances": [2.0, 1.0, 0.5],
+        # About an hour on 2 cores: four steps (each renderer's fastest setting at matched error
+        # lies among them; 4 voxels since this mapper's two-point shading reaches the peers'
+        # errors at 2 voxels already), the GPU mappers at 0.5 voxel only, Debian's -O0 GPU mapper
+        # left out.
+        "sample_distances": [4.0, 2.0, 1.0, 0.5],
         "size": 512,
         "frames": 3,
         "rounds": 2,
@@ -45,7 +47,7 @@ MODES = {
         "datasets": ["aneurism", "engine"],
         "views": ["oblique"],
         "transfer_functions": scenes.ALL_TRANSFER_FUNCTIONS,
-        "sample_distances": [2.0, 1.0, 0.5],
+        "sample_distances": [4.0, 2.0, 1.0, 0.5],
         "size": 256,
         "frames": 2,
         "rounds": 2,
