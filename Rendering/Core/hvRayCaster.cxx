@@ -95,23 +95,9 @@ struct PieceSteps
   double seamStartHalf = 0.0;   ///< Segment::seamInHalf
   double seamEndHalf = 0.0;     ///< Segment::seamOutHalf
 
-  /// Where the step from parameter `from` to `to` is shaded: `middle` (its own middle), or, for
-  /// the part of a step of the whole ray that a seam cuts, the middle of that step.
-  double shadingParameter(double from, double to, double middle) const
-  {
-    if (this->seamStart && from == this->startParameter)
-    {
-      return this->seamStartMiddle;
-    }
-    if (this->seamEnd && to == this->endParameter)
-    {
-      return this->seamEndMiddle;
-    }
-    return middle;
-  }
-
-  /// shadingParameter with the half-length of the step shaded there: the step from `from` to
-  /// `to` itself (`middle`, `half`), or the seam-cut step of the whole ray.
+  /// Where the step from parameter `from` to `to` is shaded: around `middle`, `half` either side
+  /// (the step itself), or, for the part of a step of the whole ray that a seam cuts, around the
+  /// middle of that step, over its half-length.
   ShadingSpan shadingSpan(double from, double to, double middle, double half) const
   {
     if (this->seamStart && from == this->startParameter)
@@ -1071,7 +1057,7 @@ public:
     };
 
     // The kept piece being traversed: where a seam cuts its first or last step, that step is
-    // shaded at the middle of the whole ray's step (PieceSteps::shadingParameter).
+    // shaded at the whole ray's step (PieceSteps::shadingSpan).
     const PieceSteps* pieceNow = nullptr;
     // One step from point a (at sample parameter ma) to point b (at mb) that is not empty():
     // pre-integrated whole, or in sub-steps of the true field where the opacity changes sharply
@@ -1813,7 +1799,7 @@ public:
     auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
     {
       const double length = step * (mb - ma);
-      const glm::vec3 p = position(piecesSteps->shadingParameter(ma, mb, 0.5 * (ma + mb)));
+      const glm::vec3 p = position(piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.0).middle);
       double extinction = 0.0;
       glm::dvec3 emission(0.0);
       for (int c = 0; c < count; ++c)
