@@ -12,13 +12,9 @@
 #include <vector>
 
 
-// The per-sample lambdas of the composite ray stay inlined into its loop (GCC and Clang would
-// otherwise outline them as the loop grows, and their hoisted loads with them).
-#if defined(__GNUC__)
-#define HV_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define HV_ALWAYS_INLINE
-#endif
+// The per-sample lambdas of the composite ray stay inlined into its loop (HV_ALWAYS_INLINE,
+// hvTransferTable.h: GCC and Clang would otherwise outline them as the loop grows, and their
+// hoisted loads with them).
 
 namespace hv
 {

@@ -12,12 +12,15 @@
 #include <limits>
 #include <vector>
 
-// The table's per-sample accessors are inlined into the ray caster's loop (GCC otherwise calls
-// some of them out of line from the large loop: a call per sample).
+// Forces a small function inline into the ray caster's loop (GCC and Clang otherwise call some
+// of them out of line from the large loop: the table's accessors once per sample, the shading
+// once or twice per visible step; and they outline the loop's lambdas as it grows).
+#ifndef HV_ALWAYS_INLINE
 #if defined(__GNUC__)
-#define HV_TABLE_INLINE __attribute__((always_inline))
+#define HV_ALWAYS_INLINE __attribute__((always_inline))
 #else
-#define HV_TABLE_INLINE
+#define HV_ALWAYS_INLINE
+#endif
 #endif
 
 namespace hv
@@ -90,7 +93,7 @@ public:
   double step() const { return this->Step; }
 
   /// Table coordinate of scalar v in [0, size - 1] (clamped), or -1 where v is not finite.
-  HV_TABLE_INLINE float coordinate(float v) const
+  HV_ALWAYS_INLINE float coordinate(float v) const
   {
     if (!(std::abs(v) <= std::numeric_limits<float>::max()))
     {
@@ -100,7 +103,7 @@ public:
   }
 
   /// rgb colour and step opacity at table coordinate x (>= 0).
-  HV_TABLE_INLINE glm::vec4 entry(float x) const
+  HV_ALWAYS_INLINE glm::vec4 entry(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const float w = x - static_cast<float>(i);
@@ -109,7 +112,7 @@ public:
 
   /// The step opacity of entry(x) alone (the same bits as entry(x).a), for the tests that need
   /// no colour.
-  HV_TABLE_INLINE float opacity(float x) const
+  HV_ALWAYS_INLINE float opacity(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const float w = x - static_cast<float>(i);
@@ -128,14 +131,14 @@ public:
   /// between two entries, both without extinction; a run: consecutive such cells), -1 where x's
   /// cell has extinction. The extinction integral is constant over a run and no step between
   /// two values of one run adds anything: equal runs (>= 0) say a step is transparent.
-  HV_TABLE_INLINE int transparentRun(float x) const
+  HV_ALWAYS_INLINE int transparentRun(float x) const
   {
     return this->Runs[std::min(static_cast<int>(x), this->LastCell)];
   }
 
   /// extinctionIntegral(x) (x >= 0), bit for bit, where transparentRun(x) is `run`: over a
   /// run it is the run's constant (the formula adds exactly zero to its first term there).
-  HV_TABLE_INLINE double extinctionIntegral(float x, int run) const
+  HV_ALWAYS_INLINE double extinctionIntegral(float x, int run) const
   {
     if (run >= 0)
     {
@@ -145,7 +148,7 @@ public:
   }
 
   /// Integral of the extinction (per world unit) over the table coordinate, from 0 to x >= 0.
-  HV_TABLE_INLINE double extinctionIntegral(float x) const
+  HV_ALWAYS_INLINE double extinctionIntegral(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const double w = static_cast<double>(x) - i;
@@ -235,7 +238,7 @@ int integerSpecularPower(Real specularPower)
 
 /// x^n for a whole n >= 0 by repeated squaring.
 template <typename Real>
-HV_TABLE_INLINE inline Real integerPow(Real x, int n)
+HV_ALWAYS_INLINE inline Real integerPow(Real x, int n)
 {
   Real result = Real(1);
   while (n > 0)
@@ -253,7 +256,7 @@ using ShadingParameters = BasicShading<float>;
 
 /// Each channel of v clamped to [0, 1] (glm::clamp's bits, written out so that it inlines).
 template <typename Real>
-HV_TABLE_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
+HV_ALWAYS_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
 {
   return glm::vec<3, Real>(std::min(std::max(v.x, Real(0)), Real(1)),
     std::min(std::max(v.y, Real(0)), Real(1)), std::min(std::max(v.z, Real(0)), Real(1)));
@@ -264,7 +267,7 @@ HV_TABLE_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
  * ray, so |n.l| = |n.h| = nDotL (two-sided). c (ka + kd |n.l|) + ks |n.h|^p, clamped to [0,1].
  */
 template <typename Real>
-HV_TABLE_INLINE inline glm::vec<3, Real> shadeHeadlight(
+HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlight(
   const glm::vec<3, Real>& color, Real nDotL, const BasicShading<Real>& s)
 {
   const Real specular = s.specular > Real(0)
@@ -276,7 +279,7 @@ HV_TABLE_INLINE inline glm::vec<3, Real> shadeHeadlight(
 
 /// Colour of a sample where the gradient vanishes: ambient plus full diffuse, no specular.
 template <typename Real>
-HV_TABLE_INLINE inline glm::vec<3, Real> shadeFlat(
+HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeFlat(
   const glm::vec<3, Real>& color, const BasicShading<Real>& s)
 {
   return clampUnit(color * (s.ambient + s.diffuse));
