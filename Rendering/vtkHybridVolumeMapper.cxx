@@ -76,7 +76,6 @@ struct FrameKey
   double sampleDistance = 0.0;
   hv::ShadingParameters shading;
   hv::Lighting lighting;
-  std::vector<float> sceneDepth;
   /// Cropping and clipping planes (keptRegionKey): a plane's own edits do not modify the mapper.
   std::vector<double> kept;
 
@@ -102,7 +101,7 @@ struct FrameKey
       this->shading.enabled == o.shading.enabled && this->shading.ambient == o.shading.ambient &&
       this->shading.diffuse == o.shading.diffuse && this->shading.specular == o.shading.specular &&
       this->shading.specularPower == o.shading.specularPower &&
-      sameLights(this->lighting, o.lighting) && this->sceneDepth == o.sceneDepth;
+      sameLights(this->lighting, o.lighting);
   }
 };
 
@@ -189,6 +188,7 @@ struct vtkHybridVolumeMapper::vtkInternals
 
   // The last frame's inputs, to reuse its image when a frame would repeat it.
   FrameKey LastKey;
+  std::vector<float> LastSceneDepth; ///< the SceneDepth of the frame LastKey describes
   bool LastImageValid = false;
 
   // Per-frame buffers: the scene's depth at full resolution (only where the ray image is
@@ -1216,9 +1216,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   key.sampleDistance = frame.sampleDistance;
   key.shading = frame.shading;
   key.lighting = lighting;
-  key.sceneDepth = in.SceneDepth;
   key.kept = keptRegionKey(frame.kept, frame.indexToWorld);
-  if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey)
+  // The scene's depth is compared in place (a copy in the key would be a third buffer of it).
+  if (this->ReuseUnchangedFrames && in.LastImageValid && key == in.LastKey &&
+    in.SceneDepth == in.LastSceneDepth)
   {
     this->LastFrameReused = 1;
   }
@@ -1259,6 +1260,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->LastOracleSamples = static_cast<vtkIdType>(stats.oracleSamples);
     this->LastBricksLeapt = static_cast<vtkIdType>(stats.bricksLeapt);
     in.LastKey = std::move(key);
+    in.LastSceneDepth.assign(in.SceneDepth.begin(), in.SceneDepth.end());
     in.LastImageValid = true;
     in.ImageWidth = rayWidth;
     in.ImageHeight = rayHeight;

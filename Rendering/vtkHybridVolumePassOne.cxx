@@ -112,17 +112,19 @@ bool vtkHybridVolumePassOne::Render(vtkOpenGLRenderWindow* window, int width, in
 
   const hvvtk::Clock::time_point readStart = hvvtk::Clock::now();
   const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  this->ReadBack.resize(2 * pixels);
-  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width, height, GL_RG, GL_FLOAT, this->ReadBack.data());
-  state->PopFramebufferBindings();
   first.resize(pixels);
   last.resize(pixels);
+  // Each channel straight into its buffer (no interleaved copy of the target: 8 bytes a pixel
+  // less at the frame's peak).
+  state->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, first.data());
+  glReadPixels(0, 0, width, height, GL_GREEN, GL_FLOAT, last.data());
+  state->PopFramebufferBindings();
   for (std::size_t p = 0; p < pixels; ++p)
   {
-    const bool hit = this->ReadBack[2 * p] < NoHit;
-    first[p] = hit ? this->ReadBack[2 * p] : std::numeric_limits<float>::infinity();
-    last[p] = hit ? -this->ReadBack[2 * p + 1] : -std::numeric_limits<float>::infinity();
+    const bool hit = first[p] < NoHit;
+    first[p] = hit ? first[p] : std::numeric_limits<float>::infinity();
+    last[p] = hit ? -last[p] : -std::numeric_limits<float>::infinity();
   }
   readSeconds = hvvtk::secondsSince(readStart);
   return true;

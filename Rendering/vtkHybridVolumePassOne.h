@@ -75,7 +75,6 @@ private:
   vtkNew<vtkOpenGLVertexArrayObject> FaceArray;
   std::vector<float> Faces;
   bool FacesUploaded = false;
-  std::vector<float> ReadBack;
 };
 
 #endif
