@@ -56,9 +56,10 @@
  * the shading's gradient from component 1 through the scalar opacity; 4 components (unsigned
  * char), RGB from components 0-2 (divided by 255), the opacity and gradient from component 3.
  * Each component is copied into a contiguous volume of its own; pass 2 pre-integrates the opacity
- * component's opacity and takes the colour at the middle of each step; pass 1 and the skipping
- * work on the opacity component (lossless, as the opacity depends on it alone). The preview
- * colours by the opacity component. Independent components (IndependentComponentsOn, 2 to 4):
+ * component's opacity and takes the colour where each step is shaded (ShadingPointsPerStep);
+ * pass 1 and the skipping work on the opacity component (lossless, as the opacity depends on it
+ * alone). The preview colours by the opacity component. Independent components
+ * (IndependentComponentsOn, 2 to 4):
  * each component has its own colour, scalar opacity, gradient opacity (over its own gradient),
  * unit distance, shading (Shade, Ambient, Diffuse, Specular, SpecularPower of its index) and
  * GetComponentWeight; per step each is
@@ -626,8 +627,9 @@ public:
    * the default step), 2 (default) at its two Gauss-Legendre points, the mean of both: fourth
    * order, 4-5 dB closer to the optical model's image on the benchmark's shaded cases at the
    * same step, for one more gradient and shading per visible step. It also applies to the
-   * gradient opacity and to dependent colour components; the sub-steps of a refined step (see
-   * RefinementThreshold) and independent components are shaded at their middles.
+   * gradient opacity, to dependent colour components and to each of independent components
+   * (over its own gradient); the sub-steps of a refined step (see RefinementThreshold) are
+   * shaded at their middles.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

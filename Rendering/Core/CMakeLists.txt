@@ -3,7 +3,7 @@
 set(core_names hvCulling hvIntensity hvIsoSurface hvKeptRegion hvParallel hvRayCaster hvRayGeometry hvReference
   hvTransferTable)
 set(core_sources)
-set(core_headers hvVolume.h)
+set(core_headers hvInline.h hvVolume.h)
 foreach (name IN LISTS core_names)
   list(APPEND core_sources "${name}.cxx")
   list(APPEND core_headers "${name}.h")

@@ -550,7 +550,40 @@ public:
   template <typename T>
   HV_ALWAYS_INLINE glm::vec3 normalizedGradient(const Field<T>& field, const glm::vec3& p) const
   {
-    const glm::vec3 g = field.gradient(p);
+    return this->toNormalizedWorld(field.gradient(p));
+  }
+
+  /// The gradient opacity at gradient g: |g| times `scale` through the function, clamped to
+  /// [0, 1] (a gradient that is not finite counts as zero).
+  static float gradientOpacityFactor(
+    const SampledFunction& gradientOpacity, const glm::vec3& g, float scale)
+  {
+    const float magnitude = glm::length(g);
+    return std::min(
+      std::max(gradientOpacity(std::isfinite(magnitude) ? magnitude * scale : 0.0f), 0.0f), 1.0f);
+  }
+
+  /// normalizedGradient at p into g and, where `two`, at q into h (the two shading points of a
+  /// step: they share the voxel reads where they lie in one cell); else h = g.
+  template <typename T>
+  HV_ALWAYS_INLINE void normalizedGradients(const Field<T>& field, const glm::vec3& p,
+    const glm::vec3& q, bool two, glm::vec3& g, glm::vec3& h) const
+  {
+    if (!two)
+    {
+      g = h = this->normalizedGradient(field, p);
+      return;
+    }
+    glm::vec3 gp;
+    glm::vec3 gq;
+    field.gradientPair(p, q, gp, gq);
+    g = this->toNormalizedWorld(gp);
+    h = this->toNormalizedWorld(gq);
+  }
+
+  /// An index-space gradient as normalizedGradient gives it.
+  HV_ALWAYS_INLINE glm::vec3 toNormalizedWorld(const glm::vec3& g) const
+  {
     const glm::mat3& m = this->GradientToWorld;
     return glm::vec3(m[0][0] * g.x + m[1][0] * g.y + m[2][0] * g.z,
       m[0][1] * g.x + m[1][1] * g.y + m[2][1] * g.z, m[0][2] * g.x + m[1][2] * g.y + m[2][2] * g.z);
@@ -580,6 +613,31 @@ public:
     }
     return this->shade(
       color, gradient ? *gradient : this->normalizedGradient(field, p), p, worldDirection, shading);
+  }
+
+  /// The mean of sampleColor at p and at q (gradients g and h), bit for bit; under the headlight
+  /// the two shadings share one loop.
+  template <typename T>
+  HV_ALWAYS_INLINE glm::vec3 meanSampleColor(const Field<T>& field, const glm::vec3& p,
+    const glm::vec3& q, const glm::vec4& classified, const glm::vec3& worldDirection,
+    const glm::vec3& g, const glm::vec3& h) const
+  {
+    const ShadingParameters& shading = this->Shading;
+    if (shading.enabled && !this->Lights && this->Frame.colorComponents == 0)
+    {
+      const float mg = glm::length(g);
+      const float mh = glm::length(h);
+      const float minimum = this->Frame.minimumGradient;
+      if (std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum)
+      {
+        return shadeHeadlightMean(glm::vec3(classified),
+          std::abs(glm::dot(g, worldDirection)) / mg, std::abs(glm::dot(h, worldDirection)) / mh,
+          shading);
+      }
+    }
+    return 0.5f *
+      (this->sampleColor(field, p, classified, worldDirection, &g) +
+        this->sampleColor(field, q, classified, worldDirection, &h));
   }
 
   /// `color` shaded with the normalised gradient g at index-space p under the frame's lights.
@@ -979,17 +1037,8 @@ public:
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
-    // The gradient opacity at gradient g: |grad f| through the function, clamped to [0, 1] (a
-    // gradient that is not finite counts as zero).
     auto gradientFactor = [&](const glm::vec3& g)
-    {
-      const float magnitude = glm::length(g);
-      return std::min(std::max((*this->GradientOpacity)(std::isfinite(magnitude)
-                                 ? magnitude * this->GradientMagnitudeScale
-                                 : 0.0f),
-                        0.0f),
-        1.0f);
-    };
+    { return gradientOpacityFactor(*this->GradientOpacity, g, this->GradientMagnitudeScale); };
     auto add = [&](const Point& a, const Point& b, double length, double middle, double half,
                  long m)
     {
@@ -1016,8 +1065,9 @@ public:
       {
         // The material's opacity times the gradient opacity at |grad f| (the mean over the
         // shading points); it only lowers opacities, so every skip stays lossless.
-        const glm::vec3 g = this->normalizedGradient(field, p);
-        const glm::vec3 h = two ? this->normalizedGradient(field, q) : g;
+        glm::vec3 g;
+        glm::vec3 h;
+        this->normalizedGradients(field, p, q, two, g, h);
         const float factor =
           two ? 0.5f * (gradientFactor(g) + gradientFactor(h)) : gradientFactor(g);
         classified.a = scaleStepOpacity(classified.a, factor, length, this->Frame.unitDistance);
@@ -1025,10 +1075,16 @@ public:
         {
           return;
         }
-        const glm::vec3 color = this->sampleColor(field, p, classified, worldDirection, &g);
-        acc.add(two
-            ? 0.5f * (color + this->sampleColor(field, q, classified, worldDirection, &h))
-            : color,
+        acc.add(two ? this->meanSampleColor(field, p, q, classified, worldDirection, g, h)
+                    : this->sampleColor(field, p, classified, worldDirection, &g),
+          classified.a);
+      }
+      else if (two && this->Shading.enabled)
+      {
+        glm::vec3 g;
+        glm::vec3 h;
+        this->normalizedGradients(field, p, q, true, g, h);
+        acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h),
           classified.a);
       }
       else
@@ -1795,7 +1851,13 @@ public:
     auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
     {
       const double length = step * (mb - ma);
-      const glm::vec3 p = position(piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.0).middle);
+      // Shaded as castRay shades a step: at its middle, or at its two Gauss points (the whole
+      // ray's step where a seam cuts it).
+      const ShadingSpan span = piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.5 * (mb - ma));
+      const bool two = this->Frame.shadingPoints == 2 && span.half > 0.0;
+      const double offset = two ? span.half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)
+      const glm::vec3 p = position(span.middle - offset);
+      const glm::vec3 q = two ? position(span.middle + offset) : p;
       double extinction = 0.0;
       glm::dvec3 emission(0.0);
       for (int c = 0; c < count; ++c)
@@ -1826,19 +1888,30 @@ public:
         const SampledFunction* gradientOpacity = this->Frame.componentGradientOpacity[c];
         const ShadingParameters& shading = this->ComponentShading[c];
         glm::vec3 g(0.0f);
+        glm::vec3 h(0.0f);
         if (shading.enabled || gradientOpacity)
         {
-          g = this->ComponentGradientToWorld[c] * fields[c].gradient(p);
+          const glm::mat3& toWorld = this->ComponentGradientToWorld[c];
+          if (two)
+          {
+            fields[c].gradientPair(p, q, g, h);
+            g = toWorld * g;
+            h = toWorld * h;
+          }
+          else
+          {
+            g = h = toWorld * fields[c].gradient(p);
+          }
         }
         if (gradientOpacity)
         {
           // As castRay's gradient opacity, over this component's own gradient.
-          const float magnitude = glm::length(g);
-          const float factor = std::min(std::max((*gradientOpacity)(std::isfinite(magnitude)
-                                                   ? magnitude * this->ComponentGradientScale[c]
-                                                   : 0.0f),
-                                          0.0f),
-            1.0f);
+          const float scale = this->ComponentGradientScale[c];
+          const float factor = two
+            ? 0.5f *
+              (gradientOpacityFactor(*gradientOpacity, g, scale) +
+                gradientOpacityFactor(*gradientOpacity, h, scale))
+            : gradientOpacityFactor(*gradientOpacity, g, scale);
           classified.a = scaleStepOpacity(
             classified.a, factor, stepLength, this->Frame.componentUnitDistance[c]);
           if (!(classified.a > 0.0f))
@@ -1849,7 +1922,10 @@ public:
         glm::vec3 color(classified);
         if (shading.enabled)
         {
-          color = this->shade(color, g, p, worldDirection, shading);
+          color = two ? 0.5f *
+              (this->shade(color, g, p, worldDirection, shading) +
+                this->shade(color, h, q, worldDirection, shading))
+                      : this->shade(color, g, p, worldDirection, shading);
         }
         const double tau = this->Frame.componentWeights[c] *
           -std::log1p(-std::min(static_cast<double>(classified.a), 1.0 - 1e-7));

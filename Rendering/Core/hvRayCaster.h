@@ -63,8 +63,8 @@ struct RayCastFrame
   /// Where a visible step of the composite mode is shaded (and its gradient opacity taken): 1 at
   /// its middle (the midpoint rule, error of second order in the step), 2 at its two
   /// Gauss-Legendre points, middle -+ half / sqrt(3), the mean of both (fourth order: the shading
-  /// that varies inside a voxel is integrated, not point-sampled). The sub-steps of a refined
-  /// step, and independent components: 1.
+  /// that varies inside a voxel is integrated, not point-sampled); independent components too,
+  /// each over its own gradient. The sub-steps of a refined step: 1.
   int shadingPoints = 2;
   /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest
   /// voxel spacing (world space): the optical model's threshold, independent of the data's scale.

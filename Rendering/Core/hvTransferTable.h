@@ -2,6 +2,7 @@
 #ifndef hvTransferTable_h
 #define hvTransferTable_h
 
+#include "hvInline.h"
 #include "hvRenderingCoreModule.h"
 
 #include <glm/glm.hpp>
@@ -11,17 +12,6 @@
 #include <cstring>
 #include <limits>
 #include <vector>
-
-// Forces a small function inline into the ray caster's loop (GCC and Clang otherwise call some
-// of them out of line from the large loop: the table's accessors once per sample, the shading
-// once or twice per visible step; and they outline the loop's lambdas as it grows).
-#ifndef HV_ALWAYS_INLINE
-#if defined(__GNUC__)
-#define HV_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define HV_ALWAYS_INLINE
-#endif
-#endif
 
 namespace hv
 {
@@ -275,6 +265,46 @@ HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlight(
       (s.integerPower >= 0 ? integerPow(nDotL, s.integerPower) : std::pow(nDotL, s.specularPower))
     : Real(0);
   return clampUnit(color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular));
+}
+
+/// The mean of shadeHeadlight at nDotL0 and at nDotL1, bit for bit: both powers in one loop (the
+/// two shading points of a step; their chains of products overlap).
+template <typename Real>
+HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlightMean(
+  const glm::vec<3, Real>& color, Real nDotL0, Real nDotL1, const BasicShading<Real>& s)
+{
+  Real specular0 = Real(0);
+  Real specular1 = Real(0);
+  if (s.specular > Real(0))
+  {
+    if (s.integerPower >= 0)
+    {
+      Real x0 = nDotL0;
+      Real x1 = nDotL1;
+      Real power0 = Real(1);
+      Real power1 = Real(1);
+      for (int n = s.integerPower; n > 0; n >>= 1)
+      {
+        if (n & 1)
+        {
+          power0 *= x0;
+          power1 *= x1;
+        }
+        x0 *= x0;
+        x1 *= x1;
+      }
+      specular0 = s.specular * power0;
+      specular1 = s.specular * power1;
+    }
+    else
+    {
+      specular0 = s.specular * std::pow(nDotL0, s.specularPower);
+      specular1 = s.specular * std::pow(nDotL1, s.specularPower);
+    }
+  }
+  return Real(0.5) *
+    (clampUnit(color * (s.ambient + s.diffuse * nDotL0) + glm::vec<3, Real>(specular0)) +
+      clampUnit(color * (s.ambient + s.diffuse * nDotL1) + glm::vec<3, Real>(specular1)));
 }
 
 /// Colour of a sample where the gradient vanishes: ambient plus full diffuse, no specular.

@@ -2,6 +2,7 @@
 #ifndef hvVolume_h
 #define hvVolume_h
 
+#include "hvInline.h"
 #include "hvRenderingCoreModule.h"
 
 #include <glm/glm.hpp>
@@ -460,6 +461,18 @@ public:
 #endif
   }
 
+  /// gradient(p) and gradient(q), bit for bit as two calls (two points of one cell, such as a
+  /// step's two shading points, share the voxel reads).
+  void gradientPair(const glm::vec3& p, const glm::vec3& q, glm::vec3& gp, glm::vec3& gq) const
+  {
+#if HV_VOLUME_SSE2
+    this->gradientPairSse2(p, q, gp, gq);
+#else
+    gp = this->gradientScalar(p);
+    gq = this->gradientScalar(q);
+#endif
+  }
+
   /// The definition of gradient(p): the eight grid points' central differences (gridGradient),
   /// weighted trilinearly. Used at the border, and by the tests as the reference of gradient().
   glm::vec3 interpolatedGridGradient(const glm::vec3& p) const
@@ -669,23 +682,21 @@ private:
     return _mm_cvtss_f32(simd::lerp(y, simd::broadcast<1>(y), simd::broadcast<2>(w)));
   }
 
-  /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
-  /// for y and z), the twelve lines of four interpolated four at a time, within float rounding
-  /// of interpolatedGridGradient.
-  glm::vec3 gradientSse2(const glm::vec3& p) const
+  /// The central differences (times 2) of a cell's 4x4x4 neighbourhood, along each axis at the
+  /// two ends of the cell's four lines along it (lanes as in gradientSse2): all that
+  /// gradientSse2 reads, so that points of one cell share the reads.
+  struct Stencil
   {
-    int cell[4];
-    __m128 w;
-    const T* c = this->locateSse2(p, cell, w);
-    if (!this->interior(cell))
-    {
-      float wf[4];
-      _mm_storeu_ps(wf, w);
-      return this->interpolatedGridGradient(cell, wf);
-    }
+    __m128 x0, x1; ///< x: the lines' differences at x = 0 and x = 1, lanes (y, z) = 00 10 01 11
+    __m128 y0, y1; ///< y: lanes (x, z)
+    __m128 z0, z1; ///< z: lanes (x, y)
+  };
+
+  /// The Stencil of the interior cell whose first voxel is c.
+  HV_ALWAYS_INLINE Stencil stencilSse2(const T* c) const
+  {
     const std::ptrdiff_t sy = this->StrideY;
     const std::ptrdiff_t sz = this->StrideZ;
-    const __m128 u = _mm_sub_ps(_mm_set1_ps(1.0f), w);
     // x: rows (y, z) = 00 10 01 11 of voxels x = -1..2, transposed so that X[k] holds x = k - 1
     // of the four rows.
     __m128 x0 = simd::row(c - 1);
@@ -696,21 +707,28 @@ private:
     // The cell's corners: x1 = c000 c010 c001 c011, x2 = c100 c110 c101 c111.
     const __m128 lo = _mm_unpacklo_ps(x1, x2); // c000 c100 c010 c110: lanes (x, y) at z = 0
     const __m128 hi = _mm_unpackhi_ps(x1, x2); // c001 c101 c011 c111: lanes (x, y) at z = 1
-    // Central differences (times 2) at a line's two corners, weighted by 1 - t and t.
-    auto lines = [](__m128 before, __m128 v0, __m128 v1, __m128 after, __m128 ut, __m128 t)
-    {
-      return _mm_add_ps(
-        _mm_mul_ps(ut, _mm_sub_ps(v1, before)), _mm_mul_ps(t, _mm_sub_ps(after, v0)));
-    };
-    const __m128 gx =
-      lines(x0, x1, x2, x3, simd::broadcast<0>(u), simd::broadcast<0>(w)); // lanes (y, z)
+    Stencil st;
+    st.x0 = _mm_sub_ps(x2, x0);
+    st.x1 = _mm_sub_ps(x3, x1);
     // y: lanes (x, z) = 00 10 01 11; y = 0 and y = 1 from the corners, y = -1 and y = 2 read.
-    const __m128 gy = lines(simd::pairs(c - sy, c - sy + sz), _mm_movelh_ps(lo, hi),
-      _mm_movehl_ps(hi, lo), simd::pairs(c + 2 * sy, c + 2 * sy + sz), simd::broadcast<1>(u),
-      simd::broadcast<1>(w));
+    st.y0 = _mm_sub_ps(_mm_movehl_ps(hi, lo), simd::pairs(c - sy, c - sy + sz));
+    st.y1 = _mm_sub_ps(simd::pairs(c + 2 * sy, c + 2 * sy + sz), _mm_movelh_ps(lo, hi));
     // z: lanes (x, y) = 00 10 01 11.
-    const __m128 gz = lines(simd::pairs(c - sz, c - sz + sy), lo, hi,
-      simd::pairs(c + 2 * sz, c + 2 * sz + sy), simd::broadcast<2>(u), simd::broadcast<2>(w));
+    st.z0 = _mm_sub_ps(hi, simd::pairs(c - sz, c - sz + sy));
+    st.z1 = _mm_sub_ps(simd::pairs(c + 2 * sz, c + 2 * sz + sy), lo);
+    return st;
+  }
+
+  /// The gradient at the point with weights w (and u = 1 - w) in the cell of stencil st: each
+  /// line's two differences weighted by 1 - t and t, then bilinearly over the other two axes.
+  HV_ALWAYS_INLINE static glm::vec3 weighStencil(const Stencil& st, __m128 w)
+  {
+    const __m128 u = _mm_sub_ps(_mm_set1_ps(1.0f), w);
+    auto lines = [](__m128 d0, __m128 d1, __m128 ut, __m128 t)
+    { return _mm_add_ps(_mm_mul_ps(ut, d0), _mm_mul_ps(t, d1)); };
+    const __m128 gx = lines(st.x0, st.x1, simd::broadcast<0>(u), simd::broadcast<0>(w));
+    const __m128 gy = lines(st.y0, st.y1, simd::broadcast<1>(u), simd::broadcast<1>(w));
+    const __m128 gz = lines(st.z0, st.z1, simd::broadcast<2>(u), simd::broadcast<2>(w));
     // Bilinear weights of the lanes: (1-a)(1-b), a(1-b), (1-a)b, ab for the two other axes.
     const __m128 uw = _mm_unpacklo_ps(u, w);                            // u0 w0 u1 w1
     const __m128 xPair = _mm_shuffle_ps(uw, uw, _MM_SHUFFLE(1, 0, 1, 0)); // u0 w0 u0 w0
@@ -728,6 +746,44 @@ private:
     _mm_storeu_ps(g,
       _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(_mm_movelh_ps(ab, dz), _mm_movehl_ps(dz, ab))));
     return glm::vec3(g[0], g[1], g[2]);
+  }
+
+  /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
+  /// for y and z), the twelve lines of four interpolated four at a time, within float rounding
+  /// of interpolatedGridGradient.
+  glm::vec3 gradientSse2(const glm::vec3& p) const
+  {
+    int cell[4];
+    __m128 w;
+    const T* c = this->locateSse2(p, cell, w);
+    if (!this->interior(cell))
+    {
+      float wf[4];
+      _mm_storeu_ps(wf, w);
+      return this->interpolatedGridGradient(cell, wf);
+    }
+    return weighStencil(this->stencilSse2(c), w);
+  }
+
+  /// gradientSse2 at p and at q, bit for bit; where both lie in one interior cell, its voxels
+  /// are read and differenced once.
+  void gradientPairSse2(const glm::vec3& p, const glm::vec3& q, glm::vec3& gp, glm::vec3& gq) const
+  {
+    int cp[4];
+    int cq[4];
+    __m128 wp;
+    __m128 wq;
+    const T* c = this->locateSse2(p, cp, wp);
+    this->locateSse2(q, cq, wq);
+    if (cp[0] == cq[0] && cp[1] == cq[1] && cp[2] == cq[2] && this->interior(cp))
+    {
+      const Stencil st = this->stencilSse2(c);
+      gp = weighStencil(st, wp);
+      gq = weighStencil(st, wq);
+      return;
+    }
+    gp = this->gradientSse2(p);
+    gq = this->gradientSse2(q);
   }
 #endif
 

@@ -139,16 +139,24 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
     {
       setComponent(property, c, c == 1 ? 0.6 : (c == 3 ? 0.5 : 1.0), c % 2 == 1);
     }
+    // Shaded at each step's two Gauss points (the default), as the one-component ray: closer to
+    // the reference than at the steps' middles (measured 2.0-2.6 dB).
+    double onePoint = 0.0;
+    mapper->SetShadingPointsPerStep(1);
+    render(image, onePoint);
+    mapper->SetShadingPointsPerStep(2);
     double againstReference = 0.0;
     render(image, againstReference);
     hvtest::BoundedAndFull frames;
     hvtest::renderBoundedAndFull(window, mapper, frames);
     std::cout << n << " independent components (" << arrays[n - 2]->GetDataTypeAsString()
-              << "): " << againstReference << " dB against the reference, skipping "
+              << "): " << againstReference << " dB against the reference (" << onePoint
+              << " dB shaded at the steps' middles), skipping "
               << (frames.identical() ? "lossless" : "NOT LOSSLESS")
               << " (pass-1 bounds: " << frames.boundedSamples << " samples, " << frames.fullSamples
               << " entry to exit, " << mapper->GetLastBricksLeapt() << " bricks leapt)\n";
-    if (againstReference < 40.0 || !frames.identical() ||
+    if (againstReference < 40.0 || !(againstReference >= onePoint + 1.0) ||
+      !frames.identical() ||
       (n < 4 && !(frames.boundedSamples < frames.fullSamples)) || // component 3 fills the box
       mapper->GetLastBricksLeapt() == 0)
     {

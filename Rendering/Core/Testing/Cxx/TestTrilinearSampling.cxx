@@ -15,7 +15,8 @@ namespace
 {
 /// gradient() (32 reads in the interior) against its definition, interpolatedGridGradient()
 /// (the eight grid points' central differences, weighted), at random points of a random volume of
-/// type T whose cells are interior, at the border and outside: equal within float rounding.
+/// type T whose cells are interior, at the border and outside: equal within float rounding;
+/// and gradientPair against two gradient() calls, bit for bit.
 template <typename T>
 int checkFastGradient(double scale)
 {
@@ -33,6 +34,7 @@ int checkFastGradient(double scale)
   std::uniform_real_distribution<float> x(-0.5f, dims.x - 0.5f);
   std::uniform_real_distribution<float> y(-0.5f, dims.y - 0.5f);
   std::uniform_real_distribution<float> z(-0.5f, dims.z - 0.5f);
+  std::uniform_real_distribution<float> unitStep(-1.0f, 1.0f);
   for (int n = 0; n < 2000; ++n)
   {
     // Every fourth point on a grid plane, where a weight is exactly 0 or 1.
@@ -67,6 +69,17 @@ int checkFastGradient(double scale)
     {
       HV_CHECK_NEAR(fast[axis], definition[axis], 1e-6 * scale);
     }
+    // gradientPair (a step's two shading points, sharing the reads in one cell) gives the two
+    // gradients bit for bit: q near p (mostly in p's cell), or anywhere (mostly another one).
+    const glm::vec3 q = n % 2
+      ? p + 0.3f * glm::vec3(unitStep(random), unitStep(random), unitStep(random))
+      : glm::vec3(x(random), y(random), z(random));
+    glm::vec3 gp;
+    glm::vec3 gq;
+    field.gradientPair(p, q, gp, gq);
+    const glm::vec3 expectedQ = field.gradient(q);
+    HV_CHECK(std::memcmp(&gp, &fast, sizeof(glm::vec3)) == 0);
+    HV_CHECK(std::memcmp(&gq, &expectedQ, sizeof(glm::vec3)) == 0);
   }
   // The ray caster's lattice samples, four at a time (sampleLattice4) and one at a time
   // (sampleAlong), give sample(points.at(t)) bit for bit, inside the grid and outside it.
