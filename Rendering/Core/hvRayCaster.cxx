@@ -558,7 +558,7 @@ public:
   static float gradientOpacityFactor(
     const SampledFunction& gradientOpacity, const glm::vec3& g, float scale)
   {
-    const float magnitude = glm::length(g);
+    const float magnitude = lengthOf(g);
     return std::min(
       std::max(gradientOpacity(std::isfinite(magnitude) ? magnitude * scale : 0.0f), 0.0f), 1.0f);
   }
@@ -625,8 +625,8 @@ public:
     const ShadingParameters& shading = this->Shading;
     if (shading.enabled && !this->Lights && this->Frame.colorComponents == 0)
     {
-      const float mg = glm::length(g);
-      const float mh = glm::length(h);
+      const float mg = lengthOf(g);
+      const float mh = lengthOf(h);
       const float minimum = this->Frame.minimumGradient;
       if (std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum)
       {
@@ -644,7 +644,7 @@ public:
   HV_ALWAYS_INLINE glm::vec3 shade(const glm::vec3& color, const glm::vec3& g, const glm::vec3& p,
     const glm::vec3& worldDirection, const ShadingParameters& shading) const
   {
-    const float magnitude = glm::length(g);
+    const float magnitude = lengthOf(g);
     // A gradient that is not finite (next to a non-finite voxel) counts as zero (optical model).
     const bool shaded = std::isfinite(magnitude) && magnitude > this->Frame.minimumGradient;
     if (!this->Lights)

@@ -244,6 +244,13 @@ HV_ALWAYS_INLINE inline Real integerPow(Real x, int n)
 }
 using ShadingParameters = BasicShading<float>;
 
+/// |v|, glm::length's bits (the same sum, then the root), written out so that it inlines.
+template <typename Real>
+HV_ALWAYS_INLINE inline Real lengthOf(const glm::vec<3, Real>& v)
+{
+  return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+}
+
 /// Each channel of v clamped to [0, 1] (glm::clamp's bits, written out so that it inlines).
 template <typename Real>
 HV_ALWAYS_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
@@ -302,9 +309,14 @@ HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlightMean(
       specular1 = s.specular * std::pow(nDotL1, s.specularPower);
     }
   }
-  return Real(0.5) *
-    (clampUnit(color * (s.ambient + s.diffuse * nDotL0) + glm::vec<3, Real>(specular0)) +
-      clampUnit(color * (s.ambient + s.diffuse * nDotL1) + glm::vec<3, Real>(specular1)));
+  // Channel by channel, the operations of shadeHeadlight's glm expression (GCC calls glm's
+  // operators out of line from the large loop).
+  const Real light0 = s.ambient + s.diffuse * nDotL0;
+  const Real light1 = s.ambient + s.diffuse * nDotL1;
+  auto unit = [](Real v) HV_ALWAYS_INLINE { return std::min(std::max(v, Real(0)), Real(1)); };
+  auto channel = [&](Real c) HV_ALWAYS_INLINE
+  { return Real(0.5) * (unit(c * light0 + specular0) + unit(c * light1 + specular1)); };
+  return glm::vec<3, Real>(channel(color.x), channel(color.y), channel(color.z));
 }
 
 /// Colour of a sample where the gradient vanishes: ambient plus full diffuse, no specular.
@@ -323,10 +335,13 @@ struct BasicAccumulator
   glm::vec<3, Real> color{ Real(0) };
   Real alpha = Real(0);
 
-  void add(const glm::vec<3, Real>& sampleColor, Real sampleAlpha)
+  HV_ALWAYS_INLINE void add(const glm::vec<3, Real>& sampleColor, Real sampleAlpha)
   {
     const Real weight = (Real(1) - this->alpha) * sampleAlpha;
-    this->color += weight * sampleColor;
+    // (Channel by channel: GCC calls glm's operators out of line from the ray caster's loop.)
+    this->color.x += weight * sampleColor.x;
+    this->color.y += weight * sampleColor.y;
+    this->color.z += weight * sampleColor.z;
     this->alpha += weight;
   }
 };
