@@ -756,6 +756,12 @@ private:
     int cell[4];
     __m128 w;
     const T* c = this->locateSse2(p, cell, w);
+    return this->gradientInCell(c, cell, w);
+  }
+
+  /// gradientSse2 at the point that locateSse2 put in `cell` (first voxel c) with weights w.
+  glm::vec3 gradientInCell(const T* c, const int cell[4], __m128 w) const
+  {
     if (!this->interior(cell))
     {
       float wf[4];
@@ -774,7 +780,7 @@ private:
     __m128 wp;
     __m128 wq;
     const T* c = this->locateSse2(p, cp, wp);
-    this->locateSse2(q, cq, wq);
+    const T* d = this->locateSse2(q, cq, wq);
     if (cp[0] == cq[0] && cp[1] == cq[1] && cp[2] == cq[2] && this->interior(cp))
     {
       const Stencil st = this->stencilSse2(c);
@@ -782,8 +788,8 @@ private:
       gq = weighStencil(st, wq);
       return;
     }
-    gp = this->gradientSse2(p);
-    gq = this->gradientSse2(q);
+    gp = this->gradientInCell(c, cp, wp);
+    gq = this->gradientInCell(d, cq, wq);
   }
 #endif
 
