@@ -729,15 +729,39 @@ public:
   {
     const BrickGrid* grid = nullptr;
     const std::uint8_t* rangeVisible = nullptr;
-    glm::dvec3 origin{ 0.0 };
-    glm::dvec3 inverseDirection{ 0.0 }; ///< 1 / direction, infinite along an axis it does not move
-    double entry = 0.0;
-    double step = 1.0;
-    double shift = 0.0; ///< the lattice's phase (Segment::shift)
+    /// Per axis, the ray's parameter at index-space plane x is x faceScale - faceOffset (an axis
+    /// along which the ray does not move: 0 and -infinity, so never reached).
+    glm::dvec3 faceScale{ 0.0 };
+    glm::dvec3 faceOffset{ 0.0 };
+    glm::ivec3 faceAhead{ 0 }; ///< per axis, 1 where the ray leaves a brick by its upper face
+    double inverseStep = 1.0;
+    /// The index of the last sample at parameter t is floor(t inverseStep - lastOffset).
+    double lastOffset = 0.0;
     bool cells = false; ///< whether to look at the cells inside visible fine bricks
     /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
     mutable long fineEnd = std::numeric_limits<long>::min();
     int fineShift = -1; ///< log2 of the fine bricks' size where it is a power of two
+
+    /// The ray origin + t direction (index space) whose sample m lies at t = entry + (m + 1/2 +
+    /// shift) step.
+    void setRay(const glm::dvec3& origin, const glm::dvec3& direction, double entry, double step,
+      double shift)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double w = 1.0 / direction[axis];
+        const bool moves = w != 0.0 && std::isfinite(w);
+        this->faceScale[axis] = moves ? w : 0.0;
+        this->faceOffset[axis] =
+          moves ? origin[axis] * w : -std::numeric_limits<double>::infinity();
+        this->faceAhead[axis] = moves && w > 0.0 ? 1 : 0;
+      }
+      this->inverseStep = 1.0 / step;
+      // A margin of 1e-6 sample: the rounding of these products (relative 1e-16 of parameters
+      // of at most some 1e4 samples) may then only make a brick's last sample one earlier (a
+      // sample more taken in it, never one outside it counted in).
+      this->lastOffset = entry * this->inverseStep + 0.5 + shift + 1.0e-6;
+    }
 
     bool visibleRange(const std::uint8_t* range) const
     {
@@ -753,24 +777,30 @@ public:
     {
       const glm::ivec3& dims = this->grid->dims;
       double exit = std::numeric_limits<double>::infinity();
+      // Sizes are powers of two by default: a shift (cells are >= 0) instead of a division.
+      const int sizeShift =
+        (size & (size - 1)) == 0 ? __builtin_ctz(static_cast<unsigned>(size)) : -1;
       for (int axis = 0; axis < 3; ++axis)
       {
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
         const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
-        brick[axis] = std::min(cell / size, count[axis] - 1);
-        const double w = this->inverseDirection[axis];
-        if (w != 0.0 && std::isfinite(w))
-        {
-          // The face the ray leaves through along this axis.
-          const int face = w > 0.0 ? std::min((brick[axis] + 1) * size, dims[axis] - 1)
-                                   : brick[axis] * size;
-          exit = std::min(exit, (face - this->origin[axis]) * w);
-        }
+        brick[axis] = std::min(sizeShift >= 0 ? cell >> sizeShift : cell / size, count[axis] - 1);
+        // The face the ray leaves through along this axis.
+        const int face = std::min((brick[axis] + this->faceAhead[axis]) * size, dims[axis] - 1);
+        exit = std::min(exit, face * this->faceScale[axis] - this->faceOffset[axis]);
       }
-      const double last = std::floor((exit - this->entry) / this->step - 0.5 - this->shift);
+      const double last = exit * this->inverseStep - this->lastOffset;
       // Far beyond any ray's samples (a ray along a face): saturate rather than overflow.
-      return last < 9.0e18 ? static_cast<long>(std::max(last, -1.0))
-                           : std::numeric_limits<long>::max() - 1;
+      if (!(last < 9.0e18))
+      {
+        return std::numeric_limits<long>::max() - 1;
+      }
+      if (!(last >= -1.0))
+      {
+        return -1;
+      }
+      const long whole = static_cast<long>(last); // floor: truncation, less one below zero
+      return whole - (static_cast<double>(whole) > last ? 1 : 0);
     }
 
     /**
@@ -1180,11 +1210,7 @@ public:
     {
       walk.grid = this->Frame.bricks;
       walk.rangeVisible = this->Frame.rangeVisible;
-      walk.origin = origin;
-      walk.inverseDirection = 1.0 / direction;
-      walk.entry = seg.entry;
-      walk.step = step;
-      walk.shift = shift;
+      walk.setRay(origin, direction, seg.entry, step, shift);
       // Cells touch as bricks do where no step reaches a whole cell along any axis.
       walk.cells = this->Frame.bricks->hasCells() &&
         std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
@@ -1728,11 +1754,7 @@ public:
     {
       walk.grid = this->Frame.bricks;
       walk.rangeVisible = this->Frame.rangeVisible;
-      walk.origin = origin;
-      walk.inverseDirection = 1.0 / direction;
-      walk.entry = seg.entry;
-      walk.step = step;
-      walk.shift = shift;
+      walk.setRay(origin, direction, seg.entry, step, shift);
     }
     double sumWeight = 0.0;
     double sumLength = 0.0;
@@ -1947,11 +1969,7 @@ public:
     // the sample index, so the samples taken are those taken without leaping.
     const bool leap = this->Frame.componentBricks[0] != nullptr;
     BrickWalk walk;
-    walk.origin = origin;
-    walk.inverseDirection = 1.0 / direction;
-    walk.entry = seg.entry;
-    walk.step = step;
-    walk.shift = shift;
+    walk.setRay(origin, direction, seg.entry, step, shift);
     long endSample = 0; // of the current piece
     // The landing sample (m itself where some component is visible there), and the first
     // sample after the visible brick examined, where to look again.
