@@ -763,6 +763,13 @@ public:
       this->lastOffset = entry * this->inverseStep + 0.5 + shift + 1.0e-6;
     }
 
+    /// log2 of a size (>= 1) that is a power of two, else -1 (brick sizes are, by default: a
+    /// shift then locates a brick, cells being >= 0, instead of a division).
+    static int powerOfTwo(int size)
+    {
+      return (size & (size - 1)) == 0 ? __builtin_ctz(static_cast<unsigned>(size)) : -1;
+    }
+
     bool visibleRange(const std::uint8_t* range) const
     {
       return range[0] <= range[1] &&
@@ -777,9 +784,7 @@ public:
     {
       const glm::ivec3& dims = this->grid->dims;
       double exit = std::numeric_limits<double>::infinity();
-      // Sizes are powers of two by default: a shift (cells are >= 0) instead of a division.
-      const int sizeShift =
-        (size & (size - 1)) == 0 ? __builtin_ctz(static_cast<unsigned>(size)) : -1;
+      const int sizeShift = powerOfTwo(size);
       for (int axis = 0; axis < 3; ++axis)
       {
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
@@ -1214,11 +1219,7 @@ public:
       // Cells touch as bricks do where no step reaches a whole cell along any axis.
       walk.cells = this->Frame.bricks->hasCells() &&
         std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
-      const int fineSize = this->Frame.bricks->fine.size;
-      for (int shift = 0; shift < 30 && walk.fineShift < 0; ++shift)
-      {
-        walk.fineShift = (1 << shift) == fineSize ? shift : -1;
-      }
+      walk.fineShift = BrickWalk::powerOfTwo(this->Frame.bricks->fine.size);
     }
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
