@@ -740,7 +740,6 @@ public:
     bool cells = false; ///< whether to look at the cells inside visible fine bricks
     /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
     mutable long fineEnd = std::numeric_limits<long>::min();
-    int fineShift = -1; ///< log2 of the fine bricks' size where it is a power of two
 
     /// The ray origin + t direction (index space) whose sample m lies at t = entry + (m + 1/2 +
     /// shift) step.
@@ -844,7 +843,9 @@ public:
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
         cell[axis] = std::min(static_cast<int>(x), dims[axis] - 2);
       }
-      const glm::ivec3 fine = this->fineShift >= 0 ? cell >> this->fineShift : cell / this->grid->fine.size;
+      const int size = this->grid->fine.size;
+      const int sizeShift = powerOfTwo(size);
+      const glm::ivec3 fine = sizeShift >= 0 ? cell >> sizeShift : cell / size;
       BrickGrid::decodeCellRange(this->grid->cells[this->grid->cellIndex(cell)],
         &this->grid->fine.ranges[2 * this->grid->fine.index(fine)], range);
       return this->visibleRange(range);
@@ -1219,7 +1220,6 @@ public:
       // Cells touch as bricks do where no step reaches a whole cell along any axis.
       walk.cells = this->Frame.bricks->hasCells() &&
         std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;
-      walk.fineShift = BrickWalk::powerOfTwo(this->Frame.bricks->fine.size);
     }
     for (int piece = 0; piece < stepped && acc.alpha < termination; ++piece)
     {
