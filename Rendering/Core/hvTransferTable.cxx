@@ -109,33 +109,4 @@ bool TransferTable::transparentBetween(float x0, float x1) const
   return this->ExtinctCount[last + 1] == this->ExtinctCount[first];
 }
 
-glm::vec4 TransferTable::integrate(float x0, float x1, double e0, double e1, double length) const
-{
-  const double dx = static_cast<double>(x1) - x0;
-  if (std::abs(dx) < 1e-3)
-  {
-    // Nearly constant over the step: the value in its middle.
-    const float xm = 0.5f * (x0 + x1);
-    const int i = std::min(static_cast<int>(xm), this->LastCell);
-    const double w = static_cast<double>(xm) - i;
-    const ExtinctionNode& n = this->ExtinctionNodes[i];
-    const double sigma = n.sigma + w * n.dSigma;
-    if (!(sigma > 0.0))
-    {
-      return glm::vec4(0.0f);
-    }
-    const float alpha = static_cast<float>(opacityOfDepth(sigma * length));
-    return glm::vec4(glm::vec3(this->entry(xm)), alpha);
-  }
-  const double extinction = e1 - e0; // same sign as dx
-  const double opticalDepth = extinction / dx * length;
-  if (!(opticalDepth > 0.0))
-  {
-    return glm::vec4(0.0f);
-  }
-  const glm::dvec3 color =
-    glm::clamp((this->emissionIntegral(x1) - this->emissionIntegral(x0)) / extinction, 0.0, 1.0);
-  const float alpha = static_cast<float>(opacityOfDepth(opticalDepth));
-  return glm::vec4(glm::vec3(color), alpha);
-}
 }

@@ -24,9 +24,11 @@ HVRENDERINGCORE_EXPORT double correctOpacity(double opacity, double step, double
  * of -std::expm1(-d): enough for the float opacity it becomes, and inline (no libm call: this is
  * once per visible step). -d = k ln 2 + r with |r| <= ln(2) / 2; expm1(r) by its Taylor series to
  * r^9 (remainder below 3e-10 relative); exp(-d) - 1 = 2^k expm1(r) + (2^k - 1), without
- * cancellation for k < 0 (the result is then beyond 0.29 in magnitude).
+ * cancellation for k < 0 (the result is then beyond 0.29 in magnitude). The series is summed in
+ * Estrin's order (pairs of terms, combined by r^2, r^4, r^8): four dependent products deep
+ * instead of Horner's nine.
  */
-inline double opacityOfDepth(double d)
+HV_ALWAYS_INLINE inline double opacityOfDepth(double d)
 {
   if (!(d < 40.0))
   {
@@ -37,13 +39,12 @@ inline double opacityOfDepth(double d)
   const double magic = 6755399441055744.0;
   const double k = (y * 1.4426950408889634 + magic) - magic;
   const double r = (y - k * 6.93147180369123816490e-01) - k * 1.90821492927058770002e-10;
-  // Horner, from the r^9 / 9! term down.
-  double p = 1.0 / 362880;
-  for (const double c : { 1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.0 / 120, 1.0 / 24, 1.0 / 6, 0.5, 1.0 })
-  {
-    p = c + r * p;
-  }
-  p *= r;
+  // expm1(r) / r = sum of r^i / (i + 1)!, i = 0..8.
+  const double r2 = r * r;
+  const double r4 = r2 * r2;
+  const double low = (1.0 + r * 0.5) + r2 * (1.0 / 6 + r * (1.0 / 24));
+  const double high = (1.0 / 120 + r * (1.0 / 720)) + r2 * (1.0 / 5040 + r * (1.0 / 40320));
+  const double p = r * ((low + r4 * high) + (r4 * r4) * (1.0 / 362880));
   if (k == 0.0)
   {
     return -p;
@@ -152,7 +153,42 @@ public:
    * mean over the step, not premultiplied) and opacity 1 - exp(-integral of the extinction).
    * Exact for a piecewise-linear extinction (up to the table's resolution).
    */
-  glm::vec4 integrate(float x0, float x1, double e0, double e1, double length) const;
+  HV_ALWAYS_INLINE glm::vec4 integrate(
+    float x0, float x1, double e0, double e1, double length) const
+  {
+    const double dx = static_cast<double>(x1) - x0;
+    if (std::abs(dx) < 1e-3)
+    {
+      // Nearly constant over the step: the value in its middle.
+      const float xm = 0.5f * (x0 + x1);
+      const int i = std::min(static_cast<int>(xm), this->LastCell);
+      const double w = static_cast<double>(xm) - i;
+      const ExtinctionNode& n = this->ExtinctionNodes[i];
+      const double sigma = n.sigma + w * n.dSigma;
+      if (!(sigma > 0.0))
+      {
+        return glm::vec4(0.0f);
+      }
+      const float alpha = static_cast<float>(opacityOfDepth(sigma * length));
+      return glm::vec4(glm::vec3(this->entry(xm)), alpha);
+    }
+    const double extinction = e1 - e0; // same sign as dx
+    const double opticalDepth = extinction / dx * length;
+    if (!(opticalDepth > 0.0))
+    {
+      return glm::vec4(0.0f);
+    }
+    // The emission over the extinction, channel by channel with one reciprocal (GCC calls glm's
+    // operators out of line from the ray caster's loop).
+    const float alpha = static_cast<float>(opacityOfDepth(opticalDepth));
+    const double inverse = 1.0 / extinction;
+    const glm::dvec3 e0Emission = this->emissionIntegral(x0);
+    const glm::dvec3 e1Emission = this->emissionIntegral(x1);
+    auto channel = [inverse](double from, double to) HV_ALWAYS_INLINE
+    { return static_cast<float>(std::min(std::max((to - from) * inverse, 0.0), 1.0)); };
+    return glm::vec4(channel(e0Emission.x, e1Emission.x), channel(e0Emission.y, e1Emission.y),
+      channel(e0Emission.z, e1Emission.z), alpha);
+  }
 
   /// True where no table coordinate between x0 and x1 (clamped to the table) has any
   /// extinction: a step whose two end values lie there adds nothing, however it is integrated.
@@ -177,13 +213,17 @@ private:
     glm::dvec3 dq{ 0.0 };
   };
 
-  /// Integral of the emission from entry 0 to table coordinate x >= 0.
-  glm::dvec3 emissionIntegral(float x) const
+  /// Integral of the emission from entry 0 to table coordinate x >= 0 (channel by channel:
+  /// GCC calls glm's operators out of line from the ray caster's loop).
+  HV_ALWAYS_INLINE glm::dvec3 emissionIntegral(float x) const
   {
     const int i = std::min(static_cast<int>(x), this->LastCell);
     const double w = static_cast<double>(x) - i;
     const EmissionNode& n = this->EmissionNodes[i];
-    return n.sum + w * (n.q + 0.5 * w * n.dq);
+    auto channel = [w](double sum, double q, double dq) HV_ALWAYS_INLINE
+    { return sum + w * (q + 0.5 * w * dq); };
+    return glm::dvec3(channel(n.sum.x, n.q.x, n.dq.x), channel(n.sum.y, n.q.y, n.dq.y),
+      channel(n.sum.z, n.q.z, n.dq.z));
   }
 
   std::vector<glm::vec4> Entries;
