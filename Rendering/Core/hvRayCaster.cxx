@@ -1061,6 +1061,8 @@ public:
     { return a.e == b.e && (a.x != b.x || table.opacity(a.x) <= 0.0f); };
     Accumulator acc;
     long long firstVisible = -1;
+    // The first sample of the last step that added something (LONG_MIN: none yet).
+    long lastAdded = std::numeric_limits<long>::min();
     // Samples taken when the current step began (its end point included), and whether the step
     // added anything: the oracle counts the samples of the steps that did.
     long long stepStart = 0;
@@ -1131,6 +1133,7 @@ public:
           classified.a);
       }
       firstVisible = firstVisible < 0 ? m : firstVisible;
+      lastAdded = m;
       stepVisible = true;
     };
     // Whether the step between two points adds nothing, however it is integrated: both ends
@@ -1292,7 +1295,11 @@ public:
         long land = m + 1;
         std::uint8_t endRange[2] = { 0, 0 };
         bool endInvisible = false;
-        if (leap && !last && m + 1 >= nextCheck)
+        // The bricks too are looked at in transparent stretches only: right after a step that
+        // added something the next brick is most likely visible, and looking (locate) costs
+        // more than the sample it may save; the look waits for a step that adds nothing. (Not
+        // looking is never lossy: the ray then takes every sample.)
+        if (leap && !last && m + 1 >= nextCheck && lastAdded != m - 1)
         {
           // The cells are looked at in transparent stretches only: after a step that added
           // something, the next cells are most likely visible too, and looking costs more than
