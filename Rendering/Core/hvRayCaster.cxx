@@ -553,6 +553,14 @@ public:
     return this->toNormalizedWorld(field.gradient(p));
   }
 
+  /// normalizedGradient(field, p) through a cache of the last cell's differences (bit for bit).
+  template <typename T>
+  HV_ALWAYS_INLINE glm::vec3 normalizedGradient(
+    const Field<T>& field, const glm::vec3& p, typename Field<T>::GradientCache& cache) const
+  {
+    return this->toNormalizedWorld(field.gradient(p, cache));
+  }
+
   /// The gradient opacity at gradient g: |g| times `scale` through the function, clamped to
   /// [0, 1] (a gradient that is not finite counts as zero).
   static float gradientOpacityFactor(
@@ -564,21 +572,14 @@ public:
   }
 
   /// normalizedGradient at p into g and, where `two`, at q into h (the two shading points of a
-  /// step: they share the voxel reads where they lie in one cell); else h = g.
+  /// step), else h = g; through `cache`, so that points of one cell share the voxel reads.
   template <typename T>
   HV_ALWAYS_INLINE void normalizedGradients(const Field<T>& field, const glm::vec3& p,
-    const glm::vec3& q, bool two, glm::vec3& g, glm::vec3& h) const
+    const glm::vec3& q, bool two, glm::vec3& g, glm::vec3& h,
+    typename Field<T>::GradientCache& cache) const
   {
-    if (!two)
-    {
-      g = h = this->normalizedGradient(field, p);
-      return;
-    }
-    glm::vec3 gp;
-    glm::vec3 gq;
-    field.gradientPair(p, q, gp, gq);
-    g = this->toNormalizedWorld(gp);
-    h = this->toNormalizedWorld(gq);
+    g = this->normalizedGradient(field, p, cache);
+    h = two ? this->normalizedGradient(field, q, cache) : g;
   }
 
   /// An index-space gradient as normalizedGradient gives it.
@@ -1075,6 +1076,9 @@ public:
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
+    // The last interior cell whose differences the ray's gradients read (most shading points,
+    // and the sub-steps of a refined step, lie in the cell of the one before).
+    typename Field<T>::GradientCache gradientCache;
     auto gradientFactor = [&](const glm::vec3& g)
     { return gradientOpacityFactor(*this->GradientOpacity, g, this->GradientMagnitudeScale); };
     auto add = [&](const Point& a, const Point& b, double length, double middle, double half,
@@ -1105,7 +1109,7 @@ public:
         // shading points); it only lowers opacities, so every skip stays lossless.
         glm::vec3 g;
         glm::vec3 h;
-        this->normalizedGradients(field, p, q, two, g, h);
+        this->normalizedGradients(field, p, q, two, g, h, gradientCache);
         const float factor =
           two ? 0.5f * (gradientFactor(g) + gradientFactor(h)) : gradientFactor(g);
         classified.a = scaleStepOpacity(classified.a, factor, length, this->Frame.unitDistance);
@@ -1121,9 +1125,15 @@ public:
       {
         glm::vec3 g;
         glm::vec3 h;
-        this->normalizedGradients(field, p, q, true, g, h);
+        this->normalizedGradients(field, p, q, true, g, h, gradientCache);
         acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h),
           classified.a);
+      }
+      else if (this->Shading.enabled)
+      {
+        // One shading point (two, shaded, is the branch above).
+        const glm::vec3 g = this->normalizedGradient(field, p, gradientCache);
+        acc.add(this->sampleColor(field, p, classified, worldDirection, &g), classified.a);
       }
       else
       {

@@ -461,16 +461,42 @@ public:
 #endif
   }
 
+  /// What gradient(p, cache) keeps of the last interior cell it read (its first voxel and the
+  /// differences of its 4x4x4 neighbourhood); empty without SSE2. Defined below.
+  struct GradientCache;
+
+  /// gradient(p), bit for bit, keeping the differences of p's cell in `cache`: points of one
+  /// cell in a row (a ray's shading points, the sub-steps of a refined step) read and difference
+  /// its 32 voxels once. A cache belongs to one Field.
+  glm::vec3 gradient(const glm::vec3& p, GradientCache& cache) const
+  {
+#if HV_VOLUME_SSE2
+    int cell[4];
+    __m128 w;
+    const T* c = this->locateSse2(p, cell, w);
+    if (c != cache.cell)
+    {
+      if (!this->interior(cell))
+      {
+        return this->gradientInCell(c, cell, w);
+      }
+      cache.stencil = this->stencilSse2(c);
+      cache.cell = c;
+    }
+    return weighStencil(cache.stencil, w);
+#else
+    static_cast<void>(cache);
+    return this->gradientScalar(p);
+#endif
+  }
+
   /// gradient(p) and gradient(q), bit for bit as two calls (two points of one cell, such as a
   /// step's two shading points, share the voxel reads).
   void gradientPair(const glm::vec3& p, const glm::vec3& q, glm::vec3& gp, glm::vec3& gq) const
   {
-#if HV_VOLUME_SSE2
-    this->gradientPairSse2(p, q, gp, gq);
-#else
-    gp = this->gradientScalar(p);
-    gq = this->gradientScalar(q);
-#endif
+    GradientCache cache;
+    gp = this->gradient(p, cache);
+    gq = this->gradient(q, cache);
   }
 
   /// The definition of gradient(p): the eight grid points' central differences (gridGradient),
@@ -771,26 +797,21 @@ private:
     return weighStencil(this->stencilSse2(c), w);
   }
 
-  /// gradientSse2 at p and at q, bit for bit; where both lie in one interior cell, its voxels
-  /// are read and differenced once.
-  void gradientPairSse2(const glm::vec3& p, const glm::vec3& q, glm::vec3& gp, glm::vec3& gq) const
+public:
+  struct GradientCache
   {
-    int cp[4];
-    int cq[4];
-    __m128 wp;
-    __m128 wq;
-    const T* c = this->locateSse2(p, cp, wp);
-    const T* d = this->locateSse2(q, cq, wq);
-    if (cp[0] == cq[0] && cp[1] == cq[1] && cp[2] == cq[2] && this->interior(cp))
-    {
-      const Stencil st = this->stencilSse2(c);
-      gp = weighStencil(st, wp);
-      gq = weighStencil(st, wq);
-      return;
-    }
-    gp = this->gradientInCell(c, cp, wp);
-    gq = this->gradientInCell(d, cq, wq);
-  }
+    const T* cell = nullptr; ///< the cell's first voxel; nullptr: none yet
+    Stencil stencil;
+  };
+
+private:
+#else
+public:
+  struct GradientCache
+  {
+  };
+
+private:
 #endif
 
   const T* Values;

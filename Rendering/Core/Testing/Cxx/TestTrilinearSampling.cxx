@@ -16,7 +16,7 @@ namespace
 /// gradient() (32 reads in the interior) against its definition, interpolatedGridGradient()
 /// (the eight grid points' central differences, weighted), at random points of a random volume of
 /// type T whose cells are interior, at the border and outside: equal within float rounding;
-/// and gradientPair against two gradient() calls, bit for bit.
+/// and gradientPair and gradient(p, cache) along walks against gradient() calls, bit for bit.
 template <typename T>
 int checkFastGradient(double scale)
 {
@@ -80,6 +80,24 @@ int checkFastGradient(double scale)
     const glm::vec3 expectedQ = field.gradient(q);
     HV_CHECK(std::memcmp(&gp, &fast, sizeof(glm::vec3)) == 0);
     HV_CHECK(std::memcmp(&gq, &expectedQ, sizeof(glm::vec3)) == 0);
+  }
+  // gradient(p, cache), as the ray caster calls it along a ray (one cache for the whole walk:
+  // hits in the cell of the point before, misses into another cell, border cells that are not
+  // kept), gives gradient(p) bit for bit; so does a cache that a walk through another part of
+  // the volume left behind.
+  typename hv::Field<T>::GradientCache cache;
+  for (int walk = 0; walk < 100; ++walk)
+  {
+    const glm::vec3 start(x(random), y(random), z(random));
+    const glm::vec3 step(0.15f * unitStep(random), 0.15f * unitStep(random),
+      0.15f * unitStep(random));
+    for (int k = 0; k < 40; ++k)
+    {
+      const glm::vec3 p = start + static_cast<float>(k) * step;
+      const glm::vec3 cached = field.gradient(p, cache);
+      const glm::vec3 expected = field.gradient(p);
+      HV_CHECK(std::memcmp(&cached, &expected, sizeof(glm::vec3)) == 0);
+    }
   }
   // The ray caster's lattice samples, four at a time (sampleLattice4) and one at a time
   // (sampleAlong), give sample(points.at(t)) bit for bit, inside the grid and outside it.
