@@ -1305,15 +1305,15 @@ public:
         long land = m + 1;
         std::uint8_t endRange[2] = { 0, 0 };
         bool endInvisible = false;
-        // The bricks too are looked at in transparent stretches only: right after a step that
-        // added something the next brick is most likely visible, and looking (locate) costs
-        // more than the sample it may save; the look waits for a step that adds nothing. (Not
-        // looking is never lossy: the ray then takes every sample.)
+        // The next brick is looked at in transparent stretches only: right after a step that
+        // added something it is most likely visible, and looking (locate) costs more than the
+        // sample it may save; the look waits for a step that adds nothing. (Not looking is
+        // never lossy: the ray then takes every sample.)
         if (leap && !last && m + 1 >= nextCheck && lastAdded != m - 1)
         {
-          // The cells are looked at in transparent stretches only: after a step that added
-          // something, the next cells are most likely visible too, and looking costs more than
-          // the samples it would save.
+          // The cells, only while the last step integrated added nothing (stepVisible): next
+          // to material they are most likely visible too, and looking costs more than the
+          // samples it would save.
           land = walk.leap(m + 1, endSample, bricksTouch, position, coarseEnd, nextCheck,
             stats.bricksLeapt, run, !stepVisible);
         }
