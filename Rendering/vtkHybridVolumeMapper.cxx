@@ -1109,6 +1109,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.earlyTerminationOpacity = static_cast<float>(this->EarlyRayTerminationOpacity);
   frame.refinementThreshold = static_cast<float>(this->RefinementThreshold);
   frame.shadingPoints = this->ShadingPointsPerStep;
+  frame.tailOpacity = static_cast<float>(this->TailOpacity);
   frame.maxSamplesPerRay = this->MaximumSamplesPerRay;
   frame.threads = this->NumberOfThreads;
   frame.jitter = this->UseJittering != 0;
@@ -1603,6 +1604,7 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
   os << indent << "RefinementThreshold: " << this->RefinementThreshold << "\n";
   os << indent << "ShadingPointsPerStep: " << this->ShadingPointsPerStep << "\n";
+  os << indent << "TailOpacity: " << this->TailOpacity << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads
      << (this->NumberOfThreads == 0 ? " (all)" : "") << "\n";
   os << indent << "MaximumSamplesPerRay: " << this->MaximumSamplesPerRay << "\n";

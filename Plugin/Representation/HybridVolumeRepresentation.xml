@@ -59,6 +59,14 @@
         <IntRangeDomain name="range" min="1" max="2" />
         <Documentation>Where each step is shaded: 1 at its middle, 2 at its two Gauss points (closer to the exact image, one more gradient per visible step).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="HybridVolumeTailOpacity"
+                           label="Tail Opacity"
+                           command="SetHybridVolumeTailOpacity"
+                           number_of_elements="1"
+                           default_values="0.95">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Once a ray's opacity reaches this value, the rest of it (at most 1 - this of the pixel) is shaded at one point per step and stepped 2, then 4 samples at a time; 1: no tail.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumeInteractiveMode"
                            label="Interaction Preview"
                            command="SetHybridVolumeInteractiveMode"
@@ -214,6 +222,7 @@
             <Property name="HybridVolumeUseEmptySpaceLeaping" />
             <Property name="HybridVolumeUseCellLeaping" panel_visibility="advanced" />
             <Property name="HybridVolumeShadingPointsPerStep" panel_visibility="advanced" />
+            <Property name="HybridVolumeTailOpacity" panel_visibility="advanced" />
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator"
                                        mode="visibility"

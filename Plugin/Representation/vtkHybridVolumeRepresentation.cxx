@@ -225,6 +225,11 @@ void vtkHybridVolumeRepresentation::SetHybridVolumeShadingPointsPerStep(int poin
   this->GetHybridVolumeMapper()->SetShadingPointsPerStep(points);
 }
 
+void vtkHybridVolumeRepresentation::SetHybridVolumeTailOpacity(double opacity)
+{
+  this->GetHybridVolumeMapper()->SetTailOpacity(opacity);
+}
+
 void vtkHybridVolumeRepresentation::SetHybridVolumeInteractiveMode(int mode)
 {
   this->GetHybridVolumeMapper()->SetInteractiveMode(mode);

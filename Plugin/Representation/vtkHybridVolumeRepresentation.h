@@ -51,6 +51,7 @@ public:
   void SetHybridVolumeEarlyRayTerminationOpacity(double opacity);
   void SetHybridVolumeRefinementThreshold(double threshold);
   void SetHybridVolumeShadingPointsPerStep(int points);
+  void SetHybridVolumeTailOpacity(double opacity);
   void SetHybridVolumeInteractiveMode(int mode);
   void SetHybridVolumeInteractiveUpdateRate(double rate);
   void SetHybridVolumeNumberOfThreads(int threads);

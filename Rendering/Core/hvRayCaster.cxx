@@ -41,6 +41,8 @@ struct Segment
   /// The kept pieces of the ray that reach into [start, stop], ascending: each starts where the
   /// kept material starts (possibly before `start`) and ends at min(its end, stop).
   KeptInterval pieces[IndexKeptRegion::MaxIntervals];
+  /// Where each piece would end without pass 1's far bound (the tail's strides reach past it).
+  double pieceEnds[IndexKeptRegion::MaxIntervals];
   int pieceCount = 0;
   /// One piece of a whole (RayCastFrame::piece): the traversal starts (ends) at a seam, a face
   /// of the piece's own box inside the whole box, which cuts a lattice step of the whole in two.
@@ -80,6 +82,10 @@ struct PieceSteps
 {
   long firstSample = 0;
   long endSample = 0;
+  /// Samples before this one exist in the piece without pass 1's far bound: the tail strides
+  /// while its step ends before it, past endSample too, so that a bounded ray takes the steps an
+  /// unbounded one takes (those that start past endSample add nothing).
+  long strideEnd = 0;
   double startParameter = 0.0;
   double endParameter = 0.0;
   bool partialStart = true;
@@ -110,8 +116,8 @@ struct PieceSteps
   bool hasSamples() const { return this->endSample > this->firstSample; }
 };
 
-bool pieceSteps(const KeptInterval& piece, double entry, double start, double step, double shift,
-  long budget, PieceSteps& out)
+bool pieceSteps(const KeptInterval& piece, double pieceEnd, double entry, double start,
+  double step, double shift, long budget, PieceSteps& out)
 {
   if (!(step > 0.0) || !(piece.stop > piece.start))
   {
@@ -147,6 +153,9 @@ bool pieceSteps(const KeptInterval& piece, double entry, double start, double st
   end = std::min(end, first + limit);
   out.firstSample = static_cast<long>(first);
   out.endSample = static_cast<long>(end);
+  const double strideEnd = std::min(
+    std::min(std::ceil((pieceEnd - entry) / step - 0.5 - shift), largest), first + limit);
+  out.strideEnd = std::max(out.endSample, static_cast<long>(strideEnd));
   return true;
 }
 
@@ -319,6 +328,7 @@ public:
       const double stop = std::min(kept[i].stop, seg.stop);
       if (stop > seg.start && stop > kept[i].start)
       {
+        seg.pieceEnds[seg.pieceCount] = kept[i].stop;
         seg.pieces[seg.pieceCount++] = { kept[i].start, stop };
       }
     }
@@ -1076,6 +1086,12 @@ public:
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
+    // The tail (RayCastFrame::tailOpacity): one shading point per step from tail2 on, steps of 2
+    // samples there and of 4 from tail4 on.
+    const float tail2 = std::min(this->Frame.tailOpacity, 1.0f);
+    const float tail4 = 1.0f - 0.25f * (1.0f - tail2);
+    auto strideOf = [tail2, tail4](float alpha) -> long
+    { return alpha < tail2 ? 1 : alpha < tail4 ? 2 : 4; };
     // The last interior cell whose differences the ray's gradients read (most shading points,
     // and the sub-steps of a refined step, lie in the cell of the one before).
     typename Field<T>::GradientCache gradientCache;
@@ -1099,7 +1115,7 @@ public:
       {
         return;
       }
-      const bool two = twoPoints && half > 0.0;
+      const bool two = twoPoints && half > 0.0 && acc.alpha < tail2;
       const double offset = two ? half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)
       const glm::vec3 p = position(middle - offset);
       const glm::vec3 q = two ? position(middle + offset) : p;
@@ -1224,6 +1240,13 @@ public:
     const glm::dvec3 indexStep = glm::abs(delta);
     const bool bricksTouch = std::max({ indexStep.x, indexStep.y, indexStep.z }) <
       0.99 * (leap ? this->Frame.bricks->fine.size : 1);
+    // The same for the tail's strides of 2 and 4 samples (index 1 and 2).
+    bool strideTouches[3] = { bricksTouch, false, false };
+    for (int k = 1; k < 3; ++k)
+    {
+      strideTouches[k] = std::max({ indexStep.x, indexStep.y, indexStep.z }) * (1 << k) <
+        0.99 * (leap ? this->Frame.bricks->fine.size : 1);
+    }
     BrickWalk walk;
     if (leap)
     {
@@ -1268,7 +1291,8 @@ public:
       long nextCheck = firstSample;
       long coarseEnd = firstSample; // samples before it lie in a visible coarse brick
       long m = firstSample;
-      if (leap && !haveCurrent)
+      // (In the tail a piece starts at its first sample: its lattice of strides starts there.)
+      if (leap && !haveCurrent && strideOf(acc.alpha) == 1)
       {
         BrickWalk::Run run;
         const long land = walk.leap(
@@ -1293,6 +1317,49 @@ public:
       for (; m < endSample && acc.alpha < termination; ++m)
       {
         const double sm = static_cast<double>(m);
+        const long stride = strideOf(acc.alpha);
+        if (stride > 1 && m + stride < steps[piece].strideEnd)
+        {
+          // A step of the tail, from sample m to m + stride (the piece's last samples are
+          // stepped one by one below; its end may lie past a bound of pass 1). A tail is entered at the end of a step that was
+          // integrated, and its leaps land on a sample it takes: sample m is at hand.
+          if (!haveCurrent)
+          {
+            current = classify(m);
+            haveCurrent = true;
+          }
+          const long to = m + stride;
+          BrickWalk::Run run;
+          long land = to;
+          if (leap && to >= nextCheck && to < endSample && lastAdded != m - stride)
+          {
+            // (No cells: a stride reaches beyond a touching cell.)
+            land = walk.leap(to, endSample, strideTouches[stride == 2 ? 1 : 2], position,
+              coarseEnd, nextCheck, stats.bricksLeapt, run, false);
+          }
+          const bool into = run.invisible && this->transparentWithBins(current.x, run.first);
+          if (!into)
+          {
+            const Point next = classify(to);
+            integrateStep(current, sm, next, static_cast<double>(to), m);
+            current = next;
+          }
+          m = to;
+          // Every step of the stride between two samples of the run adds nothing: leap to the
+          // stride's last sample in it, unless this step changed the stride (the lattice of
+          // strides then starts at its end).
+          if (run.invisible && strideOf(acc.alpha) == stride)
+          {
+            const long landing = to + stride * ((land - to) / stride);
+            if (into || landing != to)
+            {
+              current = classify(landing);
+            }
+            m = landing;
+          }
+          --m; // (the loop's ++m)
+          continue;
+        }
         const bool last = m + 1 >= endSample;
         const double mNext = last ? std::min(endParameter, sm + 1.0) : sm + 1.0;
         if (!(mNext > sm))
@@ -1348,6 +1415,12 @@ public:
           }
           current = next;
           haveCurrent = true;
+        }
+        if (run.invisible && strideOf(acc.alpha) != stride)
+        {
+          // The step (integrated: it added) entered the tail or a longer stride of it: its
+          // strides start at its end, m + 1, which is at hand.
+          run.invisible = false;
         }
         if (run.invisible)
         {
@@ -1500,8 +1573,8 @@ public:
     bool truncated = false;
     for (int i = 0; i < seg.pieceCount && budget > 0; ++i)
     {
-      if (pieceSteps(seg.pieces[i], seg.entry, seg.start, this->Frame.sampleDistance, seg.shift,
-            budget, steps[stepped]))
+      if (pieceSteps(seg.pieces[i], seg.pieceEnds[i], seg.entry, seg.start,
+            this->Frame.sampleDistance, seg.shift, budget, steps[stepped]))
       {
         steps[stepped].seamStart = seg.seamStart && seg.pieces[i].start == seg.seamIn;
         steps[stepped].seamEnd = seg.seamEnd && seg.pieces[i].stop == seg.seamOut;

@@ -66,6 +66,12 @@ struct RayCastFrame
   /// that varies inside a voxel is integrated, not point-sampled); independent components too,
   /// each over its own gradient. The sub-steps of a refined step: 1.
   int shadingPoints = 2;
+  /// The tail of a ray: where the accumulated opacity has reached this, what is left of the ray
+  /// holds at most 1 - tailOpacity of the pixel, and an error there counts that much less: the
+  /// composite mode shades each step there at one point (its middle), and steps 2 lattice samples
+  /// at a time, 4 once what is left is below a quarter of 1 - tailOpacity (the samples are the
+  /// lattice's, whatever is skipped: leaps land on the stride's lattice). >= 1: no tail.
+  float tailOpacity = 0.95f;
   /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest
   /// voxel spacing (world space): the optical model's threshold, independent of the data's scale.
   float minimumGradient = 1e-6f;

@@ -67,6 +67,7 @@ settings = [
     ("HybridVolumeUseEmptySpaceLeaping", 0, "GetUseEmptySpaceLeaping", 0),
     ("HybridVolumeUseCellLeaping", 1, "GetUseCellLeaping", 1),
     ("HybridVolumeShadingPointsPerStep", 1, "GetShadingPointsPerStep", 1),
+    ("HybridVolumeTailOpacity", 0.9, "GetTailOpacity", 0.9),
 ]
 # The properties' defaults are the mapper's own defaults.
 fresh = hybridvolume.vtkHybridVolumeMapper()

@@ -11,7 +11,8 @@ set(core_tests
   TestIntensityModes
   TestParallelFor
   TestKeptRegion
-  TestPieces)
+  TestPieces
+  TestTail)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")

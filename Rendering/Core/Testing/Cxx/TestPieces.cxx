@@ -58,6 +58,9 @@ struct Scene
   bool shade = true;
   bool leap = true;
   const hv::Lighting* lights = nullptr; ///< nullptr: one white headlight
+  /// RayCastFrame::tailOpacity. 1 (no tail) for the seams: a piece's tail starts where the
+  /// opacity it has accumulated itself reaches the threshold, later than the whole ray's.
+  float tail = 1.0f;
 };
 
 /// The frame's settings shared by the whole and its pieces.
@@ -76,6 +79,7 @@ hv::RayCastFrame baseFrame(const Scene& scene, const hv::TransferTable& table, d
   frame.shading.specularPower = 12.0f;
   frame.lighting = scene.lights;
   frame.threads = 2;
+  frame.tailOpacity = scene.tail;
   return frame;
 }
 
@@ -219,6 +223,10 @@ int TestPieces(int, char*[])
   unshaded.shade = false;
   Scene noLeap = perspective;
   noLeap.leap = false;
+  Scene withTail = perspective;
+  withTail.tail = hv::RayCastFrame().tailOpacity;
+  Scene kitWithTail = withKit;
+  kitWithTail.tail = withTail.tail;
   const Case cases[] = {
     { "3 pieces along z, perspective, shaded", perspective, 2, { 0, 9, 18, N - 1 } },
     { "3 pieces along x, perspective, shaded", perspective, 0, { 0, 8, 19, N - 1 } },
@@ -228,6 +236,8 @@ int TestPieces(int, char*[])
     { "3 pieces along z, light kit", withKit, 2, { 0, 9, 18, N - 1 } },
     { "3 pieces along x, light kit, parallel", kitParallel, 0, { 0, 10, 17, N - 1 } },
     { "3 pieces along z, unshaded", unshaded, 2, { 0, 9, 18, N - 1 } },
+    { "3 pieces along z, default tail", withTail, 2, { 0, 9, 18, N - 1 } },
+    { "3 pieces along z, light kit, default tail", kitWithTail, 2, { 0, 9, 18, N - 1 } },
   };
   for (const Case& c : cases)
   {
@@ -261,8 +271,18 @@ int TestPieces(int, char*[])
     // lie near a half step (the bound for ParaView, 50 dB and 4/255, is far looser). A
     // lattice anchored at the piece's own entry gives 3/255 here, shading the parts of a cut
     // step at their own middles 2/255.
-    HV_CHECK(db >= 60.0);
-    HV_CHECK(largest <= 1.0f);
+    if (c.scene.tail < 1.0f)
+    {
+      // With a tail, the back pieces shade and step what the whole ray's tail shades at one
+      // point and strides over: the plugin's bound for pieces (50 dB, 4/255).
+      HV_CHECK(db >= 50.0);
+      HV_CHECK(largest <= 4.0f);
+    }
+    else
+    {
+      HV_CHECK(db >= 60.0);
+      HV_CHECK(largest <= 1.0f);
+    }
   }
   return failures;
 }
