@@ -822,7 +822,7 @@ public:
      * The brick of `level` holding the cell of p: whether it is visible, its bins (`range`), and
      * the index of the ray's last sample inside it.
      */
-    long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
+    HV_ALWAYS_INLINE long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
       std::uint8_t range[2]) const
     {
       glm::ivec3 brick;
@@ -896,7 +896,7 @@ public:
       std::uint8_t last[2] = { 0, 0 };
     };
     template <typename Position>
-    long leap(long m, long endSample, bool bricksTouch, const Position& position,
+    HV_ALWAYS_INLINE long leap(long m, long endSample, bool bricksTouch, const Position& position,
       long& coarseEnd, long& nextCheck, long long& leapt, Run& run, bool lookAtCells = true) const
     {
       const bool cellsNow = this->cells && lookAtCells;
@@ -1314,15 +1314,19 @@ public:
         current = classify(m);
         haveCurrent = true;
       }
+      const long strideEnd = steps[piece].strideEnd;
       for (; m < endSample && acc.alpha < termination; ++m)
       {
         const double sm = static_cast<double>(m);
-        const long stride = strideOf(acc.alpha);
-        if (stride > 1 && m + stride < steps[piece].strideEnd)
+        // (The tail's test first, one comparison, for the steps before it.)
+        const float alphaAtStep = acc.alpha;
+        if (alphaAtStep >= tail2 && m + strideOf(alphaAtStep) < strideEnd)
         {
+          const long stride = strideOf(alphaAtStep);
           // A step of the tail, from sample m to m + stride (the piece's last samples are
-          // stepped one by one below; its end may lie past a bound of pass 1). A tail is entered at the end of a step that was
-          // integrated, and its leaps land on a sample it takes: sample m is at hand.
+          // stepped one by one below; its end may lie past a bound of pass 1). A tail is
+          // entered at the end of a step that was integrated, and its leaps land on a sample
+          // they take: sample m is at hand.
           if (!haveCurrent)
           {
             current = classify(m);
@@ -1416,7 +1420,7 @@ public:
           current = next;
           haveCurrent = true;
         }
-        if (run.invisible && strideOf(acc.alpha) != stride)
+        if (run.invisible && strideOf(acc.alpha) != strideOf(alphaAtStep))
         {
           // The step (integrated: it added) entered the tail or a longer stride of it: its
           // strides start at its end, m + 1, which is at hand.

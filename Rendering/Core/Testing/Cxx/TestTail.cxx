@@ -3,8 +3,9 @@
 // within that of the image without one (and differ from it: the tail does something, in fewer
 // samples), and leaping in the tail must be lossless: its strides land on the samples the ray
 // takes without leaping, bit for bit, also with a jittered lattice, with a tail that starts in the
-// first blob and with one from the first sample on. The field is a row of blobs along the view with empty space between them, so
-// that rays are well into their tails when they leap from one blob to the next.
+// first blob and with one from the first sample on; and a step that enters the tail does not
+// leap (slabs). The field is a row of blobs along the view with empty space between them, so that
+// rays are well into their tails when they leap from one blob to the next.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
 
