@@ -645,7 +645,8 @@ public:
    * on its stride's samples, so skipping stays lossless). In [0, 1], default 0.95 (the paper's
    * termination opacity): on the benchmark's shaded cases 0.0-0.2 dB from the image without a
    * tail, for up to a third less time where rays go far into semi-transparent material. 1: no
-   * tail. Applies to one-component composite rendering (not to multi-component volumes).
+   * tail (as is a value that is not a number). Applies to one-component composite rendering
+   * (not to multi-component volumes).
    */
   vtkSetClampMacro(TailOpacity, double, 0.0, 1.0);
   vtkGetMacro(TailOpacity, double);

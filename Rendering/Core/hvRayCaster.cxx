@@ -1088,7 +1088,8 @@ public:
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
     // The tail (RayCastFrame::tailOpacity): one shading point per step from tail2 on, steps of 2
     // samples there and of 4 from tail4 on.
-    const float tail2 = std::min(this->Frame.tailOpacity, 1.0f);
+    // (A threshold that is not a number is no tail.)
+    const float tail2 = this->Frame.tailOpacity < 1.0f ? this->Frame.tailOpacity : 1.0f;
     const float tail4 = 1.0f - 0.25f * (1.0f - tail2);
     auto strideOf = [tail2, tail4](float alpha) -> long
     { return alpha < tail2 ? 1 : alpha < tail4 ? 2 : 4; };

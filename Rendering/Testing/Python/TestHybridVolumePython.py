@@ -67,6 +67,15 @@ def main():
     if mapper.GetEarlyRayTerminationOpacity() != 0.5:
         failures += 1
     mapper.SetEarlyRayTerminationOpacity(0.95)
+    # The tail's setting: wrapped, its documented default, clamped to [0, 1].
+    if mapper.GetTailOpacity() != 0.95:
+        print("TailOpacity's default is not 0.95")
+        failures += 1
+    mapper.SetTailOpacity(7.0)
+    if mapper.GetTailOpacity() != 1.0:
+        print("TailOpacity is not clamped to 1")
+        failures += 1
+    mapper.SetTailOpacity(0.95)
     window.Render()
 
     testing = vtkTesting()

@@ -126,6 +126,11 @@ int TestTail(int, char*[])
   HV_CHECK(deep > Size * Size / 10);
   HV_CHECK(withTail.stats.samples < none.stats.samples * 9 / 10);
 
+  // A threshold that is not a number is no tail (a careless setting, not a crash or strides
+  // from the first sample on).
+  HV_CHECK(largestDifference(
+             render(values, table, step, std::nanf(""), true, false).rgba, none.rgba) == 0.0f);
+
   // What the tail changes is weighed by what is left of the ray there: at most 1 - tail.
   const float change = largestDifference(none.rgba, withTail.rgba);
   std::cout << "largest change by the tail: " << change << " (bound " << 1.0f - tail << ")\n";
