@@ -1239,15 +1239,11 @@ public:
     // are those it would take without leaping.
     const bool leap = this->Frame.bricks && this->Frame.rangeVisible && this->Frame.isoCount == 0;
     const glm::dvec3 indexStep = glm::abs(delta);
-    const bool bricksTouch = std::max({ indexStep.x, indexStep.y, indexStep.z }) <
-      0.99 * (leap ? this->Frame.bricks->fine.size : 1);
-    // The same for the tail's strides of 2 and 4 samples (index 1 and 2).
-    bool strideTouches[3] = { bricksTouch, false, false };
-    for (int k = 1; k < 3; ++k)
-    {
-      strideTouches[k] = std::max({ indexStep.x, indexStep.y, indexStep.z }) * (1 << k) <
-        0.99 * (leap ? this->Frame.bricks->fine.size : 1);
-    }
+    // Whether no step of `stride` samples reaches beyond a touching brick.
+    const double reach = std::max({ indexStep.x, indexStep.y, indexStep.z });
+    const double touching = 0.99 * (leap ? this->Frame.bricks->fine.size : 1);
+    auto strideTouches = [reach, touching](long stride) { return reach * stride < touching; };
+    const bool bricksTouch = strideTouches(1);
     BrickWalk walk;
     if (leap)
     {
@@ -1339,7 +1335,7 @@ public:
           if (leap && to >= nextCheck && to < endSample && lastAdded != m - stride)
           {
             // (No cells: a stride reaches beyond a touching cell.)
-            land = walk.leap(to, endSample, strideTouches[stride == 2 ? 1 : 2], position,
+            land = walk.leap(to, endSample, strideTouches(stride), position,
               coarseEnd, nextCheck, stats.bricksLeapt, run, false);
           }
           const bool into = run.invisible && this->transparentWithBins(current.x, run.first);
