@@ -116,6 +116,12 @@ struct PieceSteps
   bool hasSamples() const { return this->endSample > this->firstSample; }
 };
 
+/// The sample parameter of ray distance t: sample m lies at entry + (m + 1/2 + shift) step.
+inline double sampleParameter(double t, double entry, double step, double shift)
+{
+  return (t - entry) / step - 0.5 - shift;
+}
+
 bool pieceSteps(const KeptInterval& piece, double pieceEnd, double entry, double start,
   double step, double shift, long budget, PieceSteps& out)
 {
@@ -123,8 +129,9 @@ bool pieceSteps(const KeptInterval& piece, double pieceEnd, double entry, double
   {
     return false;
   }
-  out.startParameter = (piece.start - entry) / step - 0.5 - shift;
-  out.endParameter = (piece.stop - entry) / step - 0.5 - shift;
+  auto parameter = [&](double t) { return sampleParameter(t, entry, step, shift); };
+  out.startParameter = parameter(piece.start);
+  out.endParameter = parameter(piece.stop);
   constexpr double largest = static_cast<double>(std::numeric_limits<long>::max() / 4);
   double first = std::min(std::ceil(out.startParameter), largest);
   out.partialStart = true;
@@ -153,8 +160,8 @@ bool pieceSteps(const KeptInterval& piece, double pieceEnd, double entry, double
   end = std::min(end, first + limit);
   out.firstSample = static_cast<long>(first);
   out.endSample = static_cast<long>(end);
-  const double strideEnd = std::min(
-    std::min(std::ceil((pieceEnd - entry) / step - 0.5 - shift), largest), first + limit);
+  const double strideEnd =
+    std::min(std::min(std::ceil(parameter(pieceEnd)), largest), first + limit);
   out.strideEnd = std::max(out.endSample, static_cast<long>(strideEnd));
   return true;
 }
@@ -352,7 +359,7 @@ public:
       keptCount = this->Kept.intervals(origin, direction, anchor, stop, kept);
     }
     const double step = this->Frame.sampleDistance;
-    auto parameter = [&](double t) { return (t - anchor) / step - 0.5 - seg.shift; };
+    auto parameter = [&](double t) { return sampleParameter(t, anchor, step, seg.shift); };
     // The middle of the whole ray's step from lattice sample `low` on, cut to the kept interval
     // that holds distance t (the seam's own middle where none does: nothing is there to shade).
     // (And half its length.)
@@ -1322,13 +1329,9 @@ public:
           const long stride = strideOf(alphaAtStep);
           // A step of the tail, from sample m to m + stride (the piece's last samples are
           // stepped one by one below; its end may lie past a bound of pass 1). A tail is
-          // entered at the end of a step that was integrated, and its leaps land on a sample
-          // they take: sample m is at hand.
-          if (!haveCurrent)
-          {
-            current = classify(m);
-            haveCurrent = true;
-          }
+          // entered at the end of a step that was integrated, a piece in its tail starts with
+          // its first sample, and the tail's leaps land on a sample they take: sample m is at
+          // hand (haveCurrent).
           const long to = m + stride;
           BrickWalk::Run run;
           long land = to;
@@ -1726,7 +1729,7 @@ public:
           if (until > t0)
           {
             // Every step up to the last chain point at or before `until` lies in those bricks.
-            const double reach = (until - seg.entry) / step - 0.5 - shift;
+            const double reach = sampleParameter(until, seg.entry, step, shift);
             const long land = endPoint <= reach
               ? last
               : std::min(last - 1, static_cast<long>(std::floor(std::max(reach, -1.0))));
@@ -1739,7 +1742,7 @@ public:
           }
           else
           {
-            const double after = (brickExit - seg.entry) / step - 0.5 - shift;
+            const double after = sampleParameter(brickExit, seg.entry, step, shift);
             nextCheck = after < static_cast<double>(last)
               ? std::max(j + 1, static_cast<long>(std::floor(std::max(after, -1.0))) + 1)
               : last;
