@@ -649,7 +649,7 @@ public:
       if (std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum)
       {
         return shadeHeadlightMean(glm::vec3(classified),
-          std::abs(glm::dot(g, worldDirection)) / mg, std::abs(glm::dot(h, worldDirection)) / mh,
+          std::abs(dotOf(g, worldDirection)) / mg, std::abs(dotOf(h, worldDirection)) / mh,
           shading);
       }
     }
@@ -668,7 +668,7 @@ public:
     if (!this->Lights)
     {
       return shaded
-        ? shadeHeadlight(color, std::abs(glm::dot(g, worldDirection)) / magnitude, shading)
+        ? shadeHeadlight(color, std::abs(dotOf(g, worldDirection)) / magnitude, shading)
         : shadeFlat(color, shading);
     }
     return shaded ? shadeLights(color, g / magnitude, -worldDirection, this->worldPosition(p),
@@ -1106,7 +1106,7 @@ public:
     auto gradientFactor = [&](const glm::vec3& g)
     { return gradientOpacityFactor(*this->GradientOpacity, g, this->GradientMagnitudeScale); };
     auto add = [&](const Point& a, const Point& b, double length, double middle, double half,
-                 long m)
+                 long m) HV_ALWAYS_INLINE
     {
       glm::vec4 classified;
       if (a.x >= 0.0f && b.x >= 0.0f)

@@ -291,6 +291,13 @@ HV_ALWAYS_INLINE inline Real lengthOf(const glm::vec<3, Real>& v)
   return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
 }
 
+/// a . b, glm::dot's bits (the same sum), written out so that it inlines.
+template <typename Real>
+HV_ALWAYS_INLINE inline Real dotOf(const glm::vec<3, Real>& a, const glm::vec<3, Real>& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
 /// Each channel of v clamped to [0, 1] (glm::clamp's bits, written out so that it inlines).
 template <typename Real>
 HV_ALWAYS_INLINE inline glm::vec<3, Real> clampUnit(const glm::vec<3, Real>& v)
@@ -311,7 +318,10 @@ HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlight(
     ? s.specular *
       (s.integerPower >= 0 ? integerPow(nDotL, s.integerPower) : std::pow(nDotL, s.specularPower))
     : Real(0);
-  return clampUnit(color * (s.ambient + s.diffuse * nDotL) + glm::vec<3, Real>(specular));
+  // (Channel by channel, glm's bits: GCC calls glm's operators out of line from the ray caster.)
+  const Real factor = s.ambient + s.diffuse * nDotL;
+  return clampUnit(glm::vec<3, Real>(
+    color.x * factor + specular, color.y * factor + specular, color.z * factor + specular));
 }
 
 /// The mean of shadeHeadlight at nDotL0 and at nDotL1, bit for bit: both powers in one loop (the
