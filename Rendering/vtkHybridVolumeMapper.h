@@ -613,8 +613,10 @@ public:
   /**
    * A segment between two consecutive samples whose (step-corrected) opacities differ by more
    * than this is integrated with sub-steps, up to 16 (difference / threshold of them): a steep
-   * transfer function crossing the ray is located to a fraction of the step. In [0, 1], default
-   * 1/16; 0 turns refinement off (one sample per step, as in the paper).
+   * transfer function crossing the ray is located to a fraction of the step. Past the surface,
+   * once the opacity is level over the last sub-step and from there to the segment's end, the
+   * rest of the segment is one step. In [0, 1], default 1/16; 0 turns refinement off (one sample
+   * per step, as in the paper).
    */
   vtkSetClampMacro(RefinementThreshold, double, 0.0, 1.0);
   vtkGetMacro(RefinementThreshold, double);
@@ -622,14 +624,18 @@ public:
 
   ///@{
   /**
-   * Where each step is shaded: 1 at its middle (the paper's one gradient per sample; the error
+   * Where each step is shaded: 1 at one point (the paper's one gradient per sample; the error
    * of the shading is then of second order in the step, and it is most of the error left at
-   * the default step), 2 (default) at its two Gauss-Legendre points, the mean of both: fourth
-   * order, 4-5 dB closer to the optical model's image on the benchmark's shaded cases at the
-   * same step, for one more gradient and shading per visible step. It also applies to the
-   * gradient opacity, to dependent colour components and to each of independent components
-   * (over its own gradient); the sub-steps of a refined step (see RefinementThreshold) are
-   * shaded at their middles.
+   * the default step), 2 (default) at two points, a weighted mean of both: fourth order, 4-5 dB
+   * closer to the optical model's image on the benchmark's shaded cases at the same step, for
+   * one more gradient and shading per visible step. The points and weights are those of the
+   * step's self-attenuation (its light comes more from its front the more opaque it is): the
+   * middle and the two Gauss-Legendre points for a transparent step, moving to the front as its
+   * opacity grows; a colour that changes along the step is weighted the same way. It also
+   * applies to the gradient opacity and to dependent colour components; independent components
+   * are shaded at each step's middle or Gauss-Legendre points (over each one's own gradient),
+   * with each step's mean colour. The sub-steps of a refined step (see RefinementThreshold)
+   * are shaded at one point.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

@@ -1,7 +1,7 @@
 # The core of the ray caster: plain C++17 with GLM, no VTK and no OpenGL (a plain CMake library,
 # not a VTK module, so that nothing of VTK reaches it).
 set(core_names hvCulling hvIntensity hvIsoSurface hvKeptRegion hvParallel hvRayCaster hvRayGeometry hvReference
-  hvTransferTable)
+  hvStepQuadrature hvTransferTable)
 set(core_sources)
 set(core_headers hvInline.h hvVolume.h)
 foreach (name IN LISTS core_names)

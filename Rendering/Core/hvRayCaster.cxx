@@ -3,6 +3,7 @@
 #include "hvIsoSurface.h"
 #include "hvParallel.h"
 #include "hvRayGeometry.h"
+#include "hvStepQuadrature.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +67,9 @@ struct ShadingSpan
 {
   double middle = 0.0;
   double half = 0.0;
+  /// The span's length over the step's (above 1 for the part of a step that a seam cuts: it is
+  /// shaded at the nodes of the whole step, whose depth it takes as its own times this).
+  double scale = 1.0;
 };
 
 /**
@@ -104,11 +108,13 @@ struct PieceSteps
   {
     if (this->seamStart && from == this->startParameter)
     {
-      return { this->seamStartMiddle, this->seamStartHalf };
+      return { this->seamStartMiddle, this->seamStartHalf,
+        to > from ? 2.0 * this->seamStartHalf / (to - from) : 1.0 };
     }
     if (this->seamEnd && to == this->endParameter)
     {
-      return { this->seamEndMiddle, this->seamEndHalf };
+      return { this->seamEndMiddle, this->seamEndHalf,
+        to > from ? 2.0 * this->seamEndHalf / (to - from) : 1.0 };
     }
     return { middle, half };
   }
@@ -633,12 +639,12 @@ public:
       color, gradient ? *gradient : this->normalizedGradient(field, p), p, worldDirection, shading);
   }
 
-  /// The mean of sampleColor at p and at q (gradients g and h), bit for bit; under the headlight
-  /// the two shadings share one loop.
+  /// The mean of sampleColor at p and at q (gradients g and h) weighted by w and 1 - w; under
+  /// the headlight the two shadings share one loop.
   template <typename T>
   HV_ALWAYS_INLINE glm::vec3 meanSampleColor(const Field<T>& field, const glm::vec3& p,
     const glm::vec3& q, const glm::vec4& classified, const glm::vec3& worldDirection,
-    const glm::vec3& g, const glm::vec3& h) const
+    const glm::vec3& g, const glm::vec3& h, float w) const
   {
     const ShadingParameters& shading = this->Shading;
     if (shading.enabled && !this->Lights && this->Frame.colorComponents == 0)
@@ -649,13 +655,12 @@ public:
       if (std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum)
       {
         return shadeHeadlightMean(glm::vec3(classified),
-          std::abs(dotOf(g, worldDirection)) / mg, std::abs(dotOf(h, worldDirection)) / mh,
+          std::abs(dotOf(g, worldDirection)) / mg, std::abs(dotOf(h, worldDirection)) / mh, w,
           shading);
       }
     }
-    return 0.5f *
-      (this->sampleColor(field, p, classified, worldDirection, &g) +
-        this->sampleColor(field, q, classified, worldDirection, &h));
+    return w * this->sampleColor(field, p, classified, worldDirection, &g) +
+      (1.0f - w) * this->sampleColor(field, q, classified, worldDirection, &h);
   }
 
   /// `color` shaded with the normalised gradient g at index-space p under the frame's lights.
@@ -1086,10 +1091,7 @@ public:
     long long stepStart = 0;
     bool stepVisible = false;
     long long oracle = 0;
-    // A step that adds something, pre-integrated between two points (at least one finite) that
-    // are not transparent() together: its colour, shaded at p = position(middle), or (two-point
-    // shading, half > 0) the mean of its colours shaded at the Gauss points middle -+ half /
-    // sqrt(3). The sub-steps of a refined step are shaded at their middles (half 0): they are
+    // Two shading points per step (add); the sub-steps of a refined step have one: they are
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
@@ -1105,13 +1107,41 @@ public:
     typename Field<T>::GradientCache gradientCache;
     auto gradientFactor = [&](const glm::vec3& g)
     { return gradientOpacityFactor(*this->GradientOpacity, g, this->GradientMagnitudeScale); };
-    auto add = [&](const Point& a, const Point& b, double length, double middle, double half,
-                 long m) HV_ALWAYS_INLINE
+    // A step that adds something, pre-integrated between two points (at least one finite) that
+    // are not transparent() together, shaded over `span`: its colour corrected for its
+    // self-attenuation (StepNodes: a colour that changes along an opaque step counts more at its
+    // front; taken as linear along the step), shaded at the attenuation-weighted mean of the
+    // span, or, with `pair` (two-point shading), at the two nodes of its Gauss rule with their
+    // weights. The part of a step that a seam cuts is shaded at the whole step's nodes, from
+    // the depth the whole step would have at the part's extinction: for a constant extinction
+    // and colour the parts then composite to the whole step's pixel. A step with a non-finite
+    // end has a transparent step's nodes (the middle, or Gauss-Legendre's two points) and no
+    // correction.
+    const StepQuadrature& quadrature = StepQuadrature::instance();
+    auto add = [&](const Point& a, const Point& b, double length, const ShadingSpan& span,
+                 bool pair, long m) HV_ALWAYS_INLINE
     {
       glm::vec4 classified;
+      StepNodes nodes;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
-        classified = table.integrate(a.x, b.x, a.e, b.e, length);
+        double depth;
+        classified = table.integrate(a.x, b.x, a.e, b.e, length, depth);
+        if (classified.a > 0.0f)
+        {
+          nodes = quadrature(depth);
+          const glm::vec4 ca = table.entry(a.x);
+          const glm::vec4 cb = table.entry(b.x);
+          const float shift = nodes.mean - 0.5f;
+          auto channel = [shift](float mean, float from, float to) HV_ALWAYS_INLINE
+          { return std::min(std::max(mean + shift * (to - from), 0.0f), 1.0f); };
+          classified = glm::vec4(channel(classified.r, ca.r, cb.r),
+            channel(classified.g, ca.g, cb.g), channel(classified.b, ca.b, cb.b), classified.a);
+          if (span.scale != 1.0)
+          {
+            nodes = quadrature(depth * span.scale);
+          }
+        }
       }
       else
       {
@@ -1123,10 +1153,12 @@ public:
       {
         return;
       }
-      const bool two = twoPoints && half > 0.0 && acc.alpha < tail2;
-      const double offset = two ? half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)
-      const glm::vec3 p = position(middle - offset);
-      const glm::vec3 q = two ? position(middle + offset) : p;
+      const bool two = twoPoints && pair && acc.alpha < tail2;
+      const double front = span.middle - span.half;
+      const double width = 2.0 * span.half;
+      const glm::vec3 p = position(front + width * (two ? nodes.front : nodes.mean));
+      const glm::vec3 q = two ? position(front + width * nodes.back) : p;
+      const float w = nodes.frontWeight;
       if (this->GradientOpacity)
       {
         // The material's opacity times the gradient opacity at |grad f| (the mean over the
@@ -1135,13 +1167,13 @@ public:
         glm::vec3 h;
         this->normalizedGradients(field, p, q, two, g, h, gradientCache);
         const float factor =
-          two ? 0.5f * (gradientFactor(g) + gradientFactor(h)) : gradientFactor(g);
+          two ? w * gradientFactor(g) + (1.0f - w) * gradientFactor(h) : gradientFactor(g);
         classified.a = scaleStepOpacity(classified.a, factor, length, this->Frame.unitDistance);
         if (!(classified.a > 0.0f))
         {
           return;
         }
-        acc.add(two ? this->meanSampleColor(field, p, q, classified, worldDirection, g, h)
+        acc.add(two ? this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w)
                     : this->sampleColor(field, p, classified, worldDirection, &g),
           classified.a);
       }
@@ -1150,7 +1182,7 @@ public:
         glm::vec3 g;
         glm::vec3 h;
         this->normalizedGradients(field, p, q, true, g, h, gradientCache);
-        acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h),
+        acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w),
           classified.a);
       }
       else if (this->Shading.enabled)
@@ -1162,8 +1194,9 @@ public:
       else
       {
         const glm::vec3 color = this->sampleColor(field, p, classified, worldDirection);
-        acc.add(
-          two ? 0.5f * (color + this->sampleColor(field, q, classified, worldDirection)) : color,
+        acc.add(two
+            ? w * color + (1.0f - w) * this->sampleColor(field, q, classified, worldDirection)
+            : color,
           classified.a);
       }
       firstVisible = firstVisible < 0 ? m : firstVisible;
@@ -1194,38 +1227,52 @@ public:
       stepVisible = false;
       const double span = mb - ma;
       const bool finite = a.x >= 0.0f && b.x >= 0.0f;
-      // Split where the opacity changes sharply (a surface inside the step), and where an opaque
-      // step's colour changes: the pre-integrated colour is the step's mean, without the
-      // self-attenuation that makes its front count more (of the order of alpha x the change).
-      float change = 0.0f;
-      if (finite)
-      {
-        const glm::vec4 ea = table.entry(a.x);
-        const glm::vec4 eb = table.entry(b.x);
-        const glm::vec3 dc = glm::abs(glm::vec3(eb) - glm::vec3(ea));
-        change = std::max(std::abs(eb.a - ea.a),
-                   std::max(ea.a, eb.a) * std::max({ dc.r, dc.g, dc.b })) *
-          float(span);
-      }
+      // Split where the opacity changes sharply (a surface inside the step: the extinction is
+      // far from constant over it, and the scalar far from linear). A colour that changes along
+      // an opaque step needs no split: add weighs it by the step's self-attenuation.
+      const float change =
+        finite ? std::abs(table.opacity(b.x) - table.opacity(a.x)) * float(span) : 0.0f;
       if (refinement > 0.0f && change > refinement)
       {
         const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
         const double inverse = span / substeps;
         Point from = a;
+        Point before = a; // the start of the last sub-step
         for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
+          // Past the surface: where the opacity is level over the last sub-step and from its
+          // end to b (as level as an unrefined step's), the rest of the step is one step.
+          const double mFrom = ma + j * inverse;
+          if (j > 0 && before.x >= 0.0f && from.x >= 0.0f)
+          {
+            const float level = table.opacity(from.x);
+            const float rest = std::max(std::abs(table.opacity(b.x) - level),
+                                 std::abs(level - table.opacity(before.x))) *
+              float(mb - mFrom);
+            if (rest <= refinement)
+            {
+              if (!empty(from, b))
+              {
+                add(from, b, step * (mb - mFrom),
+                  ShadingSpan{ 0.5 * (mFrom + mb), 0.5 * (mb - mFrom) }, true, m);
+              }
+              break;
+            }
+          }
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
           if (!empty(from, to))
           {
-            add(from, to, step * inverse, ma + (j + 0.5) * inverse, 0.0, m);
+            add(from, to, step * inverse, ShadingSpan{ mFrom + 0.5 * inverse, 0.5 * inverse },
+              false, m);
           }
+          before = from;
           from = to;
         }
       }
       else
       {
         const ShadingSpan shading = pieceNow->shadingSpan(ma, mb, ma + 0.5 * span, 0.5 * span);
-        add(a, b, step * span, shading.middle, shading.half, m);
+        add(a, b, step * span, shading, true, m);
       }
       oracle += stepVisible ? samples - stepStart : 0;
     };
@@ -1968,8 +2015,9 @@ public:
     auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
     {
       const double length = step * (mb - ma);
-      // Shaded as castRay shades a step: at its middle, or at its two Gauss points (the whole
-      // ray's step where a seam cuts it).
+      // Shaded at its middle, or at its two Gauss-Legendre points (the whole ray's step where a
+      // seam cuts it), with each component's mean colour: castRay's weighing by the step's
+      // self-attenuation (StepNodes) is not done here (the components' nodes would differ).
       const ShadingSpan span = piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.5 * (mb - ma));
       const bool two = this->Frame.shadingPoints == 2 && span.half > 0.0;
       const double offset = two ? span.half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)

@@ -58,17 +58,19 @@ struct RayCastFrame
   double sampleDistance = 0.5; ///< world units
   float earlyTerminationOpacity = 1.0f - 0.5f / 255.0f; ///< what is left: < half an 8-bit step
   /// A segment between two samples whose opacities differ by more than this is integrated with
-  /// up to 16 sub-steps (change / threshold of them); 0 turns refinement off.
+  /// up to 16 sub-steps (change / threshold of them), the rest of it as one step once the
+  /// opacity is level past the surface; 0 turns refinement off.
   float refinementThreshold = 1.0f / 16.0f;
   /// Where a visible step of the composite mode is shaded (and its gradient opacity taken): 1 at
-  /// its middle (the midpoint rule, error of second order in the step), 2 at its two
-  /// Gauss-Legendre points, middle -+ half / sqrt(3), the mean of both (fourth order: the shading
-  /// that varies inside a voxel is integrated, not point-sampled); independent components too,
-  /// each over its own gradient. The sub-steps of a refined step: 1.
+  /// one point, 2 at two, weighted (fourth order: the shading that varies inside a voxel is
+  /// integrated, not point-sampled). The points are those of the step's self-attenuation
+  /// (StepNodes: its middle, or middle -+ half / sqrt(3) with equal weights, for a transparent
+  /// step, nearer its front the more opaque it is); independent components: the transparent
+  /// step's points, each over its own gradient. The sub-steps of a refined step: 1.
   int shadingPoints = 2;
   /// The tail of a ray: where the accumulated opacity has reached this, what is left of the ray
   /// holds at most 1 - tailOpacity of the pixel, and an error there counts that much less: the
-  /// composite mode shades each step there at one point (its middle), and steps 2 lattice samples
+  /// composite mode shades each step there at one point, and steps 2 lattice samples
   /// at a time, 4 once what is left is below a quarter of 1 - tailOpacity (the samples are the
   /// lattice's, whatever is skipped: leaps land on the stride's lattice). >= 1: no tail.
   float tailOpacity = 0.95f;
@@ -204,9 +206,9 @@ HVRENDERINGCORE_EXPORT double jitterOffset(int px, int py);
  * opacity reaches earlyTerminationOpacity. Only the kept pieces of the ray (frame.kept) are
  * integrated: the partial steps from a piece's start to its first sample and from its last sample
  * to its end included, so that cropping moves no sample. Each step between two samples is
- * pre-integrated for a scalar varying linearly along it (TransferTable::integrate) and shaded at
- * its middle; steps across which the opacity changes sharply are split into sub-steps
- * (refinementThreshold).
+ * pre-integrated for a scalar varying linearly along it (TransferTable::integrate), its colour
+ * weighted by its self-attenuation and shaded where that weight puts it (StepNodes); steps
+ * across which the opacity changes sharply are split into sub-steps (refinementThreshold).
  * Non-finite scalars add nothing.
  */
 HVRENDERINGCORE_EXPORT RayCastStatistics castRays(const RayCastFrame& frame, float* rgba);

@@ -156,6 +156,15 @@ public:
   HV_ALWAYS_INLINE glm::vec4 integrate(
     float x0, float x1, double e0, double e1, double length) const
   {
+    double depth;
+    return this->integrate(x0, x1, e0, e1, length, depth);
+  }
+
+  /// integrate(), also giving the step's optical depth (0 where its opacity is 0).
+  HV_ALWAYS_INLINE glm::vec4 integrate(
+    float x0, float x1, double e0, double e1, double length, double& depth) const
+  {
+    depth = 0.0;
     const double dx = static_cast<double>(x1) - x0;
     if (std::abs(dx) < 1e-3)
     {
@@ -169,7 +178,8 @@ public:
       {
         return glm::vec4(0.0f);
       }
-      const float alpha = static_cast<float>(opacityOfDepth(sigma * length));
+      depth = sigma * length;
+      const float alpha = static_cast<float>(opacityOfDepth(depth));
       return glm::vec4(glm::vec3(this->entry(xm)), alpha);
     }
     const double extinction = e1 - e0; // same sign as dx
@@ -178,6 +188,7 @@ public:
     {
       return glm::vec4(0.0f);
     }
+    depth = opticalDepth;
     // The emission over the extinction, channel by channel with one reciprocal (GCC calls glm's
     // operators out of line from the ray caster's loop).
     const float alpha = static_cast<float>(opacityOfDepth(opticalDepth));
@@ -324,11 +335,11 @@ HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlight(
     color.x * factor + specular, color.y * factor + specular, color.z * factor + specular));
 }
 
-/// The mean of shadeHeadlight at nDotL0 and at nDotL1, bit for bit: both powers in one loop (the
-/// two shading points of a step; their chains of products overlap).
+/// The mean of shadeHeadlight at nDotL0 and at nDotL1 weighted by weight0 and 1 - weight0: both
+/// powers in one loop (the two shading points of a step; their chains of products overlap).
 template <typename Real>
-HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlightMean(
-  const glm::vec<3, Real>& color, Real nDotL0, Real nDotL1, const BasicShading<Real>& s)
+HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlightMean(const glm::vec<3, Real>& color,
+  Real nDotL0, Real nDotL1, Real weight0, const BasicShading<Real>& s)
 {
   Real specular0 = Real(0);
   Real specular1 = Real(0);
@@ -364,8 +375,9 @@ HV_ALWAYS_INLINE inline glm::vec<3, Real> shadeHeadlightMean(
   const Real light0 = s.ambient + s.diffuse * nDotL0;
   const Real light1 = s.ambient + s.diffuse * nDotL1;
   auto unit = [](Real v) HV_ALWAYS_INLINE { return std::min(std::max(v, Real(0)), Real(1)); };
+  const Real weight1 = Real(1) - weight0;
   auto channel = [&](Real c) HV_ALWAYS_INLINE
-  { return Real(0.5) * (unit(c * light0 + specular0) + unit(c * light1 + specular1)); };
+  { return weight0 * unit(c * light0 + specular0) + weight1 * unit(c * light1 + specular1); };
   return glm::vec<3, Real>(channel(color.x), channel(color.y), channel(color.z));
 }
 

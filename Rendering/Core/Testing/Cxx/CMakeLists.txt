@@ -12,7 +12,8 @@ set(core_tests
   TestParallelFor
   TestKeptRegion
   TestPieces
-  TestTail)
+  TestTail
+  TestStepQuadrature)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
