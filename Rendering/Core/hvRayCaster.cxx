@@ -1127,7 +1127,7 @@ public:
       {
         double depth;
         classified = table.integrate(a.x, b.x, a.e, b.e, length, depth);
-        if (classified.a > 0.0f)
+        if (classified.a > 0.0f && depth * span.scale >= StepQuadrature::Negligible)
         {
           nodes = quadrature(depth);
           const glm::vec4 ca = table.entry(a.x);

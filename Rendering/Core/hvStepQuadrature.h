@@ -6,6 +6,9 @@
 #include "hvRenderingCoreModule.h"
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace hv
 {
@@ -26,7 +29,7 @@ namespace hv
  * sqrt(3)), equal weights, for a transparent step (Gauss-Legendre), and (2 -+ sqrt(2)) / tau,
  * weights (2 +- sqrt(2)) / 4, for an opaque one (Gauss-Laguerre).
  */
-struct StepNodes
+struct alignas(16) StepNodes
 {
   float mean = 0.5f;
   float front = 0.21132487f; ///< 1/2 - 1/(2 sqrt 3)
@@ -46,6 +49,9 @@ class HVRENDERINGCORE_EXPORT StepQuadrature
 public:
   static constexpr int PerUnit = 16;
   static constexpr int Range = 32;
+  /// Below this depth a step may be taken as transparent (StepNodes()): its weighing would move
+  /// what it adds to the pixel by about tau^2 / 12 of its colour's change along it, below 1e-7.
+  static constexpr double Negligible = 1e-3;
 
   /// The one table (built at the first call; thread-safe).
   static const StepQuadrature& instance();
@@ -65,9 +71,18 @@ public:
       const float w = static_cast<float>(x - i);
       const StepNodes& a = this->Nodes[i];
       const StepNodes& b = this->Nodes[i + 1];
+#if defined(__SSE2__)
+      // The four members at once (StepNodes is four floats).
+      const __m128 p = _mm_loadu_ps(&a.mean);
+      const __m128 q = _mm_loadu_ps(&b.mean);
+      StepNodes r;
+      _mm_storeu_ps(&r.mean, _mm_add_ps(p, _mm_mul_ps(_mm_set1_ps(w), _mm_sub_ps(q, p))));
+      return r;
+#else
       auto lerp = [w](float p, float q) HV_ALWAYS_INLINE { return p + w * (q - p); };
       return { lerp(a.mean, b.mean), lerp(a.front, b.front), lerp(a.back, b.back),
         lerp(a.frontWeight, b.frontWeight) };
+#endif
     }
     const float inverse = static_cast<float>(1.0 / tau);
     return { inverse, 0.58578644f * inverse, 3.41421356f * inverse, 0.85355339f };
