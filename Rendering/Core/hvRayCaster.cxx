@@ -1114,7 +1114,7 @@ public:
     // span, or, with `pair` (two-point shading), at the two nodes of its Gauss rule with their
     // weights. The part of a step that a seam cuts is shaded at the whole step's nodes, from
     // the depth the whole step would have at the part's extinction: for a constant extinction
-    // and colour the parts then composite to the whole step's pixel. A step with a non-finite
+    // and a linear colour the parts then composite to the whole step's pixel. A step with a non-finite
     // end has a transparent step's nodes (the middle, or Gauss-Legendre's two points) and no
     // correction.
     const StepQuadrature& quadrature = StepQuadrature::instance();
@@ -1238,6 +1238,7 @@ public:
         const double inverse = span / substeps;
         Point from = a;
         Point before = a; // the start of the last sub-step
+        const float atEnd = table.opacity(b.x);
         for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
           // Past the surface: where the opacity is level over the last sub-step and from its
@@ -1246,7 +1247,7 @@ public:
           if (j > 0 && before.x >= 0.0f && from.x >= 0.0f)
           {
             const float level = table.opacity(from.x);
-            const float rest = std::max(std::abs(table.opacity(b.x) - level),
+            const float rest = std::max(std::abs(atEnd - level),
                                  std::abs(level - table.opacity(before.x))) *
               float(mb - mFrom);
             if (rest <= refinement)
