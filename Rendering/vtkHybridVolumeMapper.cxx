@@ -1629,4 +1629,10 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSamples: " << this->LastSamples << "\n";
   os << indent << "LastSamplesPerRay: " << this->GetLastSamplesPerRay() << "\n";
   os << indent << "LastOracleSamples: " << this->LastOracleSamples << "\n";
+  os << indent << "RayCastKernel: " << this->GetRayCastKernel() << "\n";
+}
+
+const char* vtkHybridVolumeMapper::GetRayCastKernel()
+{
+  return hv::rayCastKernelName(hv::resolveRayCastKernel(hv::RayCastKernel::Automatic));
 }

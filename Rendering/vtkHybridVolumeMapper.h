@@ -479,6 +479,15 @@ public:
   void SetPassOneModeToScalarSlices() { this->SetPassOneMode(SCALAR_SLICES); }
   ///@}
 
+  /**
+   * The instruction set of the ray caster's kernel on this machine: "x86-64-v3" (AVX2 and FMA)
+   * where the build compiled it (GCC on x86-64) and the CPU has it, "baseline" (x86-64's SSE2)
+   * otherwise or where the environment variable HYBRIDVOLUME_RAY_CAST_KERNEL is "baseline".
+   * Both are the same source; their images differ in the last bits of a float (FMA rounds
+   * a * b + c once).
+   */
+  const char* GetRayCastKernel();
+
   ///@{
   /// The last frame's invisible bricks crossed by a leap, and pass 1's brick-face triangles.
   vtkGetMacro(LastBricksLeapt, vtkIdType);

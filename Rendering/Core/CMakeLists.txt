@@ -9,7 +9,9 @@ foreach (name IN LISTS core_names)
   list(APPEND core_headers "${name}.h")
 endforeach ()
 
-add_library(hvRenderingCore SHARED ${core_sources} ${core_headers})
+# hvRayCasterKernel.inl: the ray caster's kernel, included by hvRayCaster.cxx once per
+# instruction set it is compiled for (not installed).
+add_library(hvRenderingCore SHARED ${core_sources} ${core_headers} hvRayCasterKernel.inl)
 add_library(HybridVolume::RenderingCore ALIAS hvRenderingCore)
 set_target_properties(hvRenderingCore PROPERTIES
   EXPORT_NAME RenderingCore
@@ -17,6 +19,13 @@ set_target_properties(hvRenderingCore PROPERTIES
   SOVERSION 1
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON)
+# The kernel for x86-64-v3 beside the baseline's (hvRayCaster.cxx; GCC on x86-64 only): off, the
+# library has the baseline's alone (the sanitizer build: the same source, half the compile time).
+option(HYBRIDVOLUME_X86_64_V3_KERNEL
+  "Compile the ray caster's kernel for x86-64-v3 (AVX2, FMA) too, run where the CPU has it" ON)
+if (NOT HYBRIDVOLUME_X86_64_V3_KERNEL)
+  target_compile_definitions(hvRenderingCore PRIVATE HV_RAY_CAST_KERNEL_BASELINE_ONLY=1)
+endif ()
 include(GenerateExportHeader)
 generate_export_header(hvRenderingCore
   EXPORT_MACRO_NAME HVRENDERINGCORE_EXPORT

@@ -40,6 +40,20 @@ struct PassOneBounds
 };
 
 /// Everything one frame of pass 2 reads. Pixels are bottom-up, x fastest (OpenGL's order).
+/**
+ * The instruction set of the kernel castRays runs: the same source (hvRayCasterKernel.inl),
+ * compiled for x86-64's baseline (SSE2) and, where GCC builds for x86-64, for x86-64-v3 (AVX2
+ * and FMA: a * b + c rounded once, so its images differ from the baseline's in the last bits of
+ * a float). Automatic: x86-64-v3 where it is compiled and the CPU has it, unless the environment
+ * variable HYBRIDVOLUME_RAY_CAST_KERNEL is "baseline".
+ */
+enum class RayCastKernel
+{
+  Automatic,
+  Baseline,
+  X86_64_V3
+};
+
 struct RayCastFrame
 {
   VolumeView volume;
@@ -82,6 +96,8 @@ struct RayCastFrame
   /// within it; this bound only guarantees that no frame does unbounded work.
   long maxSamplesPerRay = 1L << 16;
   int threads = 0;                   ///< <= 0: all hardware threads
+  /// The kernel to run; one that is not available (rayCastKernelAvailable) runs the baseline.
+  RayCastKernel kernel = RayCastKernel::Automatic;
   /// Jittering: sample m of the ray of pixel (px, py) lies at e + (m + o) s d with o in (0, 1] a
   /// hash of the pixel (jitterOffset), instead of o = 1/2: the same lattice in every frame, and
   /// every skip lands on it. Iso-surface mode (exact crossings) is unaffected.
@@ -193,7 +209,15 @@ struct RayCastStatistics
   long long oracleSamples = 0;
   long long truncatedRays = 0; ///< rays cut at maxSamplesPerRay
   long long bricksLeapt = 0;   ///< invisible bricks crossed without sampling
+  RayCastKernel kernel = RayCastKernel::Baseline; ///< the kernel that ran (never Automatic)
 };
+
+/// Whether castRays can run `kernel` here (compiled, and the CPU has its instructions).
+HVRENDERINGCORE_EXPORT bool rayCastKernelAvailable(RayCastKernel kernel);
+/// The kernel castRays runs for frame.kernel = `kernel` (Baseline or X86_64_V3).
+HVRENDERINGCORE_EXPORT RayCastKernel resolveRayCastKernel(RayCastKernel kernel);
+/// "automatic", "baseline" or "x86-64-v3".
+HVRENDERINGCORE_EXPORT const char* rayCastKernelName(RayCastKernel kernel);
 
 /// The jittered lattice offset o in (0, 1] of pixel (px, py): a deterministic integer hash.
 HVRENDERINGCORE_EXPORT double jitterOffset(int px, int py);

@@ -32,6 +32,9 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 
 get_filename_component(hybridvolume_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+# The ray caster's kernel for the baseline only: the x86-64-v3 kernel is the same source, and
+# instrumented twice the ray caster alone took most of the test's time to compile.
+set(HYBRIDVOLUME_X86_64_V3_KERNEL OFF CACHE BOOL "" FORCE)
 # The core and its unit tests (Core.*), exactly as the main build declares them.
 add_subdirectory("${hybridvolume_root}/Rendering/Core" Core)
 add_subdirectory("${hybridvolume_root}/Rendering/Core/Testing/Fuzz" Fuzz)

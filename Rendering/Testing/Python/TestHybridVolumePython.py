@@ -3,6 +3,8 @@
 Usage: TestHybridVolumePython.py -D <data folder> -V <baseline.png> -T <temporary folder>
 """
 import math
+import os
+import subprocess
 import sys
 
 import vtk  # noqa: F401  (VTK's Python, next to the project's package)
@@ -76,6 +78,20 @@ def main():
         print("TailOpacity is not clamped to 1")
         failures += 1
     mapper.SetTailOpacity(0.95)
+    # The ray caster's kernel: named, in PrintSelf, and the baseline where the environment asks
+    # for it (read once per process: asked of a fresh one).
+    kernel = mapper.GetRayCastKernel()
+    if kernel not in ("baseline", "x86-64-v3") or ("RayCastKernel: " + kernel) not in str(mapper):
+        print("RayCastKernel %r not reported" % kernel)
+        failures += 1
+    environment = dict(os.environ, HYBRIDVOLUME_RAY_CAST_KERNEL="baseline")
+    asked = subprocess.run(
+        [sys.executable, "-c", "from hybridvolume import vtkHybridVolumeMapper as M; "
+         "print(M().GetRayCastKernel())"], env=environment, capture_output=True, text=True)
+    if asked.stdout.strip() != "baseline":
+        print("HYBRIDVOLUME_RAY_CAST_KERNEL=baseline gave %r (%s)" % (asked.stdout, asked.stderr))
+        failures += 1
+    print("ray cast kernel: %s" % kernel)
     window.Render()
 
     testing = vtkTesting()

@@ -203,7 +203,7 @@ MAPPER_SETTINGS = ["SampleDistance", "SliceDistance", "BrickSize", "UsePassOneBo
                    "EarlyRayTerminationOpacity", "RefinementThreshold", "ReuseUnchangedFrames",
                    "NumberOfThreads", "AutoAdjustSampleDistances", "ImageSampleDistance",
                    "LockSampleDistanceToInputSpacing", "UseJittering", "RequestedRenderMode",
-                   "InteractiveAdjustSampleDistances"]
+                   "InteractiveAdjustSampleDistances", "RayCastKernel"]
 
 
 def mapper_settings(mapper):

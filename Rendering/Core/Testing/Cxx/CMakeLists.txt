@@ -13,7 +13,8 @@ set(core_tests
   TestKeptRegion
   TestPieces
   TestTail
-  TestStepQuadrature)
+  TestStepQuadrature
+  TestRayCastKernels)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
@@ -25,6 +26,15 @@ target_include_directories(hvCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 foreach (test IN LISTS core_tests)
   add_test(NAME "Core.${test}" COMMAND hvCoreTests "${test}")
   set_tests_properties("Core.${test}" PROPERTIES LABELS "HybridVolume;core")
+endforeach ()
+
+# The ray-casting tests again with the baseline kernel forced (castRays runs x86-64-v3 where the
+# CPU has it, as on the machines that run this suite; RayCastKernel).
+foreach (test IN ITEMS TestBrickGrid TestIntensityModes TestKeptRegion TestPieces TestTail
+    TestStepQuadrature TestRayCastKernels)
+  add_test(NAME "Core.Baseline.${test}" COMMAND hvCoreTests "${test}")
+  set_tests_properties("Core.Baseline.${test}" PROPERTIES LABELS "HybridVolume;core"
+    ENVIRONMENT "HYBRIDVOLUME_RAY_CAST_KERNEL=baseline")
 endforeach ()
 
 # The sampling test again with the portable code that CPUs without SSE2 run (HV_VOLUME_SCALAR):

@@ -1,7 +1,8 @@
 # The fuzz driver of the core (random cases straight into the ray caster, the reference and the
-# brick ranges). Testing/Sanitizers builds it with ASan and UBSan; the main build does not.
+# brick ranges). Testing/Sanitizers builds it with ASan and UBSan and the baseline kernel; the main
+# build with the kernel it runs (Rendering/Core/Testing).
 set(HYBRIDVOLUME_FUZZ_SEED 1 CACHE STRING "Seed of the fuzz run")
-set(HYBRIDVOLUME_FUZZ_SECONDS 45 CACHE STRING "Seconds after which the fuzz run starts no case")
+set(HYBRIDVOLUME_FUZZ_SECONDS 30 CACHE STRING "Seconds after which the fuzz run starts no case")
 add_executable(hvFuzzRayCaster FuzzRayCaster.cxx)
 target_link_libraries(hvFuzzRayCaster PRIVATE HybridVolume::RenderingCore Threads::Threads)
 add_test(NAME Fuzz.RayCaster
