@@ -7,6 +7,7 @@
 // cropping, gradient opacity, and the intensity and iso-surface modes.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
+#include "hvTestRender.h"
 
 #include "hvCulling.h"
 #include "hvIntensity.h"
@@ -60,11 +61,8 @@ const char* nameOf(Scene scene)
   return "?";
 }
 
-struct Render
-{
-  std::vector<float> rgba;
-  hv::RayCastStatistics stats;
-};
+using hvtest::Render;
+using hvtest::largestDifference;
 
 Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& table,
   const hv::IntensityTable& intensity, const hv::BrickGrid& grid,
@@ -125,20 +123,7 @@ Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& 
       frame.isoCount = 1;
       break;
   }
-  Render out;
-  out.rgba.assign(4 * Size * Size, 0.0f);
-  out.stats = hv::castRays(frame, out.rgba.data());
-  return out;
-}
-
-float largestDifference(const std::vector<float>& a, const std::vector<float>& b)
-{
-  float largest = 0.0f;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    largest = std::max(largest, std::abs(a[i] - b[i]));
-  }
-  return largest;
+  return hvtest::castRays(frame);
 }
 }
 

@@ -8,6 +8,7 @@
 // rays are well into their tails when they leap from one blob to the next.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
+#include "hvTestRender.h"
 
 #include "hvCulling.h"
 #include "hvRayCaster.h"
@@ -26,11 +27,8 @@ namespace
 constexpr int N = 48;    // points per axis
 constexpr int Size = 48; // pixels per image side
 
-struct Render
-{
-  std::vector<float> rgba;
-  hv::RayCastStatistics stats;
-};
+using hvtest::Render;
+using hvtest::largestDifference;
 
 /// Parallel rays from the side of `towardEye` (slightly oblique by default: steps do not stay
 /// in one plane of cells), the view `half` world units either side of the centre.
@@ -65,20 +63,7 @@ Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& 
     frame.bricks = &grid;
     frame.rangeVisible = visible.data();
   }
-  Render out;
-  out.rgba.assign(4 * Size * Size, 0.0f);
-  out.stats = hv::castRays(frame, out.rgba.data());
-  return out;
-}
-
-float largestDifference(const std::vector<float>& a, const std::vector<float>& b)
-{
-  float largest = 0.0f;
-  for (std::size_t i = 0; i < a.size(); ++i)
-  {
-    largest = std::max(largest, std::abs(a[i] - b[i]));
-  }
-  return largest;
+  return hvtest::castRays(frame);
 }
 }
 
