@@ -35,9 +35,9 @@ get_filename_component(hybridvolume_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABS
 # The ray caster's kernel for the baseline only: the x86-64-v3 kernel is the same source, and
 # instrumented twice the ray caster alone took most of the test's time to compile.
 set(HYBRIDVOLUME_X86_64_V3_KERNEL OFF CACHE BOOL "" FORCE)
-# The core and its unit tests (Core.*), exactly as the main build declares them.
+# The core, its unit tests (Core.*) and the fuzz driver, exactly as the main build declares them.
 add_subdirectory("${hybridvolume_root}/Rendering/Core" Core)
-add_subdirectory("${hybridvolume_root}/Rendering/Core/Testing/Fuzz" Fuzz)
+# (The core's tests bring the fuzz driver, Fuzz.RayCaster, with them: Rendering/Core/Testing.)
 
 # Every test runs with the sanitizer options of this file unless the environment sets its own.
 configure_file(SanitizerOptions.cmake.in SanitizerOptions.cmake @ONLY)
