@@ -5,10 +5,25 @@
 #ifndef hvInline_h
 #define hvInline_h
 
-#if defined(__GNUC__)
+// HV_NO_FORCED_INLINE (the sanitizer build) leaves every such choice to the compiler: the
+// instrumented kernel, every lambda forced into its loop, took most of that test's ten minutes to
+// compile.
+#if defined(__GNUC__) && !defined(HV_NO_FORCED_INLINE)
 #define HV_ALWAYS_INLINE __attribute__((always_inline))
 #else
 #define HV_ALWAYS_INLINE
+#endif
+
+// HV_KERNEL_INLINE: Field's sampling and gradient members (hvVolume.h). Where the ray caster has
+// two kernels (hvRayCaster.cxx: the baseline's and x86-64-v3's), each must compute every sample
+// and gradient with its own instructions on every path (FMA in one path and a call to the
+// baseline's out-of-line copy in another broke bit-for-bit skipping), so they are forced inline.
+// With the baseline's kernel alone (HV_RAY_CAST_KERNEL_BASELINE_ONLY: the sanitizer build) there
+// is nothing to keep apart, and the compiler chooses: the instrumented kernel compiles far faster.
+#if defined(HV_RAY_CAST_KERNEL_BASELINE_ONLY)
+#define HV_KERNEL_INLINE
+#else
+#define HV_KERNEL_INLINE HV_ALWAYS_INLINE
 #endif
 
 #endif

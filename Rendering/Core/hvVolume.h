@@ -360,7 +360,7 @@ public:
 
   /// sample(points.at(t)), bit for bit: the point of a ray at parameter t, converted to float
   /// and sampled, without leaving SSE registers on the way.
-  HV_ALWAYS_INLINE float sampleAlong(const RayPoints& points, double t) const
+  HV_KERNEL_INLINE float sampleAlong(const RayPoints& points, double t) const
   {
 #if HV_VOLUME_SSE2
     return this->sampleSse2(points.atSse2(t));
@@ -373,7 +373,7 @@ public:
   /// of a ray's lattice (`first` a whole number) at once. With SSE2 the positions, cells, weights
   /// and interpolations of the four share registers, one lane each; every lane does the scalar
   /// code's operations in its order.
-  HV_ALWAYS_INLINE void sampleLattice4(
+  HV_KERNEL_INLINE void sampleLattice4(
     const RayPoints& points, double first, double shift, float out[4]) const
   {
 #if HV_VOLUME_SSE2
@@ -453,7 +453,7 @@ public:
   /// float rounding: in a cell whose 4x4x4 neighbourhood lies inside the grid, it reads the 32
   /// distinct voxels of the eight central differences once (instead of 48 reads and 24 divisions)
   /// and interpolates them axis by axis; at the border it is interpolatedGridGradient itself.
-  HV_ALWAYS_INLINE glm::vec3 gradient(const glm::vec3& p) const
+  HV_KERNEL_INLINE glm::vec3 gradient(const glm::vec3& p) const
   {
 #if HV_VOLUME_SSE2
     return this->gradientSse2(p);
@@ -469,7 +469,7 @@ public:
   /// gradient(p), bit for bit, keeping the differences of p's cell in `cache`: points of one
   /// cell in a row (a ray's shading points, the sub-steps of a refined step) read and difference
   /// its 32 voxels once. A cache belongs to one Field.
-  HV_ALWAYS_INLINE glm::vec3 gradient(const glm::vec3& p, GradientCache& cache) const
+  HV_KERNEL_INLINE glm::vec3 gradient(const glm::vec3& p, GradientCache& cache) const
   {
 #if HV_VOLUME_SSE2
     int cell[4];
@@ -568,7 +568,7 @@ public:
 private:
   /// True where the cell's 4x4x4 neighbourhood (the voxels of its corners' central differences)
   /// lies inside the grid.
-  HV_ALWAYS_INLINE bool interior(const int cell[3]) const
+  HV_KERNEL_INLINE bool interior(const int cell[3]) const
   {
     return cell[0] >= 1 && cell[0] + 2 < this->Dims[0] && cell[1] >= 1 &&
       cell[1] + 2 < this->Dims[1] && cell[2] >= 1 && cell[2] + 2 < this->Dims[2];
@@ -664,13 +664,13 @@ private:
   /// locate() for float, three axes at once, with the same results: x = min(max(p, 0), last),
   /// cell = min(int(x), dims - 2) (as int(min(x, dims - 2)), equal for x >= 0), w = x - cell.
   /// Returns the cell's first voxel; cell and w are written, w as (w0, w1, w2, 0).
-  HV_ALWAYS_INLINE const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
+  HV_KERNEL_INLINE const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
   {
     return this->locateSse2(_mm_set_ps(0.0f, p.z, p.y, p.x), cell, w);
   }
 
   /// locateSse2 of the point (x, y, z, 0) in the lanes of p.
-  HV_ALWAYS_INLINE const T* locateSse2(__m128 p, int cell[4], __m128& w) const
+  HV_KERNEL_INLINE const T* locateSse2(__m128 p, int cell[4], __m128& w) const
   {
     const __m128 last = _mm_loadu_ps(this->LastF);
     const __m128 lastCell = _mm_loadu_ps(this->LastCellF);
@@ -684,13 +684,13 @@ private:
   }
 
   /// sample<float> with SSE2: the same operations in the same order, so the same bits.
-  HV_ALWAYS_INLINE float sampleSse2(const glm::vec3& p) const
+  HV_KERNEL_INLINE float sampleSse2(const glm::vec3& p) const
   {
     return this->sampleSse2(_mm_set_ps(0.0f, p.z, p.y, p.x));
   }
 
   /// sampleSse2 at the point (x, y, z, 0) in the lanes of p.
-  HV_ALWAYS_INLINE float sampleSse2(__m128 p) const
+  HV_KERNEL_INLINE float sampleSse2(__m128 p) const
   {
     int cell[4];
     __m128 w;
@@ -778,7 +778,7 @@ private:
   /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
   /// for y and z), the twelve lines of four interpolated four at a time, within float rounding
   /// of interpolatedGridGradient.
-  HV_ALWAYS_INLINE glm::vec3 gradientSse2(const glm::vec3& p) const
+  HV_KERNEL_INLINE glm::vec3 gradientSse2(const glm::vec3& p) const
   {
     int cell[4];
     __m128 w;
@@ -787,7 +787,7 @@ private:
   }
 
   /// gradientSse2 at the point that locateSse2 put in `cell` (first voxel c) with weights w.
-  HV_ALWAYS_INLINE glm::vec3 gradientInCell(const T* c, const int cell[4], __m128 w) const
+  HV_KERNEL_INLINE glm::vec3 gradientInCell(const T* c, const int cell[4], __m128 w) const
   {
     if (!this->interior(cell))
     {

@@ -22,6 +22,9 @@ set(hybridvolume_sanitizer_flags
   -fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
   -fno-sanitize-recover=all)
 add_compile_options(${hybridvolume_sanitizer_flags})
+# No forced inlining (hvInline.h): it only speeds the kernel's loop up, and with it the
+# instrumented ray caster alone took 560 s of this test's 600 to compile (100 s without).
+add_compile_definitions(HV_NO_FORCED_INLINE=1)
 add_link_options(${hybridvolume_sanitizer_flags})
 
 # What the core's CMake expects of the main project.
