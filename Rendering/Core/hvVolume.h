@@ -27,9 +27,11 @@ namespace hv
 #if HV_VOLUME_SSE2
 namespace simd
 {
+// (HV_KERNEL_INLINE: each ray-casting kernel reads voxels with its own instructions, not through
+// an out-of-line call, once per sample and per gradient stencil.)
 /// Four voxels (p[0], p[1], q[0], q[1]) as floats: the conversion is exact for every type, as
 /// static_cast<float> is.
-inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
+HV_KERNEL_INLINE inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
 {
   std::uint16_t a;
   std::uint16_t b;
@@ -39,7 +41,7 @@ inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
   const __m128i v = _mm_cvtsi32_si128(static_cast<int>(a | (static_cast<std::uint32_t>(b) << 16)));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
 }
-inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
+HV_KERNEL_INLINE inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
 {
   std::int32_t a;
   std::int32_t b;
@@ -48,7 +50,7 @@ inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
   const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
 }
-inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
+HV_KERNEL_INLINE inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
 {
   std::int32_t a;
   std::int32_t b;
@@ -57,7 +59,7 @@ inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
   const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
 }
-inline __m128 pairs(const float* p, const float* q)
+HV_KERNEL_INLINE inline __m128 pairs(const float* p, const float* q)
 {
   double a;
   double b;
@@ -67,7 +69,7 @@ inline __m128 pairs(const float* p, const float* q)
 }
 
 /// Four consecutive voxels p[0..3] as floats.
-inline __m128 row(const std::uint8_t* p)
+HV_KERNEL_INLINE inline __m128 row(const std::uint8_t* p)
 {
   std::int32_t a;
   std::memcpy(&a, p, 4);
@@ -75,24 +77,24 @@ inline __m128 row(const std::uint8_t* p)
   const __m128i v = _mm_cvtsi32_si128(a);
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
 }
-inline __m128 row(const std::int16_t* p)
+HV_KERNEL_INLINE inline __m128 row(const std::int16_t* p)
 {
   const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
 }
-inline __m128 row(const std::uint16_t* p)
+HV_KERNEL_INLINE inline __m128 row(const std::uint16_t* p)
 {
   const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
 }
-inline __m128 row(const float* p)
+HV_KERNEL_INLINE inline __m128 row(const float* p)
 {
   return _mm_loadu_ps(p);
 }
 
 // The other types: each voxel converted as static_cast<float> converts it (round to nearest, as
 // the portable code), so that sampling gives the portable formula's bits for every type.
-inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
+HV_KERNEL_INLINE inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
 {
   std::uint16_t a;
   std::uint16_t b;
@@ -103,7 +105,7 @@ inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
   const __m128i words = _mm_unpacklo_epi8(v, v);
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
 }
-inline __m128 row(const std::int8_t* p)
+HV_KERNEL_INLINE inline __m128 row(const std::int8_t* p)
 {
   std::int32_t a;
   std::memcpy(&a, p, 4);
@@ -111,33 +113,33 @@ inline __m128 row(const std::int8_t* p)
   const __m128i words = _mm_unpacklo_epi8(v, v);
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
 }
-inline __m128 pairs(const std::int32_t* p, const std::int32_t* q)
+HV_KERNEL_INLINE inline __m128 pairs(const std::int32_t* p, const std::int32_t* q)
 {
   const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi64(a, b));
 }
-inline __m128 row(const std::int32_t* p)
+HV_KERNEL_INLINE inline __m128 row(const std::int32_t* p)
 {
   return _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
-inline __m128 pairs(const double* p, const double* q)
+HV_KERNEL_INLINE inline __m128 pairs(const double* p, const double* q)
 {
   return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(q)));
 }
-inline __m128 row(const double* p)
+HV_KERNEL_INLINE inline __m128 row(const double* p)
 {
   return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)));
 }
 /// unsigned int and the 64-bit integers: converted one by one (SSE2 has no such conversion).
 template <typename T>
-__m128 pairs(const T* p, const T* q)
+HV_KERNEL_INLINE __m128 pairs(const T* p, const T* q)
 {
   return _mm_set_ps(static_cast<float>(q[1]), static_cast<float>(q[0]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
 }
 template <typename T>
-__m128 row(const T* p)
+HV_KERNEL_INLINE __m128 row(const T* p)
 {
   return _mm_set_ps(static_cast<float>(p[3]), static_cast<float>(p[2]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
