@@ -21,12 +21,10 @@ set_target_properties(hvRenderingCore PROPERTIES
   VISIBILITY_INLINES_HIDDEN ON)
 # The kernel for x86-64-v3 beside the baseline's (hvRayCaster.cxx; GCC on x86-64 only): off, the
 # library has the baseline's alone (the sanitizer build: the same source, half the compile time).
-# Public: hvInline.h's HV_KERNEL_INLINE follows it, and every file including hvVolume.h must see
-# Field's members the same way.
 option(HYBRIDVOLUME_X86_64_V3_KERNEL
   "Compile the ray caster's kernel for x86-64-v3 (AVX2, FMA) too, run where the CPU has it" ON)
 if (NOT HYBRIDVOLUME_X86_64_V3_KERNEL)
-  target_compile_definitions(hvRenderingCore PUBLIC HV_RAY_CAST_KERNEL_BASELINE_ONLY=1)
+  target_compile_definitions(hvRenderingCore PRIVATE HV_RAY_CAST_KERNEL_BASELINE_ONLY=1)
 endif ()
 include(GenerateExportHeader)
 generate_export_header(hvRenderingCore

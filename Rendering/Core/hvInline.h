@@ -1,7 +1,11 @@
 // HV_ALWAYS_INLINE: forces a small function inline into the ray caster's loop (GCC and Clang
 // otherwise call some of them out of line from the large loop: the table's accessors once per
 // sample, the gradient and the shading once or twice per visible step; and they outline the
-// loop's lambdas as it grows).
+// loop's lambdas as it grows). Field's sampling and gradient members and its voxel readers
+// (hvVolume.h) are forced inline for a second reason: where the ray caster has two kernels
+// (hvRayCaster.cxx: the baseline's and x86-64-v3's), each must compute every sample and gradient
+// with its own instructions on every path (FMA in one path and a call to the baseline's
+// out-of-line copy in another broke bit-for-bit skipping).
 #ifndef hvInline_h
 #define hvInline_h
 
@@ -12,18 +16,6 @@
 #define HV_ALWAYS_INLINE __attribute__((always_inline))
 #else
 #define HV_ALWAYS_INLINE
-#endif
-
-// HV_KERNEL_INLINE: Field's sampling and gradient members (hvVolume.h). Where the ray caster has
-// two kernels (hvRayCaster.cxx: the baseline's and x86-64-v3's), each must compute every sample
-// and gradient with its own instructions on every path (FMA in one path and a call to the
-// baseline's out-of-line copy in another broke bit-for-bit skipping), so they are forced inline.
-// With the baseline's kernel alone (HV_RAY_CAST_KERNEL_BASELINE_ONLY: the sanitizer build) there
-// is nothing to keep apart, and the compiler chooses: the instrumented kernel compiles far faster.
-#if defined(HV_RAY_CAST_KERNEL_BASELINE_ONLY)
-#define HV_KERNEL_INLINE
-#else
-#define HV_KERNEL_INLINE HV_ALWAYS_INLINE
 #endif
 
 #endif

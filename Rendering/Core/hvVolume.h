@@ -27,11 +27,11 @@ namespace hv
 #if HV_VOLUME_SSE2
 namespace simd
 {
-// (HV_KERNEL_INLINE: each ray-casting kernel reads voxels with its own instructions, not through
-// an out-of-line call, once per sample and per gradient stencil.)
+// (HV_ALWAYS_INLINE, hvInline.h: each ray-casting kernel reads voxels with its own instructions,
+// not through an out-of-line call, once per sample and per gradient stencil.)
 /// Four voxels (p[0], p[1], q[0], q[1]) as floats: the conversion is exact for every type, as
 /// static_cast<float> is.
-HV_KERNEL_INLINE inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* q)
 {
   std::uint16_t a;
   std::uint16_t b;
@@ -41,7 +41,7 @@ HV_KERNEL_INLINE inline __m128 pairs(const std::uint8_t* p, const std::uint8_t* 
   const __m128i v = _mm_cvtsi32_si128(static_cast<int>(a | (static_cast<std::uint32_t>(b) << 16)));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
 }
-HV_KERNEL_INLINE inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const std::int16_t* p, const std::int16_t* q)
 {
   std::int32_t a;
   std::int32_t b;
@@ -50,7 +50,7 @@ HV_KERNEL_INLINE inline __m128 pairs(const std::int16_t* p, const std::int16_t* 
   const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
 }
-HV_KERNEL_INLINE inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const std::uint16_t* p, const std::uint16_t* q)
 {
   std::int32_t a;
   std::int32_t b;
@@ -59,7 +59,7 @@ HV_KERNEL_INLINE inline __m128 pairs(const std::uint16_t* p, const std::uint16_t
   const __m128i v = _mm_unpacklo_epi32(_mm_cvtsi32_si128(a), _mm_cvtsi32_si128(b));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
 }
-HV_KERNEL_INLINE inline __m128 pairs(const float* p, const float* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const float* p, const float* q)
 {
   double a;
   double b;
@@ -69,7 +69,7 @@ HV_KERNEL_INLINE inline __m128 pairs(const float* p, const float* q)
 }
 
 /// Four consecutive voxels p[0..3] as floats.
-HV_KERNEL_INLINE inline __m128 row(const std::uint8_t* p)
+HV_ALWAYS_INLINE inline __m128 row(const std::uint8_t* p)
 {
   std::int32_t a;
   std::memcpy(&a, p, 4);
@@ -77,24 +77,24 @@ HV_KERNEL_INLINE inline __m128 row(const std::uint8_t* p)
   const __m128i v = _mm_cvtsi32_si128(a);
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(_mm_unpacklo_epi8(v, zero), zero));
 }
-HV_KERNEL_INLINE inline __m128 row(const std::int16_t* p)
+HV_ALWAYS_INLINE inline __m128 row(const std::int16_t* p)
 {
   const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(v, v), 16));
 }
-HV_KERNEL_INLINE inline __m128 row(const std::uint16_t* p)
+HV_ALWAYS_INLINE inline __m128 row(const std::uint16_t* p)
 {
   const __m128i v = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi16(v, _mm_setzero_si128()));
 }
-HV_KERNEL_INLINE inline __m128 row(const float* p)
+HV_ALWAYS_INLINE inline __m128 row(const float* p)
 {
   return _mm_loadu_ps(p);
 }
 
 // The other types: each voxel converted as static_cast<float> converts it (round to nearest, as
 // the portable code), so that sampling gives the portable formula's bits for every type.
-HV_KERNEL_INLINE inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
 {
   std::uint16_t a;
   std::uint16_t b;
@@ -105,7 +105,7 @@ HV_KERNEL_INLINE inline __m128 pairs(const std::int8_t* p, const std::int8_t* q)
   const __m128i words = _mm_unpacklo_epi8(v, v);
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
 }
-HV_KERNEL_INLINE inline __m128 row(const std::int8_t* p)
+HV_ALWAYS_INLINE inline __m128 row(const std::int8_t* p)
 {
   std::int32_t a;
   std::memcpy(&a, p, 4);
@@ -113,33 +113,33 @@ HV_KERNEL_INLINE inline __m128 row(const std::int8_t* p)
   const __m128i words = _mm_unpacklo_epi8(v, v);
   return _mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(words, words), 24));
 }
-HV_KERNEL_INLINE inline __m128 pairs(const std::int32_t* p, const std::int32_t* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const std::int32_t* p, const std::int32_t* q)
 {
   const __m128i a = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(p));
   const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q));
   return _mm_cvtepi32_ps(_mm_unpacklo_epi64(a, b));
 }
-HV_KERNEL_INLINE inline __m128 row(const std::int32_t* p)
+HV_ALWAYS_INLINE inline __m128 row(const std::int32_t* p)
 {
   return _mm_cvtepi32_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
 }
-HV_KERNEL_INLINE inline __m128 pairs(const double* p, const double* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const double* p, const double* q)
 {
   return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(q)));
 }
-HV_KERNEL_INLINE inline __m128 row(const double* p)
+HV_ALWAYS_INLINE inline __m128 row(const double* p)
 {
   return _mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p + 2)));
 }
 /// unsigned int and the 64-bit integers: converted one by one (SSE2 has no such conversion).
 template <typename T>
-HV_KERNEL_INLINE __m128 pairs(const T* p, const T* q)
+HV_ALWAYS_INLINE __m128 pairs(const T* p, const T* q)
 {
   return _mm_set_ps(static_cast<float>(q[1]), static_cast<float>(q[0]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
 }
 template <typename T>
-HV_KERNEL_INLINE __m128 row(const T* p)
+HV_ALWAYS_INLINE __m128 row(const T* p)
 {
   return _mm_set_ps(static_cast<float>(p[3]), static_cast<float>(p[2]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
@@ -362,7 +362,7 @@ public:
 
   /// sample(points.at(t)), bit for bit: the point of a ray at parameter t, converted to float
   /// and sampled, without leaving SSE registers on the way.
-  HV_KERNEL_INLINE float sampleAlong(const RayPoints& points, double t) const
+  HV_ALWAYS_INLINE float sampleAlong(const RayPoints& points, double t) const
   {
 #if HV_VOLUME_SSE2
     return this->sampleSse2(points.atSse2(t));
@@ -375,7 +375,7 @@ public:
   /// of a ray's lattice (`first` a whole number) at once. With SSE2 the positions, cells, weights
   /// and interpolations of the four share registers, one lane each; every lane does the scalar
   /// code's operations in its order.
-  HV_KERNEL_INLINE void sampleLattice4(
+  HV_ALWAYS_INLINE void sampleLattice4(
     const RayPoints& points, double first, double shift, float out[4]) const
   {
 #if HV_VOLUME_SSE2
@@ -455,7 +455,7 @@ public:
   /// float rounding: in a cell whose 4x4x4 neighbourhood lies inside the grid, it reads the 32
   /// distinct voxels of the eight central differences once (instead of 48 reads and 24 divisions)
   /// and interpolates them axis by axis; at the border it is interpolatedGridGradient itself.
-  HV_KERNEL_INLINE glm::vec3 gradient(const glm::vec3& p) const
+  HV_ALWAYS_INLINE glm::vec3 gradient(const glm::vec3& p) const
   {
 #if HV_VOLUME_SSE2
     return this->gradientSse2(p);
@@ -471,7 +471,7 @@ public:
   /// gradient(p), bit for bit, keeping the differences of p's cell in `cache`: points of one
   /// cell in a row (a ray's shading points, the sub-steps of a refined step) read and difference
   /// its 32 voxels once. A cache belongs to one Field.
-  HV_KERNEL_INLINE glm::vec3 gradient(const glm::vec3& p, GradientCache& cache) const
+  HV_ALWAYS_INLINE glm::vec3 gradient(const glm::vec3& p, GradientCache& cache) const
   {
 #if HV_VOLUME_SSE2
     int cell[4];
@@ -570,7 +570,7 @@ public:
 private:
   /// True where the cell's 4x4x4 neighbourhood (the voxels of its corners' central differences)
   /// lies inside the grid.
-  HV_KERNEL_INLINE bool interior(const int cell[3]) const
+  HV_ALWAYS_INLINE bool interior(const int cell[3]) const
   {
     return cell[0] >= 1 && cell[0] + 2 < this->Dims[0] && cell[1] >= 1 &&
       cell[1] + 2 < this->Dims[1] && cell[2] >= 1 && cell[2] + 2 < this->Dims[2];
@@ -666,13 +666,13 @@ private:
   /// locate() for float, three axes at once, with the same results: x = min(max(p, 0), last),
   /// cell = min(int(x), dims - 2) (as int(min(x, dims - 2)), equal for x >= 0), w = x - cell.
   /// Returns the cell's first voxel; cell and w are written, w as (w0, w1, w2, 0).
-  HV_KERNEL_INLINE const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
+  HV_ALWAYS_INLINE const T* locateSse2(const glm::vec3& p, int cell[4], __m128& w) const
   {
     return this->locateSse2(_mm_set_ps(0.0f, p.z, p.y, p.x), cell, w);
   }
 
   /// locateSse2 of the point (x, y, z, 0) in the lanes of p.
-  HV_KERNEL_INLINE const T* locateSse2(__m128 p, int cell[4], __m128& w) const
+  HV_ALWAYS_INLINE const T* locateSse2(__m128 p, int cell[4], __m128& w) const
   {
     const __m128 last = _mm_loadu_ps(this->LastF);
     const __m128 lastCell = _mm_loadu_ps(this->LastCellF);
@@ -686,13 +686,13 @@ private:
   }
 
   /// sample<float> with SSE2: the same operations in the same order, so the same bits.
-  HV_KERNEL_INLINE float sampleSse2(const glm::vec3& p) const
+  HV_ALWAYS_INLINE float sampleSse2(const glm::vec3& p) const
   {
     return this->sampleSse2(_mm_set_ps(0.0f, p.z, p.y, p.x));
   }
 
   /// sampleSse2 at the point (x, y, z, 0) in the lanes of p.
-  HV_KERNEL_INLINE float sampleSse2(__m128 p) const
+  HV_ALWAYS_INLINE float sampleSse2(__m128 p) const
   {
     int cell[4];
     __m128 w;
@@ -780,7 +780,7 @@ private:
   /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
   /// for y and z), the twelve lines of four interpolated four at a time, within float rounding
   /// of interpolatedGridGradient.
-  HV_KERNEL_INLINE glm::vec3 gradientSse2(const glm::vec3& p) const
+  HV_ALWAYS_INLINE glm::vec3 gradientSse2(const glm::vec3& p) const
   {
     int cell[4];
     __m128 w;
@@ -789,7 +789,7 @@ private:
   }
 
   /// gradientSse2 at the point that locateSse2 put in `cell` (first voxel c) with weights w.
-  HV_KERNEL_INLINE glm::vec3 gradientInCell(const T* c, const int cell[4], __m128 w) const
+  HV_ALWAYS_INLINE glm::vec3 gradientInCell(const T* c, const int cell[4], __m128 w) const
   {
     if (!this->interior(cell))
     {
