@@ -18,4 +18,17 @@
 #define HV_ALWAYS_INLINE
 #endif
 
+// HV_AVX2: the headers' AVX2 helpers (Field::gradientPairAvx2, TransferTable::meanColorAvx2) for
+// the x86-64-v3 ray-casting kernel (hvRayCaster.cxx), where GCC compiles such functions one by
+// one (target attribute) while the rest builds for the baseline. Only code compiled for AVX2 and
+// FMA may call them (the kernel's, or a function with HV_TARGET_AVX2). GCC's target pragma
+// defines no __AVX2__, so the kernel tells its two copies apart by HV_KERNEL_AVX2 (hvRayCaster.cxx).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define HV_AVX2 1
+#define HV_TARGET_AVX2 __attribute__((target("avx2,fma")))
+#else
+#define HV_AVX2 0
+#define HV_TARGET_AVX2
+#endif
+
 #endif

@@ -4,6 +4,8 @@
 #include "hvParallel.h"
 #include "hvRayGeometry.h"
 #include "hvStepQuadrature.h"
+#include "hvTransferTable.h"
+#include "hvVolume.h"
 
 #include <algorithm>
 #include <cmath>
@@ -41,10 +43,18 @@ namespace
 #define HV_NOINLINE
 #endif
 
+// HV_KERNEL_AVX2: whether the copy being compiled uses the headers' AVX2 helpers (hvInline.h):
+// the baseline's only where the whole build targets AVX2 and FMA.
+#if HV_VOLUME_AVX2 && HV_TRANSFER_TABLE_AVX2 && defined(__AVX2__) && defined(__FMA__)
+#define HV_KERNEL_AVX2 1
+#else
+#define HV_KERNEL_AVX2 0
+#endif
 namespace baseline
 {
 #include "hvRayCasterKernel.inl"
 }
+#undef HV_KERNEL_AVX2
 
 #if HV_RAY_CAST_KERNEL_X86_64_V3
 // Every function defined from here to pop_options (the kernel's, its lambdas included) is
@@ -53,10 +63,12 @@ namespace baseline
 // GCC's default here (-ffp-contract=fast for C++): a * b + c becomes one FMA, rounded once.
 #pragma GCC push_options
 #pragma GCC target("avx2,fma,bmi,bmi2,lzcnt,movbe,popcnt,f16c,sse4.2")
+#define HV_KERNEL_AVX2 (HV_VOLUME_AVX2 && HV_TRANSFER_TABLE_AVX2)
 namespace x86_64_v3
 {
 #include "hvRayCasterKernel.inl"
 }
+#undef HV_KERNEL_AVX2
 #pragma GCC pop_options
 #endif
 

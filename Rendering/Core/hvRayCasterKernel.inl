@@ -176,6 +176,19 @@ public:
         frame.gradientOpacity && !frame.gradientOpacity->empty() ? frame.gradientOpacity : nullptr)
   {
     this->SkipUnhitPixels = this->boundsCloseEveryRay();
+#if HV_KERNEL_AVX2
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int half = 0; half < 2; ++half)
+      {
+        float* lanes = this->GradientToWorldLanes + 8 * c + 4 * half;
+        lanes[0] = this->GradientToWorld[c][0];
+        lanes[1] = this->GradientToWorld[c][1];
+        lanes[2] = this->GradientToWorld[c][2];
+        lanes[3] = 0.0f;
+      }
+    }
+#endif
     this->Shading.integerPower = integerSpecularPower(this->Shading.specularPower);
     // |grad f| in scalar units per world unit from the normalised gradient's length.
     const double spacing = smallestSpacing(frame.indexToWorld);
@@ -622,21 +635,80 @@ public:
     const glm::vec3& g, const glm::vec3& h, float w) const
   {
     const ShadingParameters& shading = this->Shading;
-    if (shading.enabled && !this->Lights && this->Frame.colorComponents == 0)
+    glm::vec3 color;
+    if (shading.enabled && !this->Lights && this->Frame.colorComponents == 0 &&
+      this->headlightMean(classified, lengthOf(g), lengthOf(h), dotOf(g, worldDirection),
+        dotOf(h, worldDirection), w, color))
     {
-      const float mg = lengthOf(g);
-      const float mh = lengthOf(h);
-      const float minimum = this->Frame.minimumGradient;
-      if (std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum)
-      {
-        return shadeHeadlightMean(glm::vec3(classified),
-          std::abs(dotOf(g, worldDirection)) / mg, std::abs(dotOf(h, worldDirection)) / mh, w,
-          shading);
-      }
+      return color;
     }
     return w * this->sampleColor(field, p, classified, worldDirection, &g) +
       (1.0f - w) * this->sampleColor(field, q, classified, worldDirection, &h);
   }
+
+  /// The headlight's mean shading of two points (meanSampleColor) from their gradients' lengths
+  /// mg, mh and dot products with the view direction; false where a gradient is too small or
+  /// not finite (each point is then shaded as shade() does).
+  HV_ALWAYS_INLINE bool headlightMean(const glm::vec4& classified, float mg, float mh,
+    float dotG, float dotH, float w, glm::vec3& color) const
+  {
+    const float minimum = this->Frame.minimumGradient;
+    if (!(std::isfinite(mg) && mg > minimum && std::isfinite(mh) && mh > minimum))
+    {
+      return false;
+    }
+    color = shadeHeadlightMean(
+      glm::vec3(classified), std::abs(dotG) / mg, std::abs(dotH) / mh, w, this->Shading);
+    return true;
+  }
+
+#if HV_KERNEL_AVX2
+  /// normalizedGradient at p (lanes 0-2) and at q (lanes 4-6), lanes 3 and 7 zero: both points'
+  /// index-space gradients (Field::gradientPairAvx2) and their world transforms in AVX2 lanes,
+  /// the products summed by explicit FMAs (the same operations for every field type).
+  template <typename T>
+  HV_ALWAYS_INLINE __m256 normalizedGradientPairAvx2(const Field<T>& field, const glm::vec3& p,
+    const glm::vec3& q, typename Field<T>::GradientCache& cache) const
+  {
+    const __m256 g = field.gradientPairAvx2(p, q, cache);
+    const float* m = this->GradientToWorldLanes;
+    const __m256 x = _mm256_permute_ps(g, _MM_SHUFFLE(0, 0, 0, 0));
+    const __m256 y = _mm256_permute_ps(g, _MM_SHUFFLE(1, 1, 1, 1));
+    const __m256 z = _mm256_permute_ps(g, _MM_SHUFFLE(2, 2, 2, 2));
+    return _mm256_fmadd_ps(_mm256_loadu_ps(m + 16), z,
+      _mm256_fmadd_ps(_mm256_loadu_ps(m + 8), y, _mm256_mul_ps(_mm256_loadu_ps(m), x)));
+  }
+
+  /// meanSampleColor under the headlight (no lights, no colour components) from the gradient
+  /// pair r of normalizedGradientPairAvx2: the lengths and the dot products with the view
+  /// direction in its lanes.
+  template <typename T>
+  HV_ALWAYS_INLINE glm::vec3 meanHeadlightColorAvx2(const Field<T>& field, const glm::vec3& p,
+    const glm::vec3& q, const glm::vec4& classified, const glm::vec3& worldDirection, __m256 r,
+    float w) const
+  {
+    const __m128 d = _mm_set_ps(0.0f, worldDirection.z, worldDirection.y, worldDirection.x);
+    const __m256 squares = _mm256_mul_ps(r, r);
+    const __m256 products = _mm256_mul_ps(r, _mm256_set_m128(d, d));
+    // Per half: (xx + yy, zz + 0, xd + yd, zd + 0), then (|g|^2, g.d, ...).
+    const __m256 pairs = _mm256_hadd_ps(squares, products);
+    const __m256 sums = _mm256_hadd_ps(pairs, pairs);
+    float s[8];
+    _mm256_storeu_ps(s, sums);
+    glm::vec3 color;
+    if (this->headlightMean(
+          classified, std::sqrt(s[0]), std::sqrt(s[4]), s[1], s[5], w, color))
+    {
+      return color;
+    }
+    float lanes[8];
+    _mm256_storeu_ps(lanes, r);
+    const glm::vec3 g(lanes[0], lanes[1], lanes[2]);
+    const glm::vec3 h(lanes[4], lanes[5], lanes[6]);
+    return w * this->sampleColor(field, p, classified, worldDirection, &g) +
+      (1.0f - w) * this->sampleColor(field, q, classified, worldDirection, &h);
+  }
+#endif
 
   /// `color` shaded with the normalised gradient g at index-space p under the frame's lights.
   HV_ALWAYS_INLINE glm::vec3 shade(const glm::vec3& color, const glm::vec3& g, const glm::vec3& p,
@@ -1100,18 +1172,24 @@ public:
       StepNodes nodes;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
+        // integrate() in two parts: a step whose opacity rounds to 0 adds nothing, and its
+        // colour is not computed.
         double depth;
-        classified = table.integrate(a.x, b.x, a.e, b.e, length, depth);
-        if (classified.a > 0.0f && depth * span.scale >= StepQuadrature::Negligible)
+        float alpha;
+        if (!table.integrateOpacity(a.x, b.x, a.e, b.e, length, alpha, depth) || !(alpha > 0.0f))
+        {
+          return;
+        }
+#if HV_KERNEL_AVX2
+        const glm::vec3 mean = table.meanColorAvx2(a.x, b.x, a.e, b.e);
+#else
+        const glm::vec3 mean = table.meanColor(a.x, b.x, a.e, b.e);
+#endif
+        classified = glm::vec4(mean, alpha);
+        if (depth * span.scale >= StepQuadrature::Negligible)
         {
           nodes = quadrature(depth);
-          const glm::vec4 ca = table.entry(a.x);
-          const glm::vec4 cb = table.entry(b.x);
-          const float shift = nodes.mean - 0.5f;
-          auto channel = [shift](float mean, float from, float to) HV_ALWAYS_INLINE
-          { return std::min(std::max(mean + shift * (to - from), 0.0f), 1.0f); };
-          classified = glm::vec4(channel(classified.r, ca.r, cb.r),
-            channel(classified.g, ca.g, cb.g), channel(classified.b, ca.b, cb.b), classified.a);
+          classified = glm::vec4(table.shiftedColor(a.x, b.x, mean, nodes.mean - 0.5f), alpha);
           if (span.scale != 1.0)
           {
             nodes = quadrature(depth * span.scale);
@@ -1154,11 +1232,23 @@ public:
       }
       else if (two && this->Shading.enabled)
       {
-        glm::vec3 g;
-        glm::vec3 h;
-        this->normalizedGradients(field, p, q, true, g, h, gradientCache);
-        acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w),
-          classified.a);
+#if HV_KERNEL_AVX2
+        if (!this->Lights && this->Frame.colorComponents == 0)
+        {
+          // Under the headlight: both points' gradients and shading terms in AVX2 lanes.
+          acc.add(this->meanHeadlightColorAvx2(field, p, q, classified, worldDirection,
+                    this->normalizedGradientPairAvx2(field, p, q, gradientCache), w),
+            classified.a);
+        }
+        else
+#endif
+        {
+          glm::vec3 g;
+          glm::vec3 h;
+          this->normalizedGradients(field, p, q, true, g, h, gradientCache);
+          acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w),
+            classified.a);
+        }
       }
       else if (this->Shading.enabled)
       {
@@ -2186,6 +2276,10 @@ private:
   ViewGeometry View;
   glm::dmat4 WorldToIndex;
   glm::mat3 GradientToWorld;
+#if HV_KERNEL_AVX2
+  /// GradientToWorld's columns 0, 1, 2 as (m0, m1, m2, 0) twice each (normalizedGradientPairAvx2).
+  float GradientToWorldLanes[24];
+#endif
   glm::dvec3 BoxLow; ///< the volume's box in index space (VolumeView::boxLow, boxHigh)
   glm::dvec3 BoxMax;
   IndexKeptRegion Kept; ///< frame.kept in index space

@@ -13,6 +13,21 @@
 #include <limits>
 #include <vector>
 
+// SSE2 (every x86-64 CPU) for the colour correction; the x86-64-v3 kernel's AVX2 helpers where
+// hvInline.h says they are compiled.
+#if defined(__SSE2__) || defined(_M_X64)
+#define HV_TRANSFER_TABLE_SSE2 1
+#include <emmintrin.h>
+#else
+#define HV_TRANSFER_TABLE_SSE2 0
+#endif
+#if HV_AVX2 && HV_TRANSFER_TABLE_SSE2
+#define HV_TRANSFER_TABLE_AVX2 1
+#include <immintrin.h>
+#else
+#define HV_TRANSFER_TABLE_AVX2 0
+#endif
+
 namespace hv
 {
 /// Opacity of a step of length `step` for a material whose slab of thickness `unitDistance` has
@@ -164,9 +179,24 @@ public:
   HV_ALWAYS_INLINE glm::vec4 integrate(
     float x0, float x1, double e0, double e1, double length, double& depth) const
   {
+    float alpha;
+    if (!this->integrateOpacity(x0, x1, e0, e1, length, alpha, depth))
+    {
+      return glm::vec4(0.0f);
+    }
+    return glm::vec4(this->meanColor(x0, x1, e0, e1), alpha);
+  }
+
+  /// integrate()'s opacity alone: false where the step has no extinction (integrate() gives 0:
+  /// depth 0), else its opacity (alpha, as integrate()'s) and optical depth. meanColor gives the
+  /// rest, so that a caller skips the colour of a step whose opacity rounds to 0.
+  HV_ALWAYS_INLINE bool integrateOpacity(float x0, float x1, double e0, double e1, double length,
+    float& alpha, double& depth) const
+  {
     depth = 0.0;
+    alpha = 0.0f;
     const double dx = static_cast<double>(x1) - x0;
-    if (std::abs(dx) < 1e-3)
+    if (nearlyConstant(dx))
     {
       // Nearly constant over the step: the value in its middle.
       const float xm = 0.5f * (x0 + x1);
@@ -176,30 +206,93 @@ public:
       const double sigma = n.sigma + w * n.dSigma;
       if (!(sigma > 0.0))
       {
-        return glm::vec4(0.0f);
+        return false;
       }
       depth = sigma * length;
-      const float alpha = static_cast<float>(opacityOfDepth(depth));
-      return glm::vec4(glm::vec3(this->entry(xm)), alpha);
+      alpha = static_cast<float>(opacityOfDepth(depth));
+      return true;
     }
     const double extinction = e1 - e0; // same sign as dx
     const double opticalDepth = extinction / dx * length;
     if (!(opticalDepth > 0.0))
     {
-      return glm::vec4(0.0f);
+      return false;
     }
     depth = opticalDepth;
-    // The emission over the extinction, channel by channel with one reciprocal (GCC calls glm's
-    // operators out of line from the ray caster's loop).
-    const float alpha = static_cast<float>(opacityOfDepth(opticalDepth));
-    const double inverse = 1.0 / extinction;
+    alpha = static_cast<float>(opacityOfDepth(opticalDepth));
+    return true;
+  }
+
+  /// integrate()'s colour of a step that integrateOpacity says has extinction: the emission over
+  /// the extinction, channel by channel with one reciprocal (GCC calls glm's operators out of line
+  /// from the ray caster's loop), or the colour in its middle where it is nearly constant.
+  HV_ALWAYS_INLINE glm::vec3 meanColor(float x0, float x1, double e0, double e1) const
+  {
+    if (nearlyConstant(static_cast<double>(x1) - x0))
+    {
+      return glm::vec3(this->entry(0.5f * (x0 + x1)));
+    }
+    const double inverse = 1.0 / (e1 - e0);
     const glm::dvec3 e0Emission = this->emissionIntegral(x0);
     const glm::dvec3 e1Emission = this->emissionIntegral(x1);
     auto channel = [inverse](double from, double to) HV_ALWAYS_INLINE
     { return static_cast<float>(std::min(std::max((to - from) * inverse, 0.0), 1.0)); };
-    return glm::vec4(channel(e0Emission.x, e1Emission.x), channel(e0Emission.y, e1Emission.y),
-      channel(e0Emission.z, e1Emission.z), alpha);
+    return glm::vec3(channel(e0Emission.x, e1Emission.x), channel(e0Emission.y, e1Emission.y),
+      channel(e0Emission.z, e1Emission.z));
   }
+
+#if HV_TRANSFER_TABLE_AVX2
+  /// meanColor with AVX2 and FMA (the x86-64-v3 kernel's; callers compiled for AVX2 only): the
+  /// two emission integrals' three channels in the lanes of one register each, within a double
+  /// rounding of meanColor's (FMA rounds once where meanColor may round twice). The node loads
+  /// are masked: nothing past a node is read.
+  HV_ALWAYS_INLINE HV_TARGET_AVX2 glm::vec3 meanColorAvx2(
+    float x0, float x1, double e0, double e1) const
+  {
+    if (nearlyConstant(static_cast<double>(x1) - x0))
+    {
+      return glm::vec3(this->entry(0.5f * (x0 + x1)));
+    }
+    const __m256d inverse = _mm256_set1_pd(1.0 / (e1 - e0));
+    const __m256d from = this->emissionIntegralAvx2(x0);
+    const __m256d to = this->emissionIntegralAvx2(x1);
+    const __m256d mean = _mm256_min_pd(_mm256_set1_pd(1.0),
+      _mm256_max_pd(_mm256_setzero_pd(), _mm256_mul_pd(_mm256_sub_pd(to, from), inverse)));
+    float rgb[4];
+    _mm_storeu_ps(rgb, _mm256_cvtpd_ps(mean));
+    return glm::vec3(rgb[0], rgb[1], rgb[2]);
+  }
+#endif
+
+#if HV_TRANSFER_TABLE_SSE2
+  /// clamp(mean + shift (entry(x1) - entry(x0)), 0, 1) channel by channel: a step's colour
+  /// corrected for its self-attenuation (the ray caster's). Both entries' interpolations and the
+  /// correction in the lanes of one register, with the scalar formula's operations.
+  HV_ALWAYS_INLINE glm::vec3 shiftedColor(
+    float x0, float x1, const glm::vec3& mean, float shift) const
+  {
+    const __m128 c0 = this->entrySse2(x0);
+    const __m128 c1 = this->entrySse2(x1);
+    const __m128 shifted = _mm_add_ps(_mm_set_ps(0.0f, mean.z, mean.y, mean.x),
+      _mm_mul_ps(_mm_set1_ps(shift), _mm_sub_ps(c1, c0)));
+    // _mm_max_ps(0, v) and _mm_min_ps(1, v): std::max(v, 0) and std::min(v, 1) exactly.
+    float rgb[4];
+    _mm_storeu_ps(
+      rgb, _mm_min_ps(_mm_set1_ps(1.0f), _mm_max_ps(_mm_setzero_ps(), shifted)));
+    return glm::vec3(rgb[0], rgb[1], rgb[2]);
+  }
+#else
+  HV_ALWAYS_INLINE glm::vec3 shiftedColor(
+    float x0, float x1, const glm::vec3& mean, float shift) const
+  {
+    const glm::vec4 c0 = this->entry(x0);
+    const glm::vec4 c1 = this->entry(x1);
+    auto channel = [shift](float m, float from, float to) HV_ALWAYS_INLINE
+    { return std::min(std::max(m + shift * (to - from), 0.0f), 1.0f); };
+    return glm::vec3(
+      channel(mean.x, c0.r, c1.r), channel(mean.y, c0.g, c1.g), channel(mean.z, c0.b, c1.b));
+  }
+#endif
 
   /// True where no table coordinate between x0 and x1 (clamped to the table) has any
   /// extinction: a step whose two end values lie there adds nothing, however it is integrated.
@@ -223,6 +316,39 @@ private:
     glm::dvec3 q{ 0.0 };
     glm::dvec3 dq{ 0.0 };
   };
+  static_assert(sizeof(EmissionNode) == 9 * sizeof(double) && sizeof(glm::vec4) == 4 * sizeof(float),
+    "the SIMD loads read a node's nine doubles and an entry's four floats in a row");
+
+  /// Where integrate() takes a step's scalar as constant (the value in its middle).
+  HV_ALWAYS_INLINE static bool nearlyConstant(double dx) { return std::abs(dx) < 1e-3; }
+
+#if HV_TRANSFER_TABLE_SSE2
+  /// entry(x) in the lanes of one register: the same operations, the same bits.
+  HV_ALWAYS_INLINE __m128 entrySse2(float x) const
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const __m128 w = _mm_set1_ps(x - static_cast<float>(i));
+    const float* e = &this->Entries[i].r;
+    const __m128 a = _mm_loadu_ps(e);
+    return _mm_add_ps(a, _mm_mul_ps(w, _mm_sub_ps(_mm_loadu_ps(e + 4), a)));
+  }
+#endif
+
+#if HV_TRANSFER_TABLE_AVX2
+  /// emissionIntegral(x) in lanes 0-2 (lane 3 zero), with FMA: sum + w (q + (0.5 w) dq).
+  HV_ALWAYS_INLINE HV_TARGET_AVX2 __m256d emissionIntegralAvx2(float x) const
+  {
+    const int i = std::min(static_cast<int>(x), this->LastCell);
+    const double w = static_cast<double>(x) - i;
+    const double* n = &this->EmissionNodes[i].sum.x;
+    const __m256i three = _mm256_set_epi64x(0, -1, -1, -1);
+    const __m256d sum = _mm256_maskload_pd(n, three);
+    const __m256d q = _mm256_maskload_pd(n + 3, three);
+    const __m256d dq = _mm256_maskload_pd(n + 6, three);
+    const __m256d wv = _mm256_set1_pd(w);
+    return _mm256_fmadd_pd(wv, _mm256_fmadd_pd(_mm256_set1_pd(0.5 * w), dq, q), sum);
+  }
+#endif
 
   /// Integral of the emission from entry 0 to table coordinate x >= 0 (channel by channel:
   /// GCC calls glm's operators out of line from the ray caster's loop).

@@ -21,6 +21,13 @@
 #else
 #define HV_VOLUME_SSE2 0
 #endif
+// The x86-64-v3 kernel's gradient pair (hvInline.h: HV_AVX2).
+#if HV_VOLUME_SSE2 && HV_AVX2
+#define HV_VOLUME_AVX2 1
+#include <immintrin.h>
+#else
+#define HV_VOLUME_AVX2 0
+#endif
 
 namespace hv
 {
@@ -133,13 +140,13 @@ HV_ALWAYS_INLINE inline __m128 row(const double* p)
 }
 /// unsigned int and the 64-bit integers: converted one by one (SSE2 has no such conversion).
 template <typename T>
-HV_ALWAYS_INLINE __m128 pairs(const T* p, const T* q)
+HV_ALWAYS_INLINE inline __m128 pairs(const T* p, const T* q)
 {
   return _mm_set_ps(static_cast<float>(q[1]), static_cast<float>(q[0]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
 }
 template <typename T>
-HV_ALWAYS_INLINE __m128 row(const T* p)
+HV_ALWAYS_INLINE inline __m128 row(const T* p)
 {
   return _mm_set_ps(static_cast<float>(p[3]), static_cast<float>(p[2]), static_cast<float>(p[1]),
     static_cast<float>(p[0]));
@@ -502,6 +509,69 @@ public:
     gq = this->gradient(q, cache);
   }
 
+#if HV_VOLUME_AVX2
+  /// gradient(p, cache) and gradient(q, cache) as two calls give them, in lanes 0-2 and 4-6 of
+  /// the result (lanes 3 and 7 zero), and `cache` as the two calls leave it; for the x86-64-v3
+  /// kernel (callers compiled for AVX2 and FMA only). Where both cells are interior, each
+  /// point's stencil (the cached one, or its own) is weighed in one 128-bit half with
+  /// weighStencil's operations, its lines' two products summed by an explicit FMA: within float
+  /// rounding of the two calls, and the same operations for every T. Elsewhere it is the two
+  /// calls.
+  HV_ALWAYS_INLINE HV_TARGET_AVX2 __m256 gradientPairAvx2(
+    const glm::vec3& p, const glm::vec3& q, GradientCache& cache) const
+  {
+    int cellP[4];
+    int cellQ[4];
+    __m128 wp;
+    __m128 wq;
+    const T* cp = this->locateSse2(p, cellP, wp);
+    const T* cq = this->locateSse2(q, cellQ, wq);
+    // (A cached cell is interior: only those are cached.)
+    if (!((cp == cache.cell || this->interior(cellP)) && (cq == cache.cell || this->interior(cellQ))))
+    {
+      const glm::vec3 gp = this->gradient(p, cache);
+      const glm::vec3 gq = this->gradient(q, cache);
+      return _mm256_set_ps(0.0f, gq.z, gq.y, gq.x, 0.0f, gp.z, gp.y, gp.x);
+    }
+    if (cp != cache.cell)
+    {
+      cache.stencil = this->stencilSse2(cp);
+      cache.cell = cp;
+    }
+    const Stencil sp = cache.stencil;
+    if (cq != cache.cell)
+    {
+      cache.stencil = this->stencilSse2(cq);
+      cache.cell = cq;
+    }
+    const Stencil& sq = cache.stencil;
+    const __m256 w = _mm256_set_m128(wq, wp);
+    const __m256 u = _mm256_sub_ps(_mm256_set1_ps(1.0f), w);
+    const __m256 gx = weighLinesAvx2(_mm256_set_m128(sq.x0, sp.x0), _mm256_set_m128(sq.x1, sp.x1),
+      _mm256_permute_ps(u, _MM_SHUFFLE(0, 0, 0, 0)), _mm256_permute_ps(w, _MM_SHUFFLE(0, 0, 0, 0)));
+    const __m256 gy = weighLinesAvx2(_mm256_set_m128(sq.y0, sp.y0), _mm256_set_m128(sq.y1, sp.y1),
+      _mm256_permute_ps(u, _MM_SHUFFLE(1, 1, 1, 1)), _mm256_permute_ps(w, _MM_SHUFFLE(1, 1, 1, 1)));
+    const __m256 gz = weighLinesAvx2(_mm256_set_m128(sq.z0, sp.z0), _mm256_set_m128(sq.z1, sp.z1),
+      _mm256_permute_ps(u, _MM_SHUFFLE(2, 2, 2, 2)), _mm256_permute_ps(w, _MM_SHUFFLE(2, 2, 2, 2)));
+    // weighStencil's bilinear weights and horizontal sums, in each half.
+    const __m256 uw = _mm256_unpacklo_ps(u, w);                              // u0 w0 u1 w1
+    const __m256 xPair = _mm256_permute_ps(uw, _MM_SHUFFLE(1, 0, 1, 0));   // u0 w0 u0 w0
+    const __m256 yPair = _mm256_permute_ps(uw, _MM_SHUFFLE(3, 2, 3, 2));   // u1 w1 u1 w1
+    const __m256 ySpread = _mm256_shuffle_ps(u, w, _MM_SHUFFLE(1, 1, 1, 1)); // u1 u1 w1 w1
+    const __m256 zSpread = _mm256_shuffle_ps(u, w, _MM_SHUFFLE(2, 2, 2, 2)); // u2 u2 w2 w2
+    const __m256 a = _mm256_mul_ps(gx, _mm256_mul_ps(yPair, zSpread));
+    const __m256 b = _mm256_mul_ps(gy, _mm256_mul_ps(xPair, zSpread));
+    const __m256 d = _mm256_mul_ps(gz, _mm256_mul_ps(xPair, ySpread));
+    const __m256 zero = _mm256_setzero_ps();
+    const __m256 ab = _mm256_add_ps(_mm256_unpacklo_ps(a, b), _mm256_unpackhi_ps(a, b));
+    const __m256 dz = _mm256_add_ps(_mm256_unpacklo_ps(d, zero), _mm256_unpackhi_ps(d, zero));
+    // movelh(ab, dz) + movehl(dz, ab) in each half: (gx, gy, gz, 0).
+    return _mm256_mul_ps(_mm256_set1_ps(0.5f),
+      _mm256_add_ps(_mm256_shuffle_ps(ab, dz, _MM_SHUFFLE(1, 0, 1, 0)),
+        _mm256_shuffle_ps(ab, dz, _MM_SHUFFLE(3, 2, 3, 2))));
+  }
+#endif
+
   /// The definition of gradient(p): the eight grid points' central differences (gridGradient),
   /// weighted trilinearly. Used at the border, and by the tests as the reference of gradient().
   glm::vec3 interpolatedGridGradient(const glm::vec3& p) const
@@ -776,6 +846,15 @@ private:
       _mm_mul_ps(_mm_set1_ps(0.5f), _mm_add_ps(_mm_movelh_ps(ab, dz), _mm_movehl_ps(dz, ab))));
     return glm::vec3(g[0], g[1], g[2]);
   }
+
+#if HV_VOLUME_AVX2
+  /// weighStencil's lines, ut d0 + t d1, in eight lanes: t d1 rounded, then one FMA.
+  HV_ALWAYS_INLINE HV_TARGET_AVX2 static __m256 weighLinesAvx2(
+    __m256 d0, __m256 d1, __m256 ut, __m256 t)
+  {
+    return _mm256_fmadd_ps(ut, d0, _mm256_mul_ps(t, d1));
+  }
+#endif
 
   /// gradient() with SSE2: the 32 voxels read once each (four rows of four along x, and pairs
   /// for y and z), the twelve lines of four interpolated four at a time, within float rounding

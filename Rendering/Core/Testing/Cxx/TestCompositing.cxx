@@ -5,12 +5,170 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <vector>
+
+namespace
+{
+/// A table of 33 random entries (colours in [0, 1], opacities in [0, 0.9] with runs of zero),
+/// over scalars [0, 32], the step and unit distance 1.
+hv::TransferTable randomTable(std::mt19937& random, std::vector<float>& rgb,
+  std::vector<float>& opacity)
+{
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  const int size = 33;
+  rgb.resize(3 * size);
+  opacity.resize(size);
+  for (int i = 0; i < size; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      rgb[3 * i + c] = unit(random);
+    }
+    opacity[i] = (i / 4) % 3 == 1 ? 0.0f : 0.9f * unit(random);
+  }
+  hv::TransferTable table;
+  table.build(rgb.data(), opacity.data(), size, 0.0, 32.0, 1.0, 1.0);
+  return table;
+}
+
+/// integrate() of steps between random table coordinates against the exact integrals of the
+/// table's piecewise-linear extinction sigma and emission q (the entries' sigma c), summed piece
+/// by piece in double: opacity 1 - exp(-length mean(sigma)), colour integral(q) / integral(sigma).
+/// And the ray caster's colour correction, shiftedColor, against entry() and its formula, bit for
+/// bit.
+int checkStepIntegrals()
+{
+  int failures = 0;
+  std::mt19937 random(5);
+  std::vector<float> rgb;
+  std::vector<float> opacity;
+  const hv::TransferTable table = randomTable(random, rgb, opacity);
+  auto sigma = [&](int i) { return -std::log(1.0 - static_cast<double>(opacity[i])); };
+  auto emission = [&](int i, int c)
+  { return sigma(i) * static_cast<double>(table.entry(static_cast<float>(i))[c]); };
+  // The integral of a piecewise-linear f (node values f(i)) over [a, b], a <= b, exactly.
+  auto integral = [](double a, double b, auto&& f)
+  {
+    double sum = 0.0;
+    for (double s = a; s < b;)
+    {
+      const int i = std::min(static_cast<int>(std::floor(s)), 31);
+      const double t = std::min(b, static_cast<double>(i + 1));
+      auto at = [&](double x) { return f(i) + (x - i) * (f(i + 1) - f(i)); };
+      sum += 0.5 * (t - s) * (at(s) + at(t));
+      s = t;
+    }
+    return sum;
+  };
+  std::uniform_real_distribution<float> coordinate(0.0f, 32.0f);
+  std::uniform_real_distribution<float> signedUnit(-1.0f, 1.0f);
+  int visible = 0;
+  for (int n = 0; n < 3000; ++n)
+  {
+    const float x0 = coordinate(random);
+    const float x1 = n % 5 == 0 ? x0 : std::min(std::max(x0 + 4.0f * signedUnit(random), 0.0f), 32.0f);
+    const double length = 0.25 + 2.0 * (n % 7) / 7.0;
+    double depth;
+    const glm::vec4 step = table.integrate(
+      x0, x1, table.extinctionIntegral(x0), table.extinctionIntegral(x1), length, depth);
+    const double a = std::min<double>(x0, x1);
+    const double b = std::max<double>(x0, x1);
+    if (b - a < 1e-3)
+    {
+      continue; // the value in the middle (nearly constant): not this integral
+    }
+    const double extinction = integral(a, b, sigma);
+    HV_CHECK_NEAR(depth, extinction / (b - a) * length, 1e-9 * (1.0 + depth));
+    HV_CHECK_NEAR(step.a, -std::expm1(-extinction / (b - a) * length), 1e-6);
+    if (extinction > 1e-6)
+    {
+      ++visible;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double mean =
+          integral(a, b, [&](int i) { return emission(i, c); }) / extinction;
+        HV_CHECK_NEAR(step[c], std::min(std::max(mean, 0.0), 1.0), 1e-5);
+      }
+    }
+    else
+    {
+      HV_CHECK(step.a < 1e-5f);
+    }
+    // shiftedColor: clamp(mean + shift (entry(x1) - entry(x0)), 0, 1), bit for bit.
+    const glm::vec3 mean(1.4f * signedUnit(random), 0.5f + 0.6f * signedUnit(random),
+      0.5f * (1.0f + signedUnit(random)));
+    const float shift = 0.5f * signedUnit(random);
+    const glm::vec3 shifted = table.shiftedColor(x0, x1, mean, shift);
+    const glm::vec4 c0 = table.entry(x0);
+    const glm::vec4 c1 = table.entry(x1);
+    for (int c = 0; c < 3; ++c)
+    {
+      const float expected = std::min(std::max(mean[c] + shift * (c1[c] - c0[c]), 0.0f), 1.0f);
+      HV_CHECK(std::memcmp(&shifted[c], &expected, sizeof(float)) == 0);
+    }
+  }
+  HV_CHECK(visible > 1000);
+  return failures;
+}
+
+#if HV_TRANSFER_TABLE_AVX2
+/// meanColorAvx2 (the x86-64-v3 kernel's) against meanColor: within 1e-6, the same bits where
+/// the step is nearly constant.
+HV_TARGET_AVX2 int checkMeanColorAvx2()
+{
+  int failures = 0;
+  std::mt19937 random(9);
+  std::vector<float> rgb;
+  std::vector<float> opacity;
+  const hv::TransferTable table = randomTable(random, rgb, opacity);
+  std::uniform_real_distribution<float> coordinate(0.0f, 32.0f);
+  std::uniform_real_distribution<float> signedUnit(-1.0f, 1.0f);
+  for (int n = 0; n < 3000; ++n)
+  {
+    const float x0 = coordinate(random);
+    const float x1 = n % 5 == 0 ? x0 + 1e-4f * signedUnit(random)
+                                : std::min(std::max(x0 + 4.0f * signedUnit(random), 0.0f), 32.0f);
+    const double e0 = table.extinctionIntegral(std::max(x0, 0.0f));
+    const double e1 = table.extinctionIntegral(std::max(x1, 0.0f));
+    float alpha;
+    double depth;
+    if (!table.integrateOpacity(std::max(x0, 0.0f), std::max(x1, 0.0f), e0, e1, 1.0, alpha, depth))
+    {
+      continue;
+    }
+    const glm::vec3 expected = table.meanColor(std::max(x0, 0.0f), std::max(x1, 0.0f), e0, e1);
+    const glm::vec3 fast = table.meanColorAvx2(std::max(x0, 0.0f), std::max(x1, 0.0f), e0, e1);
+    for (int c = 0; c < 3; ++c)
+    {
+      if (n % 5 == 0)
+      {
+        HV_CHECK(std::memcmp(&fast[c], &expected[c], sizeof(float)) == 0);
+      }
+      else
+      {
+        HV_CHECK_NEAR(fast[c], expected[c], 1e-6);
+      }
+    }
+  }
+  return failures;
+}
+#endif
+}
 
 int TestCompositing(int, char*[])
 {
   int failures = 0;
+  failures += checkStepIntegrals();
+#if HV_TRANSFER_TABLE_AVX2
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  {
+    failures += checkMeanColorAvx2();
+  }
+#endif
   // Three samples: red 0.5, green 0.5, blue 1.0 opacity.
   hv::Accumulator acc;
   acc.add({ 1, 0, 0 }, 0.5f);

@@ -13,6 +13,19 @@
 
 namespace
 {
+/// A volume of `dims` voxels of type T, uniformly random in [0, scale).
+template <typename T>
+std::vector<T> randomVoxels(const glm::ivec3& dims, double scale, std::mt19937& random)
+{
+  std::vector<T> voxels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+  std::uniform_real_distribution<double> value(0.0, scale);
+  for (T& v : voxels)
+  {
+    v = static_cast<T>(value(random));
+  }
+  return voxels;
+}
+
 /// gradient() (32 reads in the interior) against its definition, interpolatedGridGradient()
 /// (the eight grid points' central differences, weighted), at random points of a random volume of
 /// type T whose cells are interior, at the border and outside: equal within float rounding;
@@ -22,13 +35,8 @@ int checkFastGradient(double scale)
 {
   int failures = 0;
   const glm::ivec3 dims(7, 5, 6);
-  std::vector<T> voxels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
   std::mt19937 random(11);
-  std::uniform_real_distribution<double> value(0.0, scale);
-  for (T& v : voxels)
-  {
-    v = static_cast<T>(value(random));
-  }
+  const std::vector<T> voxels = randomVoxels<T>(dims, scale, random);
   const hv::VolumeView view{ voxels.data(), hv::scalarTypeFor<T>(), dims };
   const hv::Field<T> field(view);
   std::uniform_real_distribution<float> x(-0.5f, dims.x - 0.5f);
@@ -124,6 +132,88 @@ int checkFastGradient(double scale)
   }
   return failures;
 }
+
+#if HV_VOLUME_AVX2
+/// gradientPairAvx2 (the x86-64-v3 kernel's two shading points) against two gradient(p, cache)
+/// calls, at random point pairs of a random volume of type T along walks of one cache each (q
+/// in p's cell, in a neighbouring one, or anywhere; the border and outside included): within
+/// float rounding where both cells are interior (FMA), bit for bit elsewhere (the two calls);
+/// lanes 3 and 7 zero; and the cache left as the two calls leave it.
+template <typename T>
+HV_TARGET_AVX2 int checkGradientPairAvx2(double scale)
+{
+  int failures = 0;
+  const glm::ivec3 dims(9, 8, 7);
+  std::mt19937 random(23);
+  const std::vector<T> voxels = randomVoxels<T>(dims, scale, random);
+  const hv::Field<T> field(hv::VolumeView{ voxels.data(), hv::scalarTypeFor<T>(), dims });
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_real_distribution<float> unitStep(-1.0f, 1.0f);
+  int interiorPairs = 0;
+  int borderPairs = 0;
+  for (int walk = 0; walk < 200; ++walk)
+  {
+    typename hv::Field<T>::GradientCache pairCache;
+    typename hv::Field<T>::GradientCache callCache;
+    glm::vec3 p;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      p[axis] = -0.5f + unit(random) * static_cast<float>(dims[axis]);
+    }
+    for (int k = 0; k < 20; ++k)
+    {
+      const float reach = k % 3 == 0 ? 0.2f : k % 3 == 1 ? 0.8f : 0.0f;
+      glm::vec3 q;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        q[axis] = reach > 0.0f ? p[axis] + reach * unitStep(random)
+                               : -0.5f + unit(random) * static_cast<float>(dims[axis]);
+      }
+      const __m256 pair = field.gradientPairAvx2(p, q, pairCache);
+      float lanes[8];
+      _mm256_storeu_ps(lanes, pair);
+      const glm::vec3 gp = field.gradient(p, callCache);
+      const glm::vec3 gq = field.gradient(q, callCache);
+      // Both cells interior: every cell index in [1, dims - 3] (as Field locates them).
+      bool interior = true;
+      for (const glm::vec3* point : { &p, &q })
+      {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const float x =
+            std::min(std::max((*point)[axis], 0.0f), static_cast<float>(dims[axis] - 1));
+          const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
+          interior = interior && cell >= 1 && cell + 2 < dims[axis];
+        }
+      }
+      (interior ? interiorPairs : borderPairs) += 1;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (interior)
+        {
+          HV_CHECK_NEAR(lanes[axis], gp[axis], 1e-6 * scale);
+          HV_CHECK_NEAR(lanes[4 + axis], gq[axis], 1e-6 * scale);
+        }
+        else
+        {
+          HV_CHECK(std::memcmp(&lanes[axis], &gp[axis], sizeof(float)) == 0);
+          HV_CHECK(std::memcmp(&lanes[4 + axis], &gq[axis], sizeof(float)) == 0);
+        }
+      }
+      HV_CHECK(lanes[3] == 0.0f && lanes[7] == 0.0f);
+      HV_CHECK(pairCache.cell == callCache.cell);
+      if (pairCache.cell && pairCache.cell == callCache.cell)
+      {
+        HV_CHECK(std::memcmp(&pairCache.stencil, &callCache.stencil, sizeof(pairCache.stencil)) == 0);
+      }
+      p = reach > 0.0f ? q : p;
+    }
+  }
+  // Both kinds of pairs were met.
+  HV_CHECK(interiorPairs > 500 && borderPairs > 500);
+  return failures;
+}
+#endif
 
 /// Field<T> of one type: a 3x2x2 volume whose voxels are i + 3 j + 6 k (times `scale`, plus
 /// `offset`) read back by value(), sample<float> and sample<double> through dispatchField (the
@@ -295,5 +385,16 @@ int TestTrilinearSampling(int, char*[])
   failures += checkFastGradient<std::int16_t>(32767.0);
   failures += checkFastGradient<std::uint16_t>(65535.0);
   failures += checkFastGradient<float>(1e30);
+#if HV_VOLUME_AVX2
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  {
+    failures += checkGradientPairAvx2<std::uint8_t>(255.0);
+    failures += checkGradientPairAvx2<std::int16_t>(32767.0);
+    failures += checkGradientPairAvx2<std::uint16_t>(65535.0);
+    failures += checkGradientPairAvx2<float>(1e30);
+    failures += checkGradientPairAvx2<double>(1e30);
+  }
+#endif
   return failures == 0 ? 0 : 1;
 }
