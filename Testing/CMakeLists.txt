@@ -56,7 +56,7 @@ set_tests_properties(Examples.Cxx.RenderVolumeFixedCamera PROPERTIES
   PASS_REGULAR_EXPRESSION "1  reused.*last ray-cast frame \\(0\\): rays cast [1-9][0-9]*.*Wrote")
 # The benchmark (Testing/Benchmarks), a test of its code paths, never of its figures: a tiny run
 # with every step (scene description, reference, interleaved rounds, thread scaling, the peer
-# process, fresh-process memory, report, plots) where the "peer" interpreter is Debian's own
+# process, fresh-process memory, the ParaView and kernel rows, report, plots) where the "peer" interpreter is Debian's own
 # Python, so that no pip wheel is needed; and --remake of the committed results.
 add_test(NAME Benchmarks.Smoke
   COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
@@ -68,7 +68,7 @@ add_test(NAME Benchmarks.Smoke
     --cache-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-cache"
     --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-smoke")
 set_tests_properties(Benchmarks.Smoke PROPERTIES LABELS "HybridVolume;benchmark" TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "ParaView row: 2 rank.*GPU Based.*Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
+  PASS_REGULAR_EXPRESSION "ParaView row: 2 rank.*GPU Based.*Kernel row: BM_CastRays.*threads:2.*M samples/s.*Done in.*HEADLINE Ours / pip vtkFixedPointVolumeRayCastMapper \\(target"
   FAIL_REGULAR_EXPRESSION "PROBLEM")
 # The features mode (blend modes, cropping, two components), a tiny run likewise.
 add_test(NAME Benchmarks.SmokeFeatures

@@ -19,7 +19,7 @@ import time
 import traceback
 
 from . import BenchmarkError, RESULTS_SCHEMA
-from . import analysis, machine, measurement, paraview, peers, renderers, scenes
+from . import analysis, kernels, machine, measurement, paraview, peers, renderers, scenes
 
 BENCHMARK_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REPOSITORY_ROOT = os.path.abspath(os.path.join(BENCHMARK_DIR, "..", ".."))
@@ -42,6 +42,8 @@ MODES = {
         "output_dir": os.path.join(BENCHMARK_DIR, "results"),
         # The ParaView row (hvbench/paraview.py): the MR head under pvbatch, 1 and 2 ranks.
         "paraview": True,
+        # The kernel row (hvbench/kernels.py): build/bin/hvKernelBenchmark, about 40 s.
+        "kernels": True,
     },
     "quick": {
         "datasets": ["aneurism", "engine"],
@@ -55,6 +57,7 @@ MODES = {
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results-quick"),
         "paraview": True,
+        "kernels": True,
     },
     # The features of a drop-in mapper (issue 9): maximum-intensity projection and cropping of
     # two data sets, and two-component data, against the same peers.
@@ -69,6 +72,7 @@ MODES = {
         "renderers": [name for name in renderers.DEFAULT_RENDERERS if name != "gpu"],
         "output_dir": os.path.join(BENCHMARK_DIR, "results-features"),
         "paraview": False,
+        "kernels": False,
     },
 }
 # In the features mode: the transfer functions each data set gets (the derived data set is there
@@ -149,6 +153,7 @@ class RunSettings:
         self.peer_venv = os.path.abspath(arguments.peer_venv)
         self.fresh_process_memory = not arguments.no_fresh_process_memory
         self.paraview = plan["paraview"] and not arguments.no_paraview
+        self.kernels = plan["kernels"] and not arguments.no_kernels
         # The distance of the paper's Table 1 (0.5 voxel), or the nearest one run.
         self.table1_distance = min(self.sample_distances,
                                    key=lambda d: abs(d - analysis.TABLE1_SAMPLE_DISTANCE))
@@ -578,6 +583,8 @@ def run_benchmark(settings, arguments):
 
     if settings.paraview:
         paraview_row(context, settings)
+    if settings.kernels:
+        kernel_row(context, settings)
     shutil.rmtree(context.work_dir, ignore_errors=True)
     report["benchmark"]["partial"] = False
     report["benchmark"]["finished"] = datetime.datetime.now().isoformat(timespec="seconds")
@@ -608,6 +615,56 @@ def paraview_row(context, settings):
             settings.build_dir, os.path.join(context.work_dir, "paraview"), progress)
     except BenchmarkError as error:
         context.problem("ParaView row: %s" % error)
+
+
+def measure_kernels(build_dir, data_dir, work_dir):
+    """The kernel row (hvbench/kernels.py), its figures printed as it comes."""
+    progress("Kernel row: build/bin/hvKernelBenchmark (pass 2's kernels; castRays at 1 and 2 "
+             "threads)")
+    row = kernels.measure(build_dir, data_dir, work_dir, machine.git_state(REPOSITORY_ROOT))
+    for benchmark in row["benchmarks"]:
+        figures = benchmark["figures"]
+        if "samples_per_s" in figures:
+            progress("Kernel row: %s (%s): %.1f M samples/s" % (
+                benchmark["name"], benchmark["statistic"], figures["samples_per_s"] / 1e6))
+    return row
+
+
+def kernel_row(context, settings):
+    """The kernel row into the report; a note where this build has no microbenchmark."""
+    why = kernels.available(settings.build_dir)
+    if why:
+        context.note("no kernel row: %s" % why)
+        return
+    try:
+        context.report["kernels"] = measure_kernels(
+            settings.build_dir, settings.data_dir, os.path.join(context.work_dir, "kernels"))
+    except BenchmarkError as error:
+        context.problem("kernel row: %s" % error)
+
+
+def kernels_into(arguments):
+    """Measures the kernel row alone into an existing results.json and remakes its report (the
+    row carries its own time and commit)."""
+    source = arguments.kernels_into
+    if os.path.isdir(source):
+        source = os.path.join(source, "results.json")
+    if not os.path.isfile(source):
+        raise BenchmarkError("no results.json at %s" % source)
+    why = kernels.available(os.path.abspath(arguments.build_dir))
+    if why:
+        raise BenchmarkError(why)
+    report = analysis.upgrade(scenes.load_json(source))
+    work_dir = tempfile.mkdtemp(prefix="hybridvolume-kernels-")
+    try:
+        report["kernels"] = measure_kernels(
+            os.path.abspath(arguments.build_dir), os.path.abspath(arguments.data_dir), work_dir)
+    finally:
+        shutil.rmtree(work_dir, ignore_errors=True)
+    written = write_reports(report, os.path.dirname(os.path.abspath(source)))
+    progress("Kernel row into %s: %s" % (
+        source, ", ".join(os.path.relpath(path) for path in written)))
+    return 0
 
 
 def write_json(report, output_dir):
@@ -733,6 +790,12 @@ def parse_arguments(argv):
                         help="leave out the ParaView row (pvbatch, 'Volume' against 'Hybrid "
                              "Volume', 1 and 2 ranks; measured in the full and quick runs where "
                              "the plugin is built)")
+    parser.add_argument("--no-kernels", action="store_true",
+                        help="leave out the kernel row (build/bin/hvKernelBenchmark; measured in "
+                             "the full and quick runs where it is built)")
+    parser.add_argument("--kernels-into", metavar="RESULTS",
+                        help="only measure the kernel row, into this existing results.json (or "
+                             "its folder), and remake its report")
     parser.add_argument("--no-fresh-process-memory", action="store_true",
                         help="skip the fresh-process memory runs of ours and the pip "
                              "fixed-point mapper")
@@ -752,6 +815,8 @@ def main(argv=None):
     arguments = parse_arguments(sys.argv[1:] if argv is None else argv)
     mode = "quick" if arguments.quick else "features" if arguments.features else "full"
     try:
+        if arguments.kernels_into:
+            return kernels_into(arguments)
         if arguments.remake is not None:
             if not arguments.remake:
                 arguments.remake = arguments.output_dir or MODES[mode]["output_dir"]

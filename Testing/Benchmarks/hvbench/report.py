@@ -1,5 +1,5 @@
 """results.md: the Markdown report of a run, from its results alone (no VTK)."""
-from . import analysis, measurement, paraview, renderers
+from . import analysis, kernels, measurement, paraview, renderers
 from .analysis import (format_distance, format_psnr, format_ratio, format_seconds,
                        HEADLINE_RENDERER)
 
@@ -345,7 +345,8 @@ def markdown_report(report):
     sections = [headline_section(report), equal_step_section(report), table1_section(report),
                 shares_section(report), thread_section(report), memory_section(report),
                 tf_edit_section(report), preview_section(report),
-                paraview.section(report.get("paraview")), every_run_section(report)]
+                paraview.section(report.get("paraview")), kernels.section(report.get("kernels")),
+                every_run_section(report)]
     out += ["\n" + section for section in sections if section]
     if report["problems"]:
         out.append("\n## Problems\n\n" + "".join("- %s\n" % p for p in report["problems"]))
