@@ -42,7 +42,7 @@ MODES = {
         "output_dir": os.path.join(BENCHMARK_DIR, "results"),
         # The ParaView row (hvbench/paraview.py): the MR head under pvbatch, 1 and 2 ranks.
         "paraview": True,
-        # The kernel row (hvbench/kernels.py): build/bin/hvKernelBenchmark, about 40 s.
+        # The kernel row (hvbench/kernels.py): build/bin/hvKernelBenchmark, about a minute.
         "kernels": True,
     },
     "quick": {
@@ -646,11 +646,7 @@ def kernel_row(context, settings):
 def kernels_into(arguments):
     """Measures the kernel row alone into an existing results.json and remakes its report (the
     row carries its own time and commit)."""
-    source = arguments.kernels_into
-    if os.path.isdir(source):
-        source = os.path.join(source, "results.json")
-    if not os.path.isfile(source):
-        raise BenchmarkError("no results.json at %s" % source)
+    source = results_file(arguments.kernels_into)
     why = kernels.available(os.path.abspath(arguments.build_dir))
     if why:
         raise BenchmarkError(why)
@@ -665,6 +661,15 @@ def kernels_into(arguments):
     progress("Kernel row into %s: %s" % (
         source, ", ".join(os.path.relpath(path) for path in written)))
     return 0
+
+
+def results_file(source):
+    """The results.json that a command line names (the file, or its folder); it must exist."""
+    if os.path.isdir(source):
+        source = os.path.join(source, "results.json")
+    if not os.path.isfile(source):
+        raise BenchmarkError("no results.json at %s" % source)
+    return source
 
 
 def write_json(report, output_dir):
@@ -686,11 +691,7 @@ def write_reports(report, output_dir, with_json=True):
 
 def remake(arguments):
     """Rebuilds results.md and the plots from an existing results.json, rendering nothing."""
-    source = arguments.remake
-    if os.path.isdir(source):
-        source = os.path.join(source, "results.json")
-    if not os.path.isfile(source):
-        raise BenchmarkError("no results.json at %s" % source)
+    source = results_file(arguments.remake)
     report = analysis.upgrade(scenes.load_json(source))
     output_dir = os.path.abspath(arguments.output_dir or os.path.dirname(source))
     os.makedirs(output_dir, exist_ok=True)
