@@ -1,7 +1,9 @@
 // Microbenchmark of the CPU pass-2 kernels (Google Benchmark): samples per second on one core of
 //   - trilinear sampling + classification (table coordinate and extinction integral),
-//   - gradient + headlight shading (Field::gradient, as the ray caster shades a step), and the
-//     gradient alone,
+//   - gradient + headlight shading (Field::gradient, as the ray caster shades one point), a
+//     visible step's two shading points (through one cache of the cell's differences, both
+//     shadings in one shadeHeadlightMean, as the baseline kernel does it), and the gradient
+//     alone,
 //   - pre-integration + compositing (TransferTable::integrate + Accumulator::add),
 //   - parallelFor's own cost per call (an empty loop: thread start-up and hand-out),
 // on a synthetic volume, and a whole hv::castRays frame on a real data set (the engine by
@@ -114,7 +116,8 @@ void buildPresetTable(
   table.build(rgb.data(), opacity.data(), TableSize, low, high, step, 1.0);
 }
 
-/// The project's shading preset (vtkHybridVolumePresets::ApplyShading).
+/// The project's shading preset (vtkHybridVolumePresets::ApplyShading), with the whole-number
+/// power the ray caster sets for it (its shading raises to it by repeated squaring, not std::pow).
 hv::ShadingParameters presetShading()
 {
   hv::ShadingParameters s;
@@ -123,6 +126,7 @@ hv::ShadingParameters presetShading()
   s.diffuse = 0.7f;
   s.specular = 0.3f;
   s.specularPower = 20.0f;
+  s.integerPower = hv::integerSpecularPower(s.specularPower);
   return s;
 }
 
@@ -244,6 +248,54 @@ void BM_GradientShade(benchmark::State& state)
     benchmark::DoNotOptimize(sum);
   }
   setRate(state, static_cast<std::int64_t>(s.positions.size()));
+}
+
+/// A visible step's two-point shading as the baseline kernel does it under the headlight: the
+/// gradients at the step's two Gauss-Legendre points through one cache of the last cell's
+/// differences (Field::gradient(p, cache)), their world transforms, and the weighted mean of
+/// both shadings (shadeHeadlightMean). Rate: steps (one per lattice sample) per second.
+template <typename T>
+void BM_StepShadeTwoPoints(benchmark::State& state)
+{
+  const Synthetic<T>& s = synthetic<T>();
+  const hv::Field<T> field(s.view);
+  const hv::ShadingParameters shading = presetShading();
+  const glm::mat3 toWorld(1.0f / static_cast<float>(s.high));
+  const glm::vec3 color(0.9f, 0.5f, 0.3f);
+  const float minimumGradient = 1e-6f;
+  // The Gauss-Legendre nodes of a step, as fractions of it.
+  const float front = 0.5f - 0.5f / std::sqrt(3.0f);
+  const float back = 0.5f + 0.5f / std::sqrt(3.0f);
+  std::int64_t steps = 0;
+  for (std::size_t ray = 0; ray + 1 < s.rayStart.size(); ++ray)
+  {
+    steps += s.rayStart[ray + 1] - s.rayStart[ray] - 1;
+  }
+  for (auto _ : state)
+  {
+    glm::vec3 sum(0.0f);
+    for (std::size_t ray = 0; ray + 1 < s.rayStart.size(); ++ray)
+    {
+      typename hv::Field<T>::GradientCache cache;
+      for (int n = s.rayStart[ray]; n + 1 < s.rayStart[ray + 1]; ++n)
+      {
+        const glm::vec3& a = s.positions[n];
+        const glm::vec3& b = s.positions[n + 1];
+        const glm::vec3 g = toWorld * field.gradient(a + front * (b - a), cache);
+        const glm::vec3 h = toWorld * field.gradient(a + back * (b - a), cache);
+        const float mg = glm::length(g);
+        const float mh = glm::length(h);
+        const glm::vec3& d = s.directions[n];
+        sum += std::isfinite(mg) && mg > minimumGradient && std::isfinite(mh) &&
+            mh > minimumGradient
+          ? hv::shadeHeadlightMean(
+              color, std::abs(glm::dot(g, d)) / mg, std::abs(glm::dot(h, d)) / mh, 0.5f, shading)
+          : hv::shadeFlat(color, shading);
+      }
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  setRate(state, steps);
 }
 
 /// Field::gradient alone (the part of BM_GradientShade that reads voxels).
@@ -525,6 +577,7 @@ BENCHMARK_TEMPLATE(BM_TrilinearClassify, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_TrilinearClassify, std::int16_t);
 BENCHMARK_TEMPLATE(BM_GradientShade, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_GradientShade, std::int16_t);
+BENCHMARK_TEMPLATE(BM_StepShadeTwoPoints, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_Gradient, std::uint8_t);
 BENCHMARK_TEMPLATE(BM_IntegrateComposite, std::uint8_t);
 // Wall time: the cost is mostly waiting for (and waking) the other thread.
