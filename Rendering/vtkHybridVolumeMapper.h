@@ -624,8 +624,8 @@ public:
    * than this is integrated with sub-steps, up to 16 (difference / threshold of them): a steep
    * transfer function crossing the ray is located to a fraction of the step. Past the surface,
    * once the opacity is level over the last sub-step and from there to the segment's end, the
-   * rest of the segment is one step. In [0, 1], default 1/16; 0 turns refinement off (one sample
-   * per step, as in the paper).
+   * rest of the segment is one step. Not in the tail (see TailOpacity). In [0, 1], default 1/16;
+   * 0 turns refinement off (one sample per step, as in the paper).
    */
   vtkSetClampMacro(RefinementThreshold, double, 0.0, 1.0);
   vtkGetMacro(RefinementThreshold, double);
@@ -655,11 +655,12 @@ public:
    * The tail of a ray: once its accumulated opacity has reached this value, what is left of the
    * ray can add at most 1 - TailOpacity to the pixel, and an error made there counts that much
    * less. The composite mode then shades each step at one point (its middle, whatever
-   * ShadingPointsPerStep says) and steps 2 samples at a time, 4 once what is left is below a
-   * quarter of 1 - TailOpacity; the samples it takes are the ray's own (a leap in the tail lands
-   * on its stride's samples, so skipping stays lossless). In [0, 1], default 0.95 (the paper's
-   * termination opacity): on the benchmark's shaded cases 0.0-0.2 dB from the image without a
-   * tail, for up to a third less time where rays go far into semi-transparent material. 1: no
+   * ShadingPointsPerStep says), does not split it into sub-steps (RefinementThreshold) and steps
+   * 2 samples at a time, 4 once what is left is below half of 1 - TailOpacity, 8 below a
+   * quarter; the samples it takes are the ray's own (a leap in the tail lands on its stride's
+   * samples, so skipping stays lossless). In [0, 1], default 0.95 (the paper's termination
+   * opacity): on the benchmark's shaded close-ups at 256x256 0.0-0.5 dB from the image without a
+   * tail, for up to 40 % fewer samples where rays go far into semi-transparent material. 1: no
    * tail (as is a value that is not a number). Applies to one-component composite rendering
    * (not to multi-component volumes).
    */

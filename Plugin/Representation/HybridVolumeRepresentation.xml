@@ -49,7 +49,7 @@
                            number_of_elements="1"
                            default_values="0.0625">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Steps across which the opacity changes by more than this are integrated with sub-steps; 0 turns refinement off.</Documentation>
+        <Documentation>Steps across which the opacity changes by more than this are integrated with sub-steps (not in the tail); 0 turns refinement off.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumeShadingPointsPerStep"
                            label="Shading Points Per Step"
@@ -65,7 +65,7 @@
                            number_of_elements="1"
                            default_values="0.95">
         <DoubleRangeDomain name="range" min="0" max="1" />
-        <Documentation>Once a ray's opacity reaches this value, the rest of it (at most 1 - this of the pixel) is shaded at one point per step and stepped 2, then 4 samples at a time; 1: no tail.</Documentation>
+        <Documentation>Once a ray's opacity reaches this value, the rest of it (at most 1 - this of the pixel) is shaded at one point per step, not refined, and stepped 2, then 4, then 8 samples at a time; 1: no tail.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="HybridVolumeInteractiveMode"
                            label="Interaction Preview"

@@ -73,7 +73,8 @@ struct RayCastFrame
   float earlyTerminationOpacity = 1.0f - 0.5f / 255.0f; ///< what is left: < half an 8-bit step
   /// A segment between two samples whose opacities differ by more than this is integrated with
   /// up to 16 sub-steps (change / threshold of them), the rest of it as one step once the
-  /// opacity is level past the surface; 0 turns refinement off.
+  /// opacity is level past the surface (not in the tail: see tailOpacity); 0 turns refinement
+  /// off.
   float refinementThreshold = 1.0f / 16.0f;
   /// Where a visible step of the composite mode is shaded (and its gradient opacity taken): 1 at
   /// one point, 2 at two, weighted (fourth order: the shading that varies inside a voxel is
@@ -84,8 +85,9 @@ struct RayCastFrame
   int shadingPoints = 2;
   /// The tail of a ray: where the accumulated opacity has reached this, what is left of the ray
   /// holds at most 1 - tailOpacity of the pixel, and an error there counts that much less: the
-  /// composite mode shades each step there at one point, and steps 2 lattice samples
-  /// at a time, 4 once what is left is below a quarter of 1 - tailOpacity (the samples are the
+  /// composite mode shades each step there at one point, does not refine it, and steps 2 lattice
+  /// samples at a time, 4 once what is left is below half of 1 - tailOpacity and 8 below a
+  /// quarter (the samples are the
   /// lattice's, whatever is skipped: leaps land on the stride's lattice). >= 1: no tail.
   float tailOpacity = 0.95f;
   /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest

@@ -1142,13 +1142,15 @@ public:
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
-    // The tail (RayCastFrame::tailOpacity): one shading point per step from tail2 on, steps of 2
-    // samples there and of 4 from tail4 on.
+    // The tail (RayCastFrame::tailOpacity): from tail2 on, one shading point per step, no
+    // refinement, and steps of 2 samples, 4 from tail4 on and 8 from tail8 on (what is left
+    // halved each time).
     // (A threshold that is not a number is no tail.)
     const float tail2 = this->Frame.tailOpacity < 1.0f ? this->Frame.tailOpacity : 1.0f;
-    const float tail4 = 1.0f - 0.25f * (1.0f - tail2);
-    auto strideOf = [tail2, tail4](float alpha) -> long
-    { return alpha < tail2 ? 1 : alpha < tail4 ? 2 : 4; };
+    const float tail4 = 1.0f - 0.5f * (1.0f - tail2);
+    const float tail8 = 1.0f - 0.25f * (1.0f - tail2);
+    auto strideOf = [tail2, tail4, tail8](float alpha) -> long
+    { return alpha < tail2 ? 1 : alpha < tail4 ? 2 : alpha < tail8 ? 4 : 8; };
     // The last interior cell whose differences the ray's gradients read (most shading points,
     // and the sub-steps of a refined step, lie in the cell of the one before).
     typename Field<T>::GradientCache gradientCache;
@@ -1294,10 +1296,12 @@ public:
       const bool finite = a.x >= 0.0f && b.x >= 0.0f;
       // Split where the opacity changes sharply (a surface inside the step: the extinction is
       // far from constant over it, and the scalar far from linear). A colour that changes along
-      // an opaque step needs no split: add weighs it by the step's self-attenuation.
+      // an opaque step needs no split: add weighs it by the step's self-attenuation. Not in the
+      // tail: what a split would correct there counts at most 1 - tail2 (on the benchmark's
+      // smooth close-ups its sub-steps were 4-9 % of the samples, for no measurable accuracy).
       const float change =
         finite ? std::abs(table.opacity(b.x) - table.opacity(a.x)) * float(span) : 0.0f;
-      if (refinement > 0.0f && change > refinement)
+      if (refinement > 0.0f && change > refinement && acc.alpha < tail2)
       {
         const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
         const double inverse = span / substeps;

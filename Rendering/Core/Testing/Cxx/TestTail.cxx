@@ -4,8 +4,10 @@
 // samples), and leaping in the tail must be lossless: its strides land on the samples the ray
 // takes without leaping, bit for bit, also with a jittered lattice, with a tail that starts in the
 // first blob and with one from the first sample on; and a step that enters the tail does not
-// leap (slabs). The field is a row of blobs along the view with empty space between them, so that
-// rays are well into their tails when they leap from one blob to the next.
+// leap (slabs). Steps in the tail are not refined (a steep table: the refinement threshold changes
+// nothing with a tail from the first sample on, and does without a tail). The field is a row of
+// blobs along the view with empty space between them, so that rays are well into their tails when
+// they leap from one blob to the next.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
 #include "hvTestRender.h"
@@ -34,7 +36,8 @@ using hvtest::largestDifference;
 /// in one plane of cells), the view `half` world units either side of the centre.
 Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& table,
   double step, float tail, bool leap, bool jitter,
-  const glm::dvec3& towardEye = glm::dvec3(0.08, 0.05, 1.0), double half = 9.0)
+  const glm::dvec3& towardEye = glm::dvec3(0.08, 0.05, 1.0), double half = 9.0,
+  float refinement = hv::RayCastFrame().refinementThreshold)
 {
   hv::RayCastFrame frame;
   frame.volume = hv::VolumeView{ values.data(), hv::ScalarType::UInt8, glm::ivec3(N) };
@@ -52,6 +55,7 @@ Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& 
   frame.shading.specular = 0.4f;
   frame.shading.specularPower = 20.0f;
   frame.tailOpacity = tail;
+  frame.refinementThreshold = refinement;
   frame.jitter = jitter;
   frame.threads = 2;
   hv::BrickGrid grid;
@@ -127,7 +131,7 @@ int TestTail(int, char*[])
   HV_CHECK(withTail.stats.samples < tailNoLeap.stats.samples);
   HV_CHECK(largestDifference(withTail.rgba, tailNoLeap.rgba) == 0.0f);
   // Also where the tail starts in the first blob (0.5) and from the first sample on (0: strides
-  // of 2, then 4, from every piece's start), with and without jitter.
+  // of 2, then 4, then 8, from every piece's start), with and without jitter.
   const float tails[] = { tail, 0.5f, 0.001f, 0.0f };
   for (const float t : tails)
   {
@@ -143,6 +147,36 @@ int TestTail(int, char*[])
       HV_CHECK(t == tail || a.stats.samples < withTail.stats.samples);
       HV_CHECK(!jitter || largestDifference(a.rgba, withTail.rgba) > 0.0f);
     }
+  }
+
+  {
+    // No refinement in the tail. A steep table (opaque shells around the blobs' cores): without
+    // a tail, refinement splits the steps across the shells (more samples, another image); with
+    // a tail from the first sample on, it changes nothing, bit for bit and sample for sample.
+    const int n = 256;
+    std::vector<float> rgb(3 * n);
+    std::vector<float> alpha(n);
+    for (int i = 0; i < n; ++i)
+    {
+      rgb[3 * i] = static_cast<float>(i) / (n - 1);
+      rgb[3 * i + 1] = 0.6f;
+      rgb[3 * i + 2] = 1.0f - static_cast<float>(i) / (n - 1);
+      alpha[i] = i < 150 ? 0.0f : 0.9f;
+    }
+    hv::TransferTable steep;
+    steep.build(rgb.data(), alpha.data(), n, 0.0, 255.0, step, 1.0);
+    const glm::dvec3 eye(0.08, 0.05, 1.0);
+    const Render refined = render(values, steep, step, 1.0f, true, false, eye, 9.0, 1.0f / 16);
+    const Render unrefined = render(values, steep, step, 1.0f, true, false, eye, 9.0, 0.0f);
+    const Render refinedTail = render(values, steep, step, 0.0f, true, false, eye, 9.0, 1.0f / 16);
+    const Render unrefinedTail = render(values, steep, step, 0.0f, true, false, eye, 9.0, 0.0f);
+    std::cout << "steep table: samples refined " << refined.stats.samples << ", unrefined "
+              << unrefined.stats.samples << "; with a tail from the start "
+              << refinedTail.stats.samples << " and " << unrefinedTail.stats.samples << "\n";
+    HV_CHECK(refined.stats.samples > unrefined.stats.samples);
+    HV_CHECK(largestDifference(refined.rgba, unrefined.rgba) > 1e-3f);
+    HV_CHECK(refinedTail.stats.samples == unrefinedTail.stats.samples);
+    HV_CHECK(largestDifference(refinedTail.rgba, unrefinedTail.rgba) == 0.0f);
   }
 
   {
