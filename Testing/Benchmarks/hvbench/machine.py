@@ -44,7 +44,9 @@ def git_state(repository_root):
                                   capture_output=True, text=True, check=True).stdout.strip()
         except (OSError, subprocess.CalledProcessError):
             return None
-    status = git("status", "--porcelain")
+    # Changes to the code and inputs: the benchmark's own output folders (results*: tables,
+    # plots, scene descriptions), which a run rewrites before its kernel row, do not count.
+    status = git("status", "--porcelain", "--", ".", ":(exclude)Testing/Benchmarks/results*")
     return {"commit": git("rev-parse", "HEAD"), "describe": git("log", "-1", "--format=%h %s"),
             "uncommitted_changes": bool(status) if status is not None else None}
 
