@@ -87,8 +87,8 @@ struct RayCastFrame
   /// holds at most 1 - tailOpacity of the pixel, and an error there counts that much less: the
   /// composite mode shades each step there at one point, does not refine it, and steps 2 lattice
   /// samples at a time, 4 once what is left is below half of 1 - tailOpacity and 8 below a
-  /// quarter (the samples are the
-  /// lattice's, whatever is skipped: leaps land on the stride's lattice). >= 1: no tail.
+  /// quarter (the samples are the lattice's, whatever is skipped: leaps land on the stride's
+  /// lattice). >= 1: no tail.
   float tailOpacity = 0.95f;
   /// |grad f| below which a sample is shaded flat, in units of the scalar range per smallest
   /// voxel spacing (world space): the optical model's threshold, independent of the data's scale.
