@@ -14,7 +14,8 @@ set(core_tests
   TestPieces
   TestTail
   TestStepQuadrature
-  TestRayCastKernels)
+  TestRayCastKernels
+  TestRefinedShading)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
