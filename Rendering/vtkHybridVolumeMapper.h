@@ -643,10 +643,8 @@ public:
    * opacity grows; a colour that changes along the step is weighted the same way. It also
    * applies to the gradient opacity and to dependent colour components; independent components
    * are shaded at each step's middle or Gauss-Legendre points (over each one's own gradient),
-   * with each step's mean colour. A refined step (see RefinementThreshold) is shaded as a
-   * whole: its sub-steps are composited unshaded and shaded where their light comes from, at
-   * its mean and standard deviation's two points (1: at the mean); with a gradient opacity or
-   * dependent colour components, each sub-step is shaded at one point.
+   * with each step's mean colour. The sub-steps of a refined step (see RefinementThreshold)
+   * are shaded at one point.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

@@ -81,10 +81,7 @@ struct RayCastFrame
   /// integrated, not point-sampled). The points are those of the step's self-attenuation
   /// (StepNodes: its middle, or middle -+ half / sqrt(3) with equal weights, for a transparent
   /// step, nearer its front the more opaque it is); independent components: the transparent
-  /// step's points, each over its own gradient. A refined step, shaded (no gradient opacity,
-  /// no colour components), is shaded as a whole: its sub-steps composite unshaded and the
-  /// result is shaded where their light comes from (2: at its mean -+ its standard deviation,
-  /// equally weighted; 1: at its mean); otherwise each sub-step at one point.
+  /// step's points, each over its own gradient. The sub-steps of a refined step: 1.
   int shadingPoints = 2;
   /// The tail of a ray: where the accumulated opacity has reached this, what is left of the ray
   /// holds at most 1 - tailOpacity of the pixel, and an error there counts that much less: the

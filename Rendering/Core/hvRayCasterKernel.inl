@@ -1138,10 +1138,8 @@ public:
     long long stepStart = 0;
     bool stepVisible = false;
     long long oracle = 0;
-    // Two shading points per step (add). A refined step, shaded, is shaded as a whole at two
-    // points too (integrateVisible; sub-step by sub-step, with gradient opacity or colour
-    // components, each sub-step has one: they are short, and two points there measured no
-    // closer to the optical model).
+    // Two shading points per step (add); the sub-steps of a refined step have one: they are
+    // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
     // The tail (RayCastFrame::tailOpacity): from tail2 on, one shading point per step, no
@@ -1169,12 +1167,11 @@ public:
     // end has a transparent step's nodes (the middle, or Gauss-Legendre's two points) and no
     // correction.
     const StepQuadrature& quadrature = StepQuadrature::instance();
-    // The classification of such a step (add's first part): its colour corrected for its
-    // self-attenuation and its opacity into `classified`, its nodes; false where it adds nothing.
-    // A step with a non-finite end keeps half its length (`length` halved).
-    auto classifyStep = [&](const Point& a, const Point& b, double& length, const ShadingSpan& span,
-                          glm::vec4& classified, StepNodes& nodes) HV_ALWAYS_INLINE
+    auto add = [&](const Point& a, const Point& b, double length, const ShadingSpan& span,
+                 bool pair, long m) HV_ALWAYS_INLINE
     {
+      glm::vec4 classified;
+      StepNodes nodes;
       if (a.x >= 0.0f && b.x >= 0.0f)
       {
         // integrate() in two parts: a step whose opacity rounds to 0 adds nothing, and its
@@ -1183,7 +1180,7 @@ public:
         float alpha;
         if (!table.integrateOpacity(a.x, b.x, a.e, b.e, length, alpha, depth) || !(alpha > 0.0f))
         {
-          return false;
+          return;
         }
 #if HV_KERNEL_AVX2
         const glm::vec3 mean = table.meanColorAvx2(a.x, b.x, a.e, b.e);
@@ -1207,40 +1204,7 @@ public:
         length *= 0.5;
         classified = table.integrate(finite.x, finite.x, finite.e, finite.e, length);
       }
-      return classified.a > 0.0f;
-    };
-    // Shaded (no gradient opacity) and composited: `classified` at two points p and q weighted
-    // w and 1 - w, or at one point p.
-    auto addShadedPair = [&](const glm::vec3& p, const glm::vec3& q, const glm::vec4& classified,
-                           float w) HV_ALWAYS_INLINE
-    {
-#if HV_KERNEL_AVX2
-      if (!this->Lights && this->Frame.colorComponents == 0)
-      {
-        // Under the headlight: both points' gradients and shading terms in AVX2 lanes.
-        acc.add(this->meanHeadlightColorAvx2(field, p, q, classified, worldDirection,
-                  this->normalizedGradientPairAvx2(field, p, q, gradientCache), w),
-          classified.a);
-        return;
-      }
-#endif
-      glm::vec3 g;
-      glm::vec3 h;
-      this->normalizedGradients(field, p, q, true, g, h, gradientCache);
-      acc.add(
-        this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w), classified.a);
-    };
-    auto addShadedPoint = [&](const glm::vec3& p, const glm::vec4& classified) HV_ALWAYS_INLINE
-    {
-      const glm::vec3 g = this->normalizedGradient(field, p, gradientCache);
-      acc.add(this->sampleColor(field, p, classified, worldDirection, &g), classified.a);
-    };
-    auto add = [&](const Point& a, const Point& b, double length, const ShadingSpan& span,
-                 bool pair, long m) HV_ALWAYS_INLINE
-    {
-      glm::vec4 classified;
-      StepNodes nodes;
-      if (!classifyStep(a, b, length, span, classified, nodes))
+      if (!(classified.a > 0.0f))
       {
         return;
       }
@@ -1270,11 +1234,29 @@ public:
       }
       else if (two && this->Shading.enabled)
       {
-        addShadedPair(p, q, classified, w);
+#if HV_KERNEL_AVX2
+        if (!this->Lights && this->Frame.colorComponents == 0)
+        {
+          // Under the headlight: both points' gradients and shading terms in AVX2 lanes.
+          acc.add(this->meanHeadlightColorAvx2(field, p, q, classified, worldDirection,
+                    this->normalizedGradientPairAvx2(field, p, q, gradientCache), w),
+            classified.a);
+        }
+        else
+#endif
+        {
+          glm::vec3 g;
+          glm::vec3 h;
+          this->normalizedGradients(field, p, q, true, g, h, gradientCache);
+          acc.add(this->meanSampleColor(field, p, q, classified, worldDirection, g, h, w),
+            classified.a);
+        }
       }
       else if (this->Shading.enabled)
       {
-        addShadedPoint(p, classified); // (two, shaded, is the branch above)
+        // One shading point (two, shaded, is the branch above).
+        const glm::vec3 g = this->normalizedGradient(field, p, gradientCache);
+        acc.add(this->sampleColor(field, p, classified, worldDirection, &g), classified.a);
       }
       else
       {
@@ -1302,11 +1284,6 @@ public:
     // The kept piece being traversed: where a seam cuts its first or last step, that step is
     // shaded at the whole ray's step (PieceSteps::shadingSpan).
     const PieceSteps* pieceNow = nullptr;
-    // Whether a refined step is shaded as a whole (integrateVisible), not sub-step by sub-step:
-    // where the shading needs nothing of a sub-step but its colour and opacity (no gradient
-    // opacity, no colour components).
-    const bool groupShading =
-      this->Shading.enabled && !this->GradientOpacity && this->Frame.colorComponents == 0;
     // One step from point a (at sample parameter ma) to point b (at mb) that is not empty():
     // pre-integrated whole, or in sub-steps of the true field where the opacity changes sharply
     // across it. Out of line: most steps are empty, and the loop over them stays small.
@@ -1331,42 +1308,7 @@ public:
         Point from = a;
         Point before = a; // the start of the last sub-step
         const float atEnd = table.opacity(b.x);
-        // Shaded as a whole (groupShading): the sub-steps composite unshaded into `group`, and
-        // the group is shaded where its light comes from: each sub-step's light from the
-        // attenuation-weighted mean of its span (StepNodes::mean), weighted by what the sub-step
-        // adds to the group. Two points, equally weighted, at that mean -+ the weights' standard
-        // deviation (the two-point rule of their first moments); one point, the mean, with one
-        // shading point per step or where one sub-step adds. The colour and the shading are
-        // taken as independent along the step (the sub-steps' normals differ little across half
-        // a voxel, and shading is linear in the colour where it does not clamp). Parameters
-        // relative to ma (within one step: the variance's subtraction loses nothing of note).
-        BasicAccumulator<float> group;
-        double groupWeight = 0.0;
-        double groupSum = 0.0;
-        double groupSquares = 0.0;
-        auto sub = [&](const Point& f, const Point& t, double length, const ShadingSpan& shading,
-                     bool pair) HV_ALWAYS_INLINE
-        {
-          if (!groupShading)
-          {
-            add(f, t, length, shading, pair, m);
-            return;
-          }
-          glm::vec4 classified;
-          StepNodes nodes;
-          if (classifyStep(f, t, length, shading, classified, nodes))
-          {
-            const double w = (1.0 - group.alpha) * classified.a;
-            const double at = (shading.middle - ma) + shading.half * (2.0 * nodes.mean - 1.0);
-            groupWeight += w;
-            groupSum += w * at;
-            groupSquares += w * at * at;
-            group.add(glm::vec3(classified), classified.a);
-          }
-        };
-        // The pixel's opacity with the group added (acc.alpha where there is no group).
-        auto groupAlpha = [&] { return acc.alpha + (1.0f - acc.alpha) * group.alpha; };
-        for (int j = 0; j < substeps && groupAlpha() < termination; ++j)
+        for (int j = 0; j < substeps && acc.alpha < termination; ++j)
         {
           // Past the surface: where the opacity is level over the last sub-step and from its
           // end to b (as level as an unrefined step's), the rest of the step is one step.
@@ -1381,8 +1323,8 @@ public:
             {
               if (!empty(from, b))
               {
-                sub(from, b, step * (mb - mFrom),
-                  ShadingSpan{ 0.5 * (mFrom + mb), 0.5 * (mb - mFrom) }, true);
+                add(from, b, step * (mb - mFrom),
+                  ShadingSpan{ 0.5 * (mFrom + mb), 0.5 * (mb - mFrom) }, true, m);
               }
               break;
             }
@@ -1390,33 +1332,11 @@ public:
           const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
           if (!empty(from, to))
           {
-            sub(from, to, step * inverse, ShadingSpan{ mFrom + 0.5 * inverse, 0.5 * inverse },
-              false);
+            add(from, to, step * inverse, ShadingSpan{ mFrom + 0.5 * inverse, 0.5 * inverse },
+              false, m);
           }
           before = from;
           from = to;
-        }
-        if (groupShading && group.alpha > 0.0f && groupWeight > 0.0)
-        {
-          const double mean = groupSum / groupWeight;
-          const double spread = twoPoints
-            ? std::sqrt(std::max(groupSquares / groupWeight - mean * mean, 0.0))
-            : 0.0;
-          const float inverseAlpha = 1.0f / group.alpha;
-          const glm::vec4 classified(group.color.x * inverseAlpha, group.color.y * inverseAlpha,
-            group.color.z * inverseAlpha, group.alpha);
-          if (spread > 0.0)
-          {
-            addShadedPair(
-              position(ma + (mean - spread)), position(ma + (mean + spread)), classified, 0.5f);
-          }
-          else
-          {
-            addShadedPoint(position(ma + mean), classified);
-          }
-          firstVisible = firstVisible < 0 ? m : firstVisible;
-          lastAdded = m;
-          stepVisible = true;
         }
       }
       else

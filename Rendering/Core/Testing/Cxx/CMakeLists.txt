@@ -14,8 +14,7 @@ set(core_tests
   TestPieces
   TestTail
   TestStepQuadrature
-  TestRayCastKernels
-  TestRefinedShading)
+  TestRayCastKernels)
 set(core_test_sources)
 foreach (test IN LISTS core_tests)
   list(APPEND core_test_sources "${test}.cxx")
