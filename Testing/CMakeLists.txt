@@ -90,6 +90,15 @@ add_test(NAME Benchmarks.Remake
     --output-dir "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-remake")
 set_tests_properties(Benchmarks.Remake PROPERTIES LABELS "HybridVolume;benchmark"
   PASS_REGULAR_EXPRESSION "Remade from .*HEADLINE")
+# --compare of two runs (this mapper's change beside the peer's), on the committed results and a
+# copy in which one case has changed.
+add_test(NAME Benchmarks.Compare
+  COMMAND "${HYBRIDVOLUME_PYTHON_EXECUTABLE}"
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/test_compare.py"
+    "${PROJECT_SOURCE_DIR}/Testing/Benchmarks/results/results.json"
+    "${CMAKE_BINARY_DIR}/Testing/Temporary/benchmark-compare")
+set_tests_properties(Benchmarks.Compare PROPERTIES LABELS "HybridVolume;benchmark"
+  PASS_REGULAR_EXPRESSION "is an error\n0 failed checks")
 add_test(NAME Examples.Cxx.RenderVolumeAnalytic
   COMMAND HybridVolumeRender "${CMAKE_BINARY_DIR}/no-such-volume.vti" --size 64 --frames 1
     --output "${CMAKE_BINARY_DIR}/Testing/Temporary/example_analytic.png")

@@ -407,3 +407,64 @@ def headline_lines(report):
     else:
         lines.append("PSNR on the smooth cases: not measured in this run.")
     return lines
+
+
+# ------------------------------------------------------------------------------------------------
+# Two runs of the benchmark (--compare)
+# ------------------------------------------------------------------------------------------------
+def compare_reports(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=MEMORY_PEER):
+    """This mapper's still frames in `new` against `old`, case by case at `voxels`, beside the
+    same change of `peer` (unchanged code between two runs: what it moved is the machine's):
+    [{case, old_s, new_s, change, peer_old_s, peer_new_s, peer_change, corrected, old_psnr_db,
+    new_psnr_db, old_samples_per_ray, new_samples_per_ray}] for the cases both have, and the
+    geometric means {change, peer_change, corrected} of those with figures."""
+    rows = []
+    new_cases = set(case_ids(new))
+    for case_id in case_ids(old):
+        if case_id not in new_cases:
+            continue
+        ours = [run_at(report["runs"], case_id, HEADLINE_RENDERER, voxels) for report in (old, new)]
+        theirs = [run_at(report["runs"], case_id, peer, voxels) for report in (old, new)]
+        if ours[0] is None or ours[1] is None:
+            continue
+        times = [run["still_median_s"] for run in ours]
+        peer_times = [run["still_median_s"] if run else None for run in theirs]
+        change = times[1] / times[0] if times[0] else None
+        peer_change = (peer_times[1] / peer_times[0]
+                       if peer_times[0] and peer_times[1] else None)
+        samples = [(run.get("passes") or {}).get("samples_per_ray") for run in ours]
+        rows.append({
+            "case": case_id, "old_s": times[0], "new_s": times[1], "change": change,
+            "peer_old_s": peer_times[0], "peer_new_s": peer_times[1], "peer_change": peer_change,
+            "corrected": change / peer_change if change and peer_change else None,
+            "old_psnr_db": psnr_of(ours[0]), "new_psnr_db": psnr_of(ours[1]),
+            "old_samples_per_ray": samples[0], "new_samples_per_ray": samples[1]})
+    means = {key: geometric_mean([row[key] for row in rows])
+             for key in ("change", "peer_change", "corrected")}
+    return rows, means
+
+
+def comparison_lines(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=MEMORY_PEER):
+    """compare_reports as text, a line per case and one of geometric means."""
+    rows, means = compare_reports(old, new, voxels, peer)
+    if not rows:
+        return ["no case of both runs has %s at %s voxel" % (HEADLINE_RENDERER,
+                                                             format_distance(voxels))]
+    ratio = lambda value: "-" if value is None else "%.2fx" % value
+    samples = lambda value: "-" if value is None else "%.1f" % value
+    lines = ["%s at %s voxel, new run over old; %s beside it (its code unchanged: what it moved "
+             "is the machine's); corrected = ours / %s" % (
+                 HEADLINE_RENDERER, format_distance(voxels), peer, peer)]
+    for row in rows:
+        lines.append("%-26s %s -> %s s (%s)  %s %s -> %s s (%s)  corrected %s  PSNR %s -> %s dB"
+                     "  samples/ray %s -> %s" % (
+                         row["case"], format_seconds(row["old_s"]), format_seconds(row["new_s"]),
+                         ratio(row["change"]), peer, format_seconds(row["peer_old_s"]),
+                         format_seconds(row["peer_new_s"]), ratio(row["peer_change"]),
+                         ratio(row["corrected"]), format_psnr(row["old_psnr_db"]),
+                         format_psnr(row["new_psnr_db"]), samples(row["old_samples_per_ray"]),
+                         samples(row["new_samples_per_ray"])))
+    lines.append("geometric means over %d cases: ours %s, %s %s, corrected %s" % (
+        len(rows), ratio(means["change"]), peer, ratio(means["peer_change"]),
+        ratio(means["corrected"])))
+    return lines

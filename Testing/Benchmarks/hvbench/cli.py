@@ -664,10 +664,11 @@ def kernels_into(arguments):
 
 
 def results_file(source):
-    """The results.json that a command line names (the file, or its folder); it must exist."""
+    """The results.json that a command line names (the file, a pipe such as <(git show ...), or
+    its folder); it must exist."""
     if os.path.isdir(source):
         source = os.path.join(source, "results.json")
-    if not os.path.isfile(source):
+    if not os.path.exists(source):
         raise BenchmarkError("no results.json at %s" % source)
     return source
 
@@ -687,6 +688,15 @@ def write_reports(report, output_dir, with_json=True):
     with open(markdown_path, "w") as markdown_file:
         markdown_file.write(report_module.markdown_report(report))
     return written + [markdown_path] + plots.write_plots(report, output_dir)
+
+
+def compare(arguments):
+    """Prints two existing runs side by side (analysis.comparison_lines), rendering nothing."""
+    old, new = (analysis.upgrade(scenes.load_json(results_file(source)))
+                for source in arguments.compare)
+    for line in analysis.comparison_lines(old, new):
+        print(line)
+    return 0
 
 
 def remake(arguments):
@@ -736,6 +746,11 @@ def parse_arguments(argv):
                         help="render nothing: rebuild results.md and the plots from RESULTS "
                              "(a results.json or its folder; default: the mode's output folder) "
                              "into --output-dir (default: RESULTS' folder)")
+    parser.add_argument("--compare", metavar=("OLD", "NEW"), nargs=2,
+                        help="render nothing: this mapper's still frames of results NEW against "
+                             "OLD (each a results.json or its folder), case by case at 0.5 "
+                             "voxel, beside the pip fixed-point mapper's change (the machine's "
+                             "drift), with PSNR and samples per ray")
     parser.add_argument("--size", type=int, help="window width and height in pixels "
                         "(full: 512)")
     parser.add_argument("--data-dir", default=os.environ.get(
@@ -818,6 +833,8 @@ def main(argv=None):
     try:
         if arguments.kernels_into:
             return kernels_into(arguments)
+        if arguments.compare:
+            return compare(arguments)
         if arguments.remake is not None:
             if not arguments.remake:
                 arguments.remake = arguments.output_dir or MODES[mode]["output_dir"]
