@@ -40,7 +40,7 @@ def main():
     case = report["cases"][0]["id"]
     voxels = analysis.TABLE1_SAMPLE_DISTANCE
     ours = analysis.run_at(changed["runs"], case, analysis.HEADLINE_RENDERER, voxels)
-    peer = analysis.run_at(changed["runs"], case, analysis.MEMORY_PEER, voxels)
+    peer = analysis.run_at(changed["runs"], case, analysis.TARGET_PEER, voxels)
     ours["still_median_s"] *= 2.0
     peer["still_median_s"] *= 1.25
     old_psnr = ours["error"]["psnr_db"]

@@ -15,10 +15,11 @@ HEADLINE_RENDERER = renderers.HEADLINE_RENDERER
 TABLE1_SAMPLE_DISTANCE = 0.5
 TABLE1_VIEW = "oblique"
 # Issue 8's targets for this project's time over the pip fixed-point mapper's.
+TARGET_PEER = "pip-fixed-point"
 TARGET_RATIO = 0.3
 TARGET_WORST_RATIO = 0.5
 THREAD_SCALING = ("hybrid-t1", "hybrid-t2")
-MEMORY_PEER = "pip-fixed-point"
+MEMORY_PEER = TARGET_PEER
 
 
 # ------------------------------------------------------------------------------------------------
@@ -320,7 +321,7 @@ def headline_lines(report):
         return "%s (geometric mean over %d cases, range %s)" % (
             format_ratio(found["geomean"]), found["n"], _range(found, format_ratio))
 
-    fixed = "pip-fixed-point"
+    fixed = TARGET_PEER
     if fixed in peers and (peers[fixed]["equal_step"] or peers[fixed]["matched_error"]):
         parts = []
         for kind, label in (("equal_step", "at equal step (%g voxel)" % voxels),
@@ -412,7 +413,7 @@ def headline_lines(report):
 # ------------------------------------------------------------------------------------------------
 # Two runs of the benchmark (--compare)
 # ------------------------------------------------------------------------------------------------
-def compare_reports(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=MEMORY_PEER):
+def compare_reports(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=TARGET_PEER):
     """This mapper's still frames in `new` against `old`, case by case at `voxels`, beside the
     same change of `peer` (unchanged code between two runs: what it moved is the machine's):
     [{case, old_s, new_s, change, peer_old_s, peer_new_s, peer_change, corrected, old_psnr_db,
@@ -444,7 +445,7 @@ def compare_reports(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=MEMORY_PEER):
     return rows, means
 
 
-def comparison_lines(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=MEMORY_PEER):
+def comparison_lines(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=TARGET_PEER):
     """compare_reports as text, a line per case and one of geometric means."""
     rows, means = compare_reports(old, new, voxels, peer)
     if not rows:
