@@ -451,7 +451,6 @@ def comparison_lines(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=TARGET_PEER):
     if not rows:
         return ["no case of both runs has %s at %s voxel" % (HEADLINE_RENDERER,
                                                              format_distance(voxels))]
-    ratio = lambda value: "-" if value is None else "%.2fx" % value
     samples = lambda value: "-" if value is None else "%.1f" % value
     lines = ["%s at %s voxel, new run over old; %s beside it (its code unchanged: what it moved "
              "is the machine's); corrected = ours / %s" % (
@@ -460,12 +459,12 @@ def comparison_lines(old, new, voxels=TABLE1_SAMPLE_DISTANCE, peer=TARGET_PEER):
         lines.append("%-26s %s -> %s s (%s)  %s %s -> %s s (%s)  corrected %s  PSNR %s -> %s dB"
                      "  samples/ray %s -> %s" % (
                          row["case"], format_seconds(row["old_s"]), format_seconds(row["new_s"]),
-                         ratio(row["change"]), peer, format_seconds(row["peer_old_s"]),
-                         format_seconds(row["peer_new_s"]), ratio(row["peer_change"]),
-                         ratio(row["corrected"]), format_psnr(row["old_psnr_db"]),
+                         format_ratio(row["change"]), peer, format_seconds(row["peer_old_s"]),
+                         format_seconds(row["peer_new_s"]), format_ratio(row["peer_change"]),
+                         format_ratio(row["corrected"]), format_psnr(row["old_psnr_db"]),
                          format_psnr(row["new_psnr_db"]), samples(row["old_samples_per_ray"]),
                          samples(row["new_samples_per_ray"])))
     lines.append("geometric means over %d cases: ours %s, %s %s, corrected %s" % (
-        len(rows), ratio(means["change"]), peer, ratio(means["peer_change"]),
-        ratio(means["corrected"])))
+        len(rows), format_ratio(means["change"]), peer, format_ratio(means["peer_change"]),
+        format_ratio(means["corrected"])))
     return lines
