@@ -18,6 +18,17 @@
 #define HV_ALWAYS_INLINE
 #endif
 
+// HV_OUT_OF_LINE: a function that every caller calls, never inlined: one copy, one rounding. For
+// the few members on rare paths that are not forced inline (Field's gradient at the volume's
+// border): left to the compiler, a call site that it inlines contracts products into FMA where
+// the out-of-line copy, which other call sites and the other kernel call, does not (a float field
+// then rendered 1 ulp away from the same values as bytes).
+#if defined(__GNUC__)
+#define HV_OUT_OF_LINE __attribute__((noinline))
+#else
+#define HV_OUT_OF_LINE
+#endif
+
 // HV_AVX2: the headers' AVX2 helpers (Field::gradientPairAvx2, TransferTable::meanColorAvx2) for
 // the x86-64-v3 ray-casting kernel (hvRayCaster.cxx), where GCC compiles such functions one by
 // one (target attribute) while the rest builds for the baseline. Only code compiled for AVX2 and
