@@ -808,13 +808,6 @@ public:
     /// The index of the last sample at parameter t is floor(t inverseStep - lastOffset).
     double lastOffset = 0.0;
     bool cells = false; ///< whether to look at the cells inside visible fine bricks
-#if HV_KERNEL_AVX2
-    /// faceScale, faceOffset and faceAhead in lanes for locate, with a fourth axis along which
-    /// the ray does not move (0, -infinity, 0: its face is never reached).
-    alignas(32) double faceScaleLanes[4] = { 0.0, 0.0, 0.0, 0.0 };
-    alignas(32) double faceOffsetLanes[4] = { 0.0, 0.0, 0.0, 0.0 };
-    alignas(16) int faceAheadLanes[4] = { 0, 0, 0, 0 };
-#endif
     /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
     mutable long fineEnd = std::numeric_limits<long>::min();
 
@@ -832,17 +825,6 @@ public:
           moves ? origin[axis] * w : -std::numeric_limits<double>::infinity();
         this->faceAhead[axis] = moves && w > 0.0 ? 1 : 0;
       }
-#if HV_KERNEL_AVX2
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        this->faceScaleLanes[axis] = this->faceScale[axis];
-        this->faceOffsetLanes[axis] = this->faceOffset[axis];
-        this->faceAheadLanes[axis] = this->faceAhead[axis];
-      }
-      this->faceScaleLanes[3] = 0.0;
-      this->faceOffsetLanes[3] = -std::numeric_limits<double>::infinity();
-      this->faceAheadLanes[3] = 0;
-#endif
       this->inverseStep = 1.0 / step;
       // A margin of 1e-6 sample: the rounding of these products (relative 1e-16 of parameters
       // of at most some 1e4 samples) may then only make a brick's last sample one earlier (a
@@ -872,45 +854,6 @@ public:
       const glm::ivec3& dims = this->grid->dims;
       double exit = std::numeric_limits<double>::infinity();
       const int sizeShift = powerOfTwo(size);
-#if HV_KERNEL_AVX2
-      if (sizeShift >= 0)
-      {
-        // The loop below with the three axes in lanes (and a fourth whose face is never
-        // reached), operation for operation: the same clamps (min and max in std::min's and
-        // std::max's operand order), truncation, shifts and products, and the smallest exit
-        // over the axes whose exit is a number.
-        // (The three-component vectors load into the low lanes, the fourth lane 0: whatever
-        // that lane computes, its exit is 0 x face + infinity.)
-        const __m128i threeLanes = _mm_setr_epi32(-1, -1, -1, 0);
-        const __m128i one = _mm_set1_epi32(1);
-        const __m128i lastVoxel =
-          _mm_sub_epi32(_mm_maskload_epi32(&dims.x, threeLanes), one);
-        const __m128 x = _mm_min_ps(_mm_cvtepi32_ps(lastVoxel),
-          _mm_max_ps(_mm_setzero_ps(), _mm_maskload_ps(&p.x, threeLanes)));
-        const __m128i cell = _mm_min_epi32(_mm_cvttps_epi32(x), _mm_sub_epi32(lastVoxel, one));
-        const __m128i shift = _mm_cvtsi32_si128(sizeShift);
-        const __m128i lastBrick =
-          _mm_sub_epi32(_mm_maskload_epi32(&count.x, threeLanes), one);
-        const __m128i b = _mm_min_epi32(_mm_sra_epi32(cell, shift), lastBrick);
-        const __m128i ahead =
-          _mm_load_si128(reinterpret_cast<const __m128i*>(this->faceAheadLanes));
-        const __m128i face =
-          _mm_min_epi32(_mm_sll_epi32(_mm_add_epi32(b, ahead), shift), lastVoxel);
-        __m256d exits = _mm256_sub_pd(
-          _mm256_mul_pd(_mm256_cvtepi32_pd(face), _mm256_load_pd(this->faceScaleLanes)),
-          _mm256_load_pd(this->faceOffsetLanes));
-        const __m256d infinity = _mm256_set1_pd(std::numeric_limits<double>::infinity());
-        exits = _mm256_blendv_pd(exits, infinity, _mm256_cmp_pd(exits, exits, _CMP_UNORD_Q));
-        __m128d smallest =
-          _mm_min_pd(_mm256_castpd256_pd128(exits), _mm256_extractf128_pd(exits, 1));
-        smallest = _mm_min_sd(smallest, _mm_unpackhi_pd(smallest, smallest));
-        exit = _mm_cvtsd_f64(smallest);
-        alignas(16) int lanes[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), b);
-        brick = glm::ivec3(lanes[0], lanes[1], lanes[2]);
-      }
-      else
-#endif
       for (int axis = 0; axis < 3; ++axis)
       {
         const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
