@@ -18,15 +18,16 @@
 #define HV_ALWAYS_INLINE
 #endif
 
-// HV_OUT_OF_LINE: a function that every caller calls, never inlined: one copy, one rounding. For
-// the few members on rare paths that are not forced inline (Field's gradient at the volume's
-// border): left to the compiler, a call site that it inlines contracts products into FMA where
-// the out-of-line copy, which other call sites and the other kernel call, does not (a float field
-// then rendered 1 ulp away from the same values as bytes).
+// HV_NOINLINE: never inlined. Keeps a rarely taken path (a lambda: after its parameter list) out
+// of the hot loop around it (the ray caster's integrateVisible), and gives the few members on
+// rare paths that are not forced inline (Field's gradient at the volume's border) one copy and
+// one rounding for every caller: left to the compiler, a call site that it inlines contracts
+// products into FMA where the out-of-line copy, which other call sites and the other kernel
+// call, does not (a float field then rendered 1 ulp away from the same values as bytes).
 #if defined(__GNUC__)
-#define HV_OUT_OF_LINE __attribute__((noinline))
+#define HV_NOINLINE __attribute__((noinline))
 #else
-#define HV_OUT_OF_LINE
+#define HV_NOINLINE
 #endif
 
 // HV_AVX2: the headers' AVX2 helpers (Field::gradientPairAvx2, TransferTable::meanColorAvx2) for

@@ -36,12 +36,6 @@ namespace hv
 {
 namespace
 {
-// Keeps a rarely taken path (a lambda: after its parameter list) out of the hot loop around it.
-#if defined(__GNUC__)
-#define HV_NOINLINE __attribute__((noinline))
-#else
-#define HV_NOINLINE
-#endif
 
 // HV_KERNEL_AVX2: whether the copy being compiled uses the headers' AVX2 helpers (hvInline.h):
 // the baseline's only where the whole build targets AVX2 and FMA.

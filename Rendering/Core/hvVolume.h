@@ -695,7 +695,7 @@ private:
     return 0.5f * glm::vec3(gx, gy, gz);
   }
 
-  HV_OUT_OF_LINE glm::vec3 interpolatedGridGradient(const int cell[3], const float w[3]) const
+  HV_NOINLINE glm::vec3 interpolatedGridGradient(const int cell[3], const float w[3]) const
   {
     glm::vec3 result(0.0f);
     for (int c = 0; c < 2; ++c)
