@@ -1,8 +1,8 @@
 // Accuracy against the optical model's reference (vtkHybridVolumeReference), measured with
 // vtkHybridVolumeImageCompare on 128x128 windows: the mapper at default settings reaches, on the
 // aneurism, the engine, the CT head and the stent, steep and smooth, perspective and parallel,
-// at least 40 dB PSNR and no less than 1 dB under what the ray caster of December 2026 reached
-// (floors below: a change that loses accuracy on any of these views fails, as one that shaded
+// no less than 1 dB under what the ray caster of December 2026 reached (floors below, all above
+// 48 dB: a change that loses accuracy on any of these views fails, as one that shaded
 // a refined step as a whole lost 3.3 dB on the CT head's steep perspective view); at least 2 dB
 // more on the smooth ones than with each step shaded at its middle only (ShadingPointsPerStep
 // 1), and no less on the steep ones; and skipping is lossless by the error filter (bounded
@@ -57,7 +57,7 @@ int TestHybridVolumeAccuracy(int argc, char* argv[])
         std::printf("%-8s %-6s %-11s: %.1f dB (floor %.1f), max %.0f/255, bad %.2f%%", data, tf,
           projection, psnr, floor, filter->GetMaximumDifference(),
           100.0 * filter->GetBadPixelFraction());
-        failures += psnr >= 40.0 && psnr >= floor ? 0 : 1;
+        failures += psnr >= floor ? 0 : 1;
 
         // The default two-point shading of a step (its Gauss points) against one point (its
         // middle): on the smooth functions (semi-transparent material, where the shading inside
