@@ -376,6 +376,103 @@ std::vector<std::uint8_t> brickVisibility(
   return visible;
 }
 
+FineOccupancy computeFineOccupancy(
+  const BrickGrid& grid, const std::vector<std::uint8_t>& rangeVisible, int threads)
+{
+  FineOccupancy occupancy;
+  const int r = grid.fine.size > 0 ? grid.coarse.size / grid.fine.size : 0;
+  if (r < 2 || r > FineOccupancy::MaxRatio || r * grid.fine.size != grid.coarse.size ||
+    rangeVisible.size() != static_cast<std::size_t>(ValueBins::Count) * ValueBins::Count)
+  {
+    return occupancy;
+  }
+  occupancy.ratio = r;
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int lo = 0; lo < r; ++lo)
+    {
+      for (int hi = lo; hi < r; ++hi)
+      {
+        std::uint64_t bits = 0;
+        for (int z = 0; z < r; ++z)
+        {
+          for (int y = 0; y < r; ++y)
+          {
+            for (int x = 0; x < r; ++x)
+            {
+              const int c = a == 0 ? x : (a == 1 ? y : z);
+              if (c >= lo && c <= hi)
+              {
+                bits |= std::uint64_t(1) << (x + r * (y + r * z));
+              }
+            }
+          }
+        }
+        occupancy.axis[a][lo][hi] = bits;
+      }
+    }
+  }
+  const glm::ivec3 coarse = grid.coarse.bricks;
+  const glm::ivec3 fine = grid.fine.bricks;
+  // A range that holds a visible one is visible (every rangeVisibility is so): the ranges
+  // [low, high] that are visible are those with high >= firstVisible[low], a table of 256
+  // entries (for the bricks' ranges, one look in the first-level cache each).
+  const int n = ValueBins::Count;
+  int firstVisible[ValueBins::Count];
+  for (int low = 0; low < n; ++low)
+  {
+    firstVisible[low] = n;
+    for (int high = low; high < n; ++high)
+    {
+      const bool visible = rangeVisible[static_cast<std::size_t>(high) * n + low] != 0;
+      if (visible && firstVisible[low] == n)
+      {
+        firstVisible[low] = high;
+      }
+      if (!visible && firstVisible[low] < n)
+      {
+        occupancy.ratio = 0; // not monotonic: no masks (leaping goes on without them)
+        return occupancy;
+      }
+    }
+  }
+  occupancy.masks.assign(grid.coarse.count(), 0);
+  const std::vector<std::uint8_t> coarseVisible = brickVisibility(grid.coarse, rangeVisible);
+  const std::uint8_t* fineRanges = grid.fine.ranges.data();
+  // One item per slab of coarse bricks (z), its fine bricks in memory order (x fastest); a
+  // coarse brick that is invisible has no visible fine brick (its range holds theirs).
+  parallelFor(coarse.z, threads, [&](int cz, int)
+  {
+    for (int fz = cz * r; fz < std::min((cz + 1) * r, fine.z); ++fz)
+    {
+      for (int fy = 0; fy < fine.y; ++fy)
+      {
+        const int cy = fy / r;
+        const std::size_t coarseRow = grid.coarse.index(glm::ivec3(0, cy, cz));
+        const std::size_t fineRow = grid.fine.index(glm::ivec3(0, fy, fz));
+        const int bitRow = r * ((fy - cy * r) + r * (fz - cz * r));
+        for (int cx = 0; cx < coarse.x; ++cx)
+        {
+          if (!coarseVisible[coarseRow + cx])
+          {
+            continue;
+          }
+          std::uint64_t bits = 0;
+          for (int fx = cx * r; fx < std::min((cx + 1) * r, fine.x); ++fx)
+          {
+            // (An empty range, low > high, is never visible: firstVisible[low] >= low.)
+            const std::uint8_t* range = &fineRanges[2 * (fineRow + fx)];
+            const bool visible = range[1] >= firstVisible[range[0]];
+            bits |= static_cast<std::uint64_t>(visible) << (bitRow + fx - cx * r);
+          }
+          occupancy.masks[coarseRow + cx] |= bits;
+        }
+      }
+    }
+  });
+  return occupancy;
+}
+
 std::vector<float> visibleBrickFaces(const BrickLevel& level, const glm::ivec3& dims,
   const std::vector<std::uint8_t>& visible, double margin, double boxMargin)
 {

@@ -172,6 +172,36 @@ HVRENDERINGCORE_EXPORT std::vector<std::uint8_t> brickVisibility(
   const BrickLevel& level, const std::vector<std::uint8_t>& rangeVisible);
 
 /**
+ * Per coarse brick of a grid, which of its fine bricks are visible for one transfer function: bit
+ * x + r (y + r z) of masks[coarse index] is set where the fine brick at (x, y, z) inside it (r
+ * fine bricks per coarse one along each axis) is visible in rangeVisible (fine bricks beyond the
+ * volume: clear). A ray that finds no set bit in the box of fine bricks between two of its
+ * samples in one coarse brick meets no visible fine brick between them. Only for r of 2 to 4
+ * (64 bits); ratio 0 (no masks) otherwise. axis[a][lo][hi]: the bits of the fine bricks whose
+ * coordinate along axis a lies in [lo, hi].
+ */
+struct HVRENDERINGCORE_EXPORT FineOccupancy
+{
+  static constexpr int MaxRatio = 4;
+  int ratio = 0;
+  std::vector<std::uint64_t> masks;
+  std::uint64_t axis[3][MaxRatio][MaxRatio] = {};
+
+  bool empty() const { return this->ratio == 0; }
+  /// The bits of the fine bricks [lo, hi] (inclusive, coordinates inside the coarse brick).
+  std::uint64_t box(const glm::ivec3& lo, const glm::ivec3& hi) const
+  {
+    return this->axis[0][lo.x][hi.x] & this->axis[1][lo.y][hi.y] & this->axis[2][lo.z][hi.z];
+  }
+};
+
+/// The occupancy masks of `grid` for rangeVisible (O(fine bricks), on `threads` workers). Needs
+/// a monotonic visibility (a range that holds a visible range is visible, as every
+/// rangeVisibility is): none (ratio 0) otherwise.
+HVRENDERINGCORE_EXPORT FineOccupancy computeFineOccupancy(
+  const BrickGrid& grid, const std::vector<std::uint8_t>& rangeVisible, int threads);
+
+/**
  * The faces of the visible bricks of `level` that bound the visible region (a face between two
  * visible bricks is left out), as triangles: 9 floats (three index-space vertices) each, every
  * brick box grown by `margin` index units so that a pixel whose ray grazes the region is

@@ -123,6 +123,11 @@ struct RayCastFrame
   /// other side and the brick's bins have no extinction between them. nullptr: no leaping.
   const BrickGrid* bricks = nullptr;
   const std::uint8_t* rangeVisible = nullptr;
+  /// Optional, composite mode: the fine-brick occupancy of `bricks` for rangeVisible
+  /// (computeFineOccupancy). Inside a visible coarse brick a ray then leaps at once to its last
+  /// sample there where no fine brick in the box between its sample and that one is visible,
+  /// instead of fine brick by fine brick: the same samples are taken, fewer bricks looked at.
+  const FineOccupancy* fineOccupancy = nullptr;
 
   /// Iso-surface mode (section 4): the nearest crossing of any iso value, shaded with its colour,
   /// ends the ray at full opacity. isoCount = 0: composite mode.

@@ -810,6 +810,16 @@ public:
     bool cells = false; ///< whether to look at the cells inside visible fine bricks
     /// With `cells`: samples before fineEnd lie in a visible fine brick (looked at once).
     mutable long fineEnd = std::numeric_limits<long>::min();
+    /// Optional: the fine bricks' occupancy per coarse brick (FineOccupancy). With it, the
+    /// visible coarse brick last looked at: its mask, its first fine brick, and maskLast, the
+    /// ray's last sample in it (at most the piece's last), with that sample's fine brick (found
+    /// when first needed: maskLastKnown).
+    const FineOccupancy* occupancy = nullptr;
+    mutable std::uint64_t mask = 0;
+    mutable glm::ivec3 maskFirstFine{ 0 };
+    mutable glm::ivec3 maskLastFine{ 0 };
+    mutable long maskLast = std::numeric_limits<long>::min();
+    mutable bool maskLastKnown = false;
 
     /// The ray origin + t direction (index space) whose sample m lies at t = entry + (m + 1/2 +
     /// shift) step.
@@ -845,6 +855,34 @@ public:
         this->rangeVisible[static_cast<std::size_t>(range[1]) * ValueBins::Count + range[0]];
     }
 
+    /// The cell along one axis (of `dim` voxels) holding index-space coordinate x, as
+    /// Field::sample locates it (clamped to the volume).
+    static int cellAlong(float x, int dim)
+    {
+      const float clamped = std::min(std::max(x, 0.0f), static_cast<float>(dim - 1));
+      return std::min(static_cast<int>(clamped), dim - 2);
+    }
+
+    /// The brick (of `size` cells, log2 sizeShift where a power of two, `count` in all) of a cell.
+    static int brickAlong(int cell, int size, int sizeShift, int count)
+    {
+      return std::min(sizeShift >= 0 ? cell >> sizeShift : cell / size, count - 1);
+    }
+
+    /// The fine brick holding the cell of p, as locate() finds it.
+    glm::ivec3 fineBrickOf(const glm::vec3& p) const
+    {
+      const BrickLevel& fine = this->grid->fine;
+      const int sizeShift = powerOfTwo(fine.size);
+      glm::ivec3 brick;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        brick[axis] = brickAlong(
+          cellAlong(p[axis], this->grid->dims[axis]), fine.size, sizeShift, fine.bricks[axis]);
+      }
+      return brick;
+    }
+
     /**
      * The brick of `size` cells (`count` per axis) holding the cell of index-space sample
      * position p (as Field::sample locates it), and the index of the ray's last sample inside it.
@@ -856,9 +894,7 @@ public:
       const int sizeShift = powerOfTwo(size);
       for (int axis = 0; axis < 3; ++axis)
       {
-        const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
-        const int cell = std::min(static_cast<int>(x), dims[axis] - 2);
-        brick[axis] = std::min(sizeShift >= 0 ? cell >> sizeShift : cell / size, count[axis] - 1);
+        brick[axis] = brickAlong(cellAlong(p[axis], dims[axis]), size, sizeShift, count[axis]);
         // The face the ray leaves through along this axis.
         const int face = std::min((brick[axis] + this->faceAhead[axis]) * size, dims[axis] - 1);
         exit = std::min(exit, face * this->faceScale[axis] - this->faceOffset[axis]);
@@ -885,6 +921,11 @@ public:
       std::uint8_t range[2]) const
     {
       glm::ivec3 brick;
+      return this->examine(level, p, visible, range, brick);
+    }
+    HV_ALWAYS_INLINE long examine(const BrickLevel& level, const glm::vec3& p, bool& visible,
+      std::uint8_t range[2], glm::ivec3& brick) const
+    {
       const long last = this->locate(level.size, level.bricks, p, brick);
       const std::uint8_t* r = &level.ranges[2 * level.index(brick)];
       range[0] = r[0];
@@ -910,8 +951,7 @@ public:
       glm::ivec3 cell;
       for (int axis = 0; axis < 3; ++axis)
       {
-        const float x = std::min(std::max(p[axis], 0.0f), static_cast<float>(dims[axis] - 1));
-        cell[axis] = std::min(static_cast<int>(x), dims[axis] - 2);
+        cell[axis] = cellAlong(p[axis], dims[axis]);
       }
       const int size = this->grid->fine.size;
       const int sizeShift = powerOfTwo(size);
@@ -936,6 +976,28 @@ public:
         this->examineCell(p, visible, range);
       }
       return !visible;
+    }
+
+    /**
+     * With the occupancy masks, inside the visible coarse brick of maskLast: whether no fine
+     * brick is visible in the box between `fine` (that of a sample of the ray in this coarse
+     * brick) and that of maskLast. Then every sample between the two lies in an invisible fine
+     * brick (sample positions are monotonic along each axis), and the fine walk would leap them
+     * all, brick by brick, to maskLast.
+     */
+    template <typename Position>
+    bool fineBoxEmpty(const glm::ivec3& fine, const Position& position) const
+    {
+      if (!this->maskLastKnown)
+      {
+        this->maskLastFine = this->fineBrickOf(position(static_cast<double>(this->maskLast)));
+        this->maskLastKnown = true;
+      }
+      const glm::ivec3 lo = glm::min(fine, this->maskLastFine) - this->maskFirstFine;
+      const glm::ivec3 hi = glm::max(fine, this->maskLastFine) - this->maskFirstFine;
+      const int ratio = this->occupancy->ratio;
+      return lo.x >= 0 && lo.y >= 0 && lo.z >= 0 && hi.x < ratio && hi.y < ratio &&
+        hi.z < ratio && (this->mask & this->occupancy->box(lo, hi)) == 0;
     }
 
     /**
@@ -968,10 +1030,19 @@ public:
         bool visible = true;
         long lastInside = 0;
         std::uint8_t range[2] = { 0, 0 };
+        const std::uint8_t* lastRange = range; // the bins of the brick of the last sample leapt
         if (target >= coarseEnd)
         {
-          lastInside = this->examine(this->grid->coarse, p, visible, range);
+          glm::ivec3 coarse;
+          lastInside = this->examine(this->grid->coarse, p, visible, range, coarse);
           coarseEnd = visible ? lastInside + 1 : target;
+          if (visible && this->occupancy)
+          {
+            this->mask = this->occupancy->masks[this->grid->coarse.index(coarse)];
+            this->maskFirstFine = coarse * this->occupancy->ratio;
+            this->maskLast = std::min(lastInside, endSample - 1);
+            this->maskLastKnown = false;
+          }
         }
         if (visible && this->cells && target < this->fineEnd)
         {
@@ -979,8 +1050,16 @@ public:
         }
         else if (visible)
         {
-          lastInside = this->examine(this->grid->fine, p, visible, range);
+          glm::ivec3 fine;
+          lastInside = this->examine(this->grid->fine, p, visible, range, fine);
           this->fineEnd = visible && this->cells ? lastInside + 1 : target;
+          if (!visible && this->occupancy && bricksTouch && lastInside >= target &&
+            lastInside < this->maskLast && this->fineBoxEmpty(fine, position))
+          {
+            // Every sample up to maskLast lies in an invisible fine brick: leap on to it.
+            lastInside = this->maskLast;
+            lastRange = &this->grid->fine.ranges[2 * this->grid->fine.index(this->maskLastFine)];
+          }
         }
         if (visible && cellsNow && lastInside >= target)
         {
@@ -1005,8 +1084,8 @@ public:
           run.first[0] = range[0];
           run.first[1] = range[1];
         }
-        run.last[0] = range[0];
-        run.last[1] = range[1];
+        run.last[0] = lastRange[0];
+        run.last[1] = lastRange[1];
         run.invisible = true;
         land = std::min(lastInside, endSample - 1);
         nextCheck = land + 1;
@@ -1374,6 +1453,9 @@ public:
       walk.grid = this->Frame.bricks;
       walk.rangeVisible = this->Frame.rangeVisible;
       walk.setRay(origin, direction, seg.entry, step, shift);
+      walk.occupancy = this->Frame.fineOccupancy && !this->Frame.fineOccupancy->empty()
+        ? this->Frame.fineOccupancy
+        : nullptr;
       // Cells touch as bricks do where no step reaches a whole cell along any axis.
       walk.cells = this->Frame.bricks->hasCells() &&
         std::max({ indexStep.x, indexStep.y, indexStep.z }) < 0.99;

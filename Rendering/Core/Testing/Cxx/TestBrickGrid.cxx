@@ -2,7 +2,9 @@
 // within the brick's bins, and touching bricks' ranges overlap; visibility follows the table
 // exactly; the faces bound the visible region; the range-opacity table takes the largest bin
 // opacity; composite leaping at every level (coarse, fine, cells) is bit-identical to no
-// leaping, the cells taking fewer samples where the step is under a cell and none otherwise.
+// leaping, the cells taking fewer samples where the step is under a cell and none otherwise;
+// the fine bricks' occupancy masks are exact, and leaping with them is bit-identical too, with
+// fewer bricks looked at.
 #include "hvCulling.h"
 #include "hvRayCaster.h"
 #include "hvTestCheck.h"
@@ -81,6 +83,32 @@ int compositeLeapLevels()
                   << (jitter ? " jittered" : "") << ": samples " << full.samples
                   << " without leaping, " << two.samples << " bricks, " << three.samples
                   << " bricks and cells; oracle " << full.oracleSamples << "\n";
+        // The fine bricks' occupancy masks: leaps across a coarse brick at once where its box
+        // of fine bricks ahead is empty (only where steps touch: under a fine brick).
+        const hv::FineOccupancy masks = hv::computeFineOccupancy(bricks, visible, 2);
+        const hv::FineOccupancy cellMasks = hv::computeFineOccupancy(cells, visible, 2);
+        HV_CHECK(masks.ratio == 4 && cellMasks.ratio == 4);
+        std::vector<float> masked(plain.size());
+        std::vector<float> maskedCells(plain.size());
+        frame.bricks = &bricks;
+        frame.fineOccupancy = &masks;
+        const hv::RayCastStatistics four = hv::castRays(frame, masked.data());
+        frame.bricks = &cells;
+        frame.fineOccupancy = &cellMasks;
+        const hv::RayCastStatistics five = hv::castRays(frame, maskedCells.data());
+        frame.fineOccupancy = nullptr;
+        std::cout << "  with the occupancy masks: samples " << four.samples << " bricks, "
+                  << five.samples << " bricks and cells; bricks leapt " << two.bricksLeapt
+                  << " -> " << four.bricksLeapt << ", " << three.bricksLeapt << " -> "
+                  << five.bricksLeapt << "\n";
+        HV_CHECK(std::memcmp(plain.data(), masked.data(), sizeof(float) * plain.size()) == 0);
+        HV_CHECK(std::memcmp(plain.data(), maskedCells.data(), sizeof(float) * plain.size()) == 0);
+        HV_CHECK(four.samples <= two.samples && five.samples <= three.samples);
+        HV_CHECK(four.samples >= full.oracleSamples && five.samples >= full.oracleSamples);
+        HV_CHECK(four.oracleSamples == full.oracleSamples && five.oracleSamples == full.oracleSamples);
+        // (Steps of 2 voxels touch fine bricks of 2 cells too where no axis of the ray's
+        // direction reaches 0.99, as here: every view leaps coarse bricks at once somewhere.)
+        HV_CHECK(four.bricksLeapt < two.bricksLeapt && five.bricksLeapt < three.bricksLeapt);
         HV_CHECK(std::memcmp(plain.data(), coarse.data(), sizeof(float) * plain.size()) == 0);
         HV_CHECK(std::memcmp(plain.data(), fine.data(), sizeof(float) * plain.size()) == 0);
         HV_CHECK(two.samples < full.samples);
@@ -98,11 +126,114 @@ int compositeLeapLevels()
   }
   return failures;
 }
+
+/// The occupancy masks: one bit per fine brick of each coarse brick, set exactly where
+/// brickVisibility says the fine brick is visible; none where a coarse brick holds more than 4
+/// (or only 1) fine bricks along an axis, or where the visibility is not monotonic.
+int fineOccupancyMasks()
+{
+  int failures = 0;
+  const glm::ivec3 dims(23, 17, 30);
+  std::vector<std::uint8_t> values(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+  std::mt19937 random(7);
+  for (std::uint8_t& v : values)
+  {
+    v = static_cast<std::uint8_t>(random() % 256);
+  }
+  // Mostly low values, with a few high voxels: bricks of every visibility.
+  for (std::uint8_t& v : values)
+  {
+    v = v < 250 ? static_cast<std::uint8_t>(v / 8) : v;
+  }
+  const hv::VolumeView view{ values.data(), hv::ScalarType::UInt8, dims };
+  const hv::ValueBins bins(0.0, 255.0);
+  std::vector<float> rgb(3 * 256, 1.0f);
+  std::vector<float> alpha(256);
+  for (int i = 0; i < 256; ++i)
+  {
+    alpha[i] = i > 200 ? 0.5f : 0.0f;
+  }
+  hv::TransferTable table;
+  table.build(rgb.data(), alpha.data(), 256, 0.0, 255.0, 0.5, 1.0);
+  const std::vector<std::uint8_t> rangeVisible = hv::rangeVisibility(bins, table);
+  const int sizes[][2] = { { 8, 2 }, { 6, 2 }, { 4, 2 }, { 9, 3 }, { 8, 8 }, { 16, 2 } };
+  for (const auto& size : sizes)
+  {
+    const hv::BrickGrid grid = hv::computeBrickGrid(view, bins, size[0], size[1], 1);
+    for (int threads : { 1, 3 })
+    {
+      const hv::FineOccupancy occupancy = hv::computeFineOccupancy(grid, rangeVisible, threads);
+      const int ratio = size[0] / size[1];
+      if (ratio < 2 || ratio > 4)
+      {
+        HV_CHECK(occupancy.empty() && occupancy.masks.empty());
+        continue;
+      }
+      HV_CHECK(occupancy.ratio == ratio && occupancy.masks.size() == grid.coarse.count());
+      if (occupancy.masks.size() != grid.coarse.count())
+      {
+        continue;
+      }
+      const std::vector<std::uint8_t> fineVisible = hv::brickVisibility(grid.fine, rangeVisible);
+      int visibleFine = 0;
+      int wrong = 0;
+      for (int z = 0; z < grid.fine.bricks.z; ++z)
+        for (int y = 0; y < grid.fine.bricks.y; ++y)
+          for (int x = 0; x < grid.fine.bricks.x; ++x)
+          {
+            const glm::ivec3 f(x, y, z);
+            const glm::ivec3 c = f / ratio;
+            const glm::ivec3 local = f - c * ratio;
+            const bool bit = (occupancy.masks[grid.coarse.index(c)] >>
+                               (local.x + ratio * (local.y + ratio * local.z))) & 1u;
+            wrong += bit != (fineVisible[grid.fine.index(f)] != 0) ? 1 : 0;
+            visibleFine += fineVisible[grid.fine.index(f)] ? 1 : 0;
+          }
+      // No bit for a fine brick beyond the volume (coarse bricks at the border are partial).
+      int stray = 0;
+      for (int z = 0; z < grid.coarse.bricks.z; ++z)
+        for (int y = 0; y < grid.coarse.bricks.y; ++y)
+          for (int x = 0; x < grid.coarse.bricks.x; ++x)
+          {
+            const glm::ivec3 c(x, y, z);
+            for (int bit = 0; bit < ratio * ratio * ratio; ++bit)
+            {
+              const glm::ivec3 f = c * ratio +
+                glm::ivec3(bit % ratio, (bit / ratio) % ratio, bit / (ratio * ratio));
+              const bool set = (occupancy.masks[grid.coarse.index(c)] >> bit) & 1u;
+              stray += set && !glm::all(glm::lessThan(f, grid.fine.bricks)) ? 1 : 0;
+            }
+          }
+      std::cout << "occupancy " << size[0] << "/" << size[1] << ", " << threads
+                << " threads: " << visibleFine << " of " << grid.fine.count()
+                << " fine bricks visible, " << wrong << " bits wrong, " << stray << " stray\n";
+      HV_CHECK(wrong == 0 && stray == 0);
+      HV_CHECK(visibleFine > 0 && visibleFine < static_cast<int>(grid.fine.count()));
+      // The box of fine bricks [lo, hi]: exactly the bits of the bricks inside it.
+      const glm::ivec3 lo(0, 1, ratio - 1);
+      const glm::ivec3 hi(ratio - 1, 1, ratio - 1);
+      int boxWrong = 0;
+      for (int bit = 0; bit < ratio * ratio * ratio; ++bit)
+      {
+        const glm::ivec3 f(bit % ratio, (bit / ratio) % ratio, bit / (ratio * ratio));
+        const bool inside = glm::all(glm::greaterThanEqual(f, lo)) && glm::all(glm::lessThanEqual(f, hi));
+        boxWrong += (((occupancy.box(lo, hi) >> bit) & 1u) != 0) != inside ? 1 : 0;
+      }
+      HV_CHECK(boxWrong == 0);
+    }
+    // A visibility that is not monotonic (a range visible, one holding it not): no masks.
+    std::vector<std::uint8_t> odd(rangeVisible.size(), 0);
+    odd[10 * hv::ValueBins::Count + 0] = 1;
+    HV_CHECK(hv::computeFineOccupancy(grid, odd, 1).empty());
+  }
+  return failures;
+}
 }
 
 int TestBrickGrid(int, char*[])
 {
   int failures = compositeLeapLevels();
+  failures += fineOccupancyMasks();
   const glm::ivec3 dims(9, 7, 5);
   std::vector<std::uint8_t> values(dims.x * dims.y * dims.z, 0);
   // One bright voxel at (4, 3, 2).

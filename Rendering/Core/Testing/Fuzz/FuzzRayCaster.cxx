@@ -812,6 +812,7 @@ struct Case
   int brickThreads = 1;
   int fineBricks = 1; ///< coarse bricks of brickSize * fineBricks cells
   bool leap = false;  ///< cast with empty-space leaping too, and compare
+  bool occupancy = false; ///< leaping with the fine bricks' occupancy masks (where they exist)
 };
 
 void makeBounds(Random& r, Case& c, std::ostream& log)
@@ -1326,8 +1327,9 @@ void makeCase(std::uint64_t seed, long long iteration, const Options& options, C
   c.brickThreads = brickRandom.integer(1, 4);
   c.leap = brickRandom.chance(0.8);
   c.fineBricks = brickRandom.integer(1, 4);
+  c.occupancy = brickRandom.chance(0.5);
   log << "\n  bricks of " << c.brickSize << " in " << c.brickSize * c.fineBricks
-      << (c.leap ? ", leaping" : "");
+      << (c.leap ? ", leaping" : "") << (c.leap && c.occupancy ? " with occupancy masks" : "");
   if (c.otherThreads > 0)
   {
     log << ", again with " << c.otherThreads << " threads";
@@ -1431,6 +1433,7 @@ hv::RayCastStatistics cast(const Case& c, int threads, bool bounds, std::vector<
   {
     frame.bricks = nullptr;
     frame.rangeVisible = nullptr;
+    frame.fineOccupancy = nullptr;
   }
   const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
   // NaN everywhere first: a pixel that castRays forgets to write fails the finite check.
@@ -1470,6 +1473,7 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   // Empty-space leaping over a brick grid classified by this table, in most cases.
   hv::BrickGrid grid;
   std::vector<std::uint8_t> visible;
+  hv::FineOccupancy occupancy;
   if (c.leap)
   {
     watchdog.begin("brickVisibility");
@@ -1478,6 +1482,11 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
     visible = c.frame.blendMode == hv::BlendMode::AverageIntensity
       ? hv::averageRangeVisibility(grid.bins, c.intensity)
       : hv::rangeVisibility(grid.bins, c.table);
+    if (c.occupancy)
+    {
+      occupancy = hv::computeFineOccupancy(grid, visible, c.brickThreads);
+      c.frame.fineOccupancy = occupancy.empty() ? nullptr : &occupancy;
+    }
     seconds = std::max(seconds, watchdog.end());
     c.frame.bricks = &grid;
     c.frame.rangeVisible = visible.data();
@@ -1540,6 +1549,7 @@ void checkRayCaster(Case& c, Watchdog& watchdog, Failures& failures, double& sec
   }
   c.frame.bricks = nullptr;
   c.frame.rangeVisible = nullptr;
+  c.frame.fineOccupancy = nullptr;
   if (c.frame.usePassOneBounds && c.boundsConservative)
   {
     std::vector<float> whole;
