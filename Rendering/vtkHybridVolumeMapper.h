@@ -435,7 +435,10 @@ public:
    * composite and the intensity modes (each with its own exact rule: see the class description).
    * Composite rays leap over the BrickSize bricks and bricks of two cells inside them (and the
    * cells themselves with UseCellLeaping); a ray takes the samples next to a leapt run only where
-   * the step across its border could add something.
+   * the step across its border could add something. Where a coarse brick holds 2 to 4 fine
+   * bricks along each axis (BrickSize 4, 6 or 8), a mask of its visible fine bricks (recomputed
+   * with the transfer function) lets a ray cross the empty part of a visible coarse brick in one
+   * leap.
    */
   vtkSetMacro(UseEmptySpaceLeaping, vtkTypeBool);
   vtkGetMacro(UseEmptySpaceLeaping, vtkTypeBool);

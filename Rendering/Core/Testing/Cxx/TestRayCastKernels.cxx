@@ -3,8 +3,9 @@
 // (the statistics say which), Automatic is x86-64-v3 exactly where it is available (and the
 // environment does not ask for the baseline), and the two kernels' images agree to within float
 // rounding (FMA rounds a * b + c once) on scenes that take every path of the composite ray:
-// shading with two points per step, refined steps, leaping, the tail, a jittered lattice,
-// cropping, gradient opacity, and the intensity and iso-surface modes.
+// shading with two points per step, refined steps, leaping (with the fine bricks' occupancy
+// masks), the tail, a jittered lattice, cropping, gradient opacity, and the intensity and
+// iso-surface modes; both leap over the same bricks and take the same samples.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
 #include "hvTestRender.h"
@@ -66,7 +67,8 @@ using hvtest::largestDifference;
 
 Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& table,
   const hv::IntensityTable& intensity, const hv::BrickGrid& grid,
-  const std::vector<std::uint8_t>& visible, Scene scene, hv::RayCastKernel kernel)
+  const std::vector<std::uint8_t>& visible, const hv::FineOccupancy& occupancy, Scene scene,
+  hv::RayCastKernel kernel)
 {
   hv::RayCastFrame frame;
   frame.volume = hv::VolumeView{ values.data(), hv::ScalarType::UInt8, glm::ivec3(N) };
@@ -87,6 +89,7 @@ Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& 
   frame.kernel = kernel;
   frame.bricks = &grid;
   frame.rangeVisible = visible.data();
+  frame.fineOccupancy = &occupancy;
   hv::SampledFunction gradientOpacity;
   const double isoValue = 120.0;
   const glm::vec3 isoColor(0.9f, 0.8f, 0.6f);
@@ -172,12 +175,14 @@ int TestRayCastKernels(int, char*[])
     hv::computeBrickGrid(hv::VolumeView{ values.data(), hv::ScalarType::UInt8, glm::ivec3(N) },
       hv::ValueBins(0.0, 255.0), 8, 2, 2);
   const std::vector<std::uint8_t> visible = hv::rangeVisibility(grid.bins, table);
+  const hv::FineOccupancy occupancy = hv::computeFineOccupancy(grid, visible, 2);
+  HV_CHECK(!occupancy.empty());
 
   for (Scene scene : { Scene::Composite, Scene::Jittered, Scene::Cropped,
          Scene::GradientOpacity, Scene::Maximum, Scene::Iso })
   {
     auto with = [&](RayCastKernel kernel)
-    { return render(values, table, intensity, grid, visible, scene, kernel); };
+    { return render(values, table, intensity, grid, visible, occupancy, scene, kernel); };
     const Render base = with(RayCastKernel::Baseline);
     const Render fast = with(RayCastKernel::X86_64_V3);
     const Render chosen = with(RayCastKernel::Automatic);
@@ -194,10 +199,16 @@ int TestRayCastKernels(int, char*[])
     HV_CHECK(base.stats.raysCast > 0 && base.stats.raysCast == fast.stats.raysCast);
     const float difference = largestDifference(base.rgba, fast.rgba);
     std::cout << nameOf(scene) << ": rays " << base.stats.raysCast << ", samples "
-              << base.stats.samples << " / " << fast.stats.samples << ", largest difference "
+              << base.stats.samples << " / " << fast.stats.samples << ", bricks leapt "
+              << base.stats.bricksLeapt << " / " << fast.stats.bricksLeapt << ", largest difference "
               << difference << ", coverage " << alphaSum / (Size * Size) << "\n";
     // Float rounding, accumulated over a ray's steps: far below an 8-bit step (1/255).
     HV_CHECK(difference <= 1e-4f);
+    // The walk over the bricks (with the fine bricks' occupancy masks) decides alike in both
+    // kernels: the same bricks leapt, the same samples taken (on these scenes no sample
+    // position that FMA rounds differently lies on a brick's face).
+    HV_CHECK(base.stats.bricksLeapt == fast.stats.bricksLeapt);
+    HV_CHECK(base.stats.samples == fast.stats.samples);
     if (!v3)
     {
       HV_CHECK(difference == 0.0f); // the same kernel twice
