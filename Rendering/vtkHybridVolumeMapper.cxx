@@ -156,7 +156,10 @@ struct vtkHybridVolumeMapper::vtkInternals
   vtkMTimeType BricksBuildTime = 0;
   bool BricksWithCells = false; ///< whether Bricks has its cell level
   std::vector<std::uint8_t> LeapVisible;    // per range of value bins (hv::rangeVisibility)
-  hv::FineOccupancy LeapOccupancy;          // the fine bricks LeapVisible makes visible
+  // The fine bricks LeapVisible makes visible (composite leaping), made when a frame first
+  // leaps with them after LeapVisible changed (LeapOccupancyStale).
+  hv::FineOccupancy LeapOccupancy;
+  bool LeapOccupancyStale = true;
   std::vector<std::uint8_t> PassOneVisible; // per coarse brick
   // Intensity modes: whether any fine brick could ever be leapt (where none can, the checks
   // along the rays would only cost time).
@@ -402,9 +405,7 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
   in.LeapVisible = mode == hv::BlendMode::AverageIntensity
     ? hv::averageRangeVisibility(in.Bricks.bins, in.Intensity)
     : hv::rangeVisibility(in.Bricks.bins, in.Table);
-  in.LeapOccupancy = mode == hv::BlendMode::Composite
-    ? hv::computeFineOccupancy(in.Bricks, in.LeapVisible, this->NumberOfThreads)
-    : hv::FineOccupancy();
+  in.LeapOccupancyStale = true;
   in.IntensityLeapUseful = true;
   if (mode != hv::BlendMode::Composite)
   {
@@ -1138,7 +1139,16 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     frame.bricks = &in.Bricks;
     frame.rangeVisible = in.LeapVisible.data();
-    frame.fineOccupancy = in.LeapOccupancy.empty() ? nullptr : &in.LeapOccupancy;
+    if (frame.blendMode == hv::BlendMode::Composite)
+    {
+      if (in.LeapOccupancyStale)
+      {
+        in.LeapOccupancy =
+          hv::computeFineOccupancy(in.Bricks, in.LeapVisible, this->NumberOfThreads);
+        in.LeapOccupancyStale = false;
+      }
+      frame.fineOccupancy = in.LeapOccupancy.empty() ? nullptr : &in.LeapOccupancy;
+    }
   }
   // Every switched-on light of the renderer (one white headlight: the fast headlight shading).
   const hv::Lighting lighting(hvvtk::lightsOf(ren));
