@@ -624,11 +624,13 @@ public:
   ///@{
   /**
    * A segment between two consecutive samples whose (step-corrected) opacities differ by more
-   * than this is integrated with sub-steps, up to 16 (difference / threshold of them): a steep
-   * transfer function crossing the ray is located to a fraction of the step. Past the surface,
-   * once the opacity is level over the last sub-step and from there to the segment's end, the
-   * rest of the segment is one step. Not in the tail (see TailOpacity). In [0, 1], default 1/16;
-   * 0 turns refinement off (one sample per step, as in the paper).
+   * than this (times the segment's length in steps) is integrated in sub-steps found by
+   * bisection: it is halved, and each half again while the opacities at its ends still differ
+   * by more than this times its length, down to 1/16 of the step. A steep transfer function
+   * crossing the ray is located to a fraction of the step in about one sample per halving; the
+   * transparent or level parts either side of it are one sub-step each. Not in the tail (see
+   * TailOpacity). In [0, 1], default 1/16; 0 turns refinement off (one sample per step, as in
+   * the paper).
    */
   vtkSetClampMacro(RefinementThreshold, double, 0.0, 1.0);
   vtkGetMacro(RefinementThreshold, double);
@@ -647,7 +649,7 @@ public:
    * applies to the gradient opacity and to dependent colour components; independent components
    * are shaded at each step's middle or Gauss-Legendre points (over each one's own gradient),
    * with each step's mean colour. The sub-steps of a refined step (see RefinementThreshold)
-   * are shaded at one point.
+   * shorter than half the step are shaded at one point.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

@@ -71,10 +71,10 @@ struct RayCastFrame
   double unitDistance = 1.0; ///< the property's ScalarOpacityUnitDistance (world units)
   double sampleDistance = 0.5; ///< world units
   float earlyTerminationOpacity = 1.0f - 0.5f / 255.0f; ///< what is left: < half an 8-bit step
-  /// A segment between two samples whose opacities differ by more than this is integrated with
-  /// up to 16 sub-steps (change / threshold of them), the rest of it as one step once the
-  /// opacity is level past the surface (not in the tail: see tailOpacity); 0 turns refinement
-  /// off.
+  /// A segment between two samples whose opacities differ by more than this (times its length
+  /// in steps) is integrated in sub-steps found by bisection: halved, and each half again while
+  /// its ends still differ by more than this times its length, down to 1/16 of the step (not in
+  /// the tail: see tailOpacity); 0 turns refinement off.
   float refinementThreshold = 1.0f / 16.0f;
   /// Where a visible step of the composite mode is shaded (and its gradient opacity taken): 1 at
   /// one point, 2 at two, weighted (fourth order: the shading that varies inside a voxel is

@@ -4,6 +4,8 @@
 // includes of its own (hvRayCaster.cxx includes what it uses first).
 
 constexpr int TileSize = 16;
+/// A refined step is halved at most this often (RayCastFrame::refinementThreshold): 1/16 of it.
+constexpr int MaxRefinementDepth = 4;
 
 /// The part of one ray that pass 2 traverses, as world distances along the ray.
 struct Segment
@@ -1382,40 +1384,44 @@ public:
         finite ? std::abs(table.opacity(b.x) - table.opacity(a.x)) * float(span) : 0.0f;
       if (refinement > 0.0f && change > refinement && acc.alpha < tail2)
       {
-        const int substeps = std::min(16, static_cast<int>(std::ceil(change / refinement)));
-        const double inverse = span / substeps;
-        Point from = a;
-        Point before = a; // the start of the last sub-step
-        const float atEnd = table.opacity(b.x);
-        for (int j = 0; j < substeps && acc.alpha < termination; ++j)
+        // Bisection: the step is halved where the opacities of its ends differ by more than
+        // the threshold (times the part's length, as for the step), each half again, down to
+        // 1/16 of the step; a part whose ends differ less is one sub-step, shaded at two points
+        // where it is half the step or more (as a whole step is), at one where it is shorter.
+        // A surface is located in a few samples (about one per halving), and the parts on
+        // either side of it, transparent or level, are one sub-step each.
+        struct Part
         {
-          // Past the surface: where the opacity is level over the last sub-step and from its
-          // end to b (as level as an unrefined step's), the rest of the step is one step.
-          const double mFrom = ma + j * inverse;
-          if (j > 0 && before.x >= 0.0f && from.x >= 0.0f)
+          Point to;     // the end of the part
+          double mTo;   // its sample parameter
+          int depth;    // halvings from the whole step
+        };
+        // The parts still to integrate, the next one on top: at most one per depth, and the step.
+        Part pending[MaxRefinementDepth + 1];
+        int top = 0;
+        pending[top++] = Part{ b, mb, 0 };
+        Point from = a;
+        double mFrom = ma;
+        while (top > 0 && acc.alpha < termination)
+        {
+          Part& part = pending[top - 1];
+          const double width = part.mTo - mFrom;
+          if (part.depth < MaxRefinementDepth && from.x >= 0.0f && part.to.x >= 0.0f &&
+            std::abs(table.opacity(part.to.x) - table.opacity(from.x)) * float(width) > refinement)
           {
-            const float level = table.opacity(from.x);
-            const float rest = std::max(std::abs(atEnd - level),
-                                 std::abs(level - table.opacity(before.x))) *
-              float(mb - mFrom);
-            if (rest <= refinement)
-            {
-              if (!empty(from, b))
-              {
-                add(from, b, step * (mb - mFrom),
-                  ShadingSpan{ 0.5 * (mFrom + mb), 0.5 * (mb - mFrom) }, true, m);
-              }
-              break;
-            }
+            const double mMiddle = mFrom + 0.5 * width;
+            const int depth = ++part.depth; // (the second half's depth)
+            pending[top++] = Part{ classify(mMiddle), mMiddle, depth };
+            continue;
           }
-          const Point to = j + 1 == substeps ? b : classify(ma + (j + 1) * inverse);
-          if (!empty(from, to))
+          if (!empty(from, part.to))
           {
-            add(from, to, step * inverse, ShadingSpan{ mFrom + 0.5 * inverse, 0.5 * inverse },
-              false, m);
+            add(from, part.to, step * width, ShadingSpan{ mFrom + 0.5 * width, 0.5 * width },
+              part.depth <= 1, m);
           }
-          before = from;
-          from = to;
+          from = part.to;
+          mFrom = part.mTo;
+          --top;
         }
       }
       else

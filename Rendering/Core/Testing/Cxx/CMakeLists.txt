@@ -13,6 +13,7 @@ set(core_tests
   TestKeptRegion
   TestPieces
   TestTail
+  TestRefinement
   TestStepQuadrature
   TestRayCastKernels)
 set(core_test_sources)
@@ -30,7 +31,7 @@ endforeach ()
 
 # The ray-casting tests again with the baseline kernel forced (castRays runs x86-64-v3 where the
 # CPU has it, as on the machines that run this suite; RayCastKernel).
-foreach (test IN ITEMS TestBrickGrid TestIntensityModes TestKeptRegion TestPieces TestTail
+foreach (test IN ITEMS TestBrickGrid TestIntensityModes TestKeptRegion TestPieces TestTail TestRefinement
     TestStepQuadrature TestRayCastKernels)
   add_test(NAME "Core.Baseline.${test}" COMMAND hvCoreTests "${test}")
   set_tests_properties("Core.Baseline.${test}" PROPERTIES LABELS "HybridVolume;core"
