@@ -77,13 +77,15 @@ glm::dmat4 worldToNdc()
     glm::lookAt(eye, centre, glm::dvec3(0, 1, 0));
 }
 
-void shade(hv::BasicShading<float>& s)
+/// The same Phong parameters for the ray caster (float) and the reference (double).
+template <typename Real>
+void shade(hv::BasicShading<Real>& s)
 {
   s.enabled = true;
-  s.ambient = 0.2f;
-  s.diffuse = 0.7f;
-  s.specular = 0.3f;
-  s.specularPower = 20.0f;
+  s.ambient = Real(0.2);
+  s.diffuse = Real(0.7);
+  s.specular = Real(0.3);
+  s.specularPower = Real(20);
 }
 
 Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& table,
@@ -115,11 +117,7 @@ std::vector<float> reference(const std::vector<std::uint8_t>& values, const Stee
   frame.blue = hv::PiecewiseLinear{ { 0.0, 255.0 }, { 0.0, 1.0 } };
   frame.opacity = steep.opacityFunction();
   frame.unitDistance = 1.0;
-  frame.shading.enabled = true;
-  frame.shading.ambient = 0.2;
-  frame.shading.diffuse = 0.7;
-  frame.shading.specular = 0.3;
-  frame.shading.specularPower = 20.0;
+  shade(frame.shading);
   frame.scalarRange[0] = 0.0;
   frame.scalarRange[1] = 255.0;
   frame.stepFraction = 1.0 / 32.0;
