@@ -193,12 +193,13 @@ int TestRefinement(int, char*[])
     HV_CHECK(above.stats.samples == unrefined.stats.samples);
     HV_CHECK(largestDifference(above.rgba, unrefined.rgba) == 0.0f);
     // A finer threshold refines more steps (down to 1/16 of the step), about as accurately
-    // (within 5 %: the sub-steps are shaded at one point each).
+    // (within 5 %: sub-steps shorter than half a step are shaded at one point).
     const Render finer = render(values, table, 1.0f / 64.0f);
-    std::cout << "  threshold 1/64: RMSE " << rmse(finer, truth) << ", samples "
-              << finer.stats.samples << "\n";
+    const double finerError = rmse(finer, truth);
+    std::cout << "  threshold 1/64: RMSE " << finerError << ", samples " << finer.stats.samples
+              << "\n";
     HV_CHECK(finer.stats.samples > refined.stats.samples);
-    HV_CHECK(rmse(finer, truth) < 1.05 * refinedError);
+    HV_CHECK(finerError < 1.05 * refinedError);
   }
   return failures;
 }
