@@ -21,6 +21,7 @@ vtk_module_add_module(HybridVolume::Rendering
   CLASSES vtkHybridVolumeMapper vtkHybridVolumePresets vtkHybridVolumeReference
   PRIVATE_CLASSES vtkHybridVolumeGL vtkHybridVolumeImageDisplay vtkHybridVolumePassOne
     vtkHybridVolumeScene vtkHybridVolumeSlicePass
+  HEADERS vtkHybridVolumeSetMacros.h
   PRIVATE_HEADERS ${shader_headers}
   SOURCES ${shader_sources})
 vtk_module_link(HybridVolume::Rendering PRIVATE HybridVolume::RenderingCore)

@@ -149,6 +149,10 @@
  * Not provided: vtkGPUVolumeRayCastMapper's RenderToImage (GetColorImage, GetDepthImage), masks
  * (SetMaskInput), 2D transfer functions and its per-function range types.
  *
+ * Floating-point settings refuse a value that is not a number (and FinalColorWindow / Level one
+ * that is not finite) with an error, keeping their value (vtkHybridVolumeSetMacros.h); within
+ * that, the bounded ones clamp as vtkSetClampMacro does, infinities to their bounds.
+ *
  * The statistics of the last frame (the paper's Table 1 columns) are available through the
  * GetLast...() methods.
  *
@@ -166,6 +170,7 @@
 #define vtkHybridVolumeMapper_h
 
 #include "hvRenderingModule.h" // For export macro
+#include "vtkHybridVolumeSetMacros.h" // For hvSetClampNumberMacro
 #include "vtkVolumeMapper.h"
 
 #include <memory> // For std::unique_ptr
@@ -192,7 +197,7 @@ public:
    * Distance between samples along a ray, in world units. 0 (the default) picks half the
    * smallest voxel spacing in world space, as in the paper.
    */
-  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  hvSetClampNumberMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -207,7 +212,7 @@ public:
    * default) is twice the still frame's distance (vtkFixedPointVolumeRayCastMapper's default is
    * 2, twice its default SampleDistance of 1).
    */
-  vtkSetClampMacro(InteractiveSampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  hvSetClampNumberMacro(InteractiveSampleDistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(InteractiveSampleDistance, double);
   ///@}
 
@@ -235,7 +240,7 @@ public:
    * work at that resolution too. 1 (the default): one ray per pixel, the image drawn texel for
    * pixel; 2: a quarter of the rays; 0.5: four rays per pixel, averaged. In [0.1, 100].
    */
-  vtkSetClampMacro(ImageSampleDistance, double, 0.1, 100.0);
+  hvSetClampNumberMacro(ImageSampleDistance, double, 0.1, 100.0);
   vtkGetMacro(ImageSampleDistance, double);
   ///@}
 
@@ -245,9 +250,9 @@ public:
    * default [1, 10] as in VTK's ray casters; each in [0.1, 100]. Where the minimum exceeds the
    * maximum, the maximum wins.
    */
-  vtkSetClampMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
+  hvSetClampNumberMacro(MinimumImageSampleDistance, double, 0.1, 100.0);
   vtkGetMacro(MinimumImageSampleDistance, double);
-  vtkSetClampMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
+  hvSetClampNumberMacro(MaximumImageSampleDistance, double, 0.1, 100.0);
   vtkGetMacro(MaximumImageSampleDistance, double);
   ///@}
 
@@ -325,9 +330,9 @@ public:
    * ray-cast image is handed to the window (GetLastImage is before it); a window of magnitude
    * below 1e-5 counts as +-1e-5. The interactive preview (pass 1's slices) is drawn unadjusted.
    */
-  vtkSetMacro(FinalColorWindow, float);
+  hvSetFiniteMacro(FinalColorWindow, float);
   vtkGetMacro(FinalColorWindow, float);
-  vtkSetMacro(FinalColorLevel, float);
+  hvSetFiniteMacro(FinalColorLevel, float);
   vtkGetMacro(FinalColorLevel, float);
   ///@}
 
@@ -510,7 +515,7 @@ public:
   vtkSetMacro(ViewIndependentSampling, vtkTypeBool);
   vtkGetMacro(ViewIndependentSampling, vtkTypeBool);
   vtkBooleanMacro(ViewIndependentSampling, vtkTypeBool);
-  vtkSetClampMacro(PassOneSampleBound, double, 0.05, 8.0);
+  hvSetClampNumberMacro(PassOneSampleBound, double, 0.05, 8.0);
   vtkGetMacro(PassOneSampleBound, double);
   ///@}
 
@@ -540,7 +545,7 @@ public:
    */
   vtkSetClampMacro(InteractiveMode, int, INTERACTIVE_AUTO, INTERACTIVE_NEVER_PREVIEW);
   vtkGetMacro(InteractiveMode, int);
-  vtkSetClampMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
+  hvSetClampNumberMacro(InteractiveUpdateRate, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(InteractiveUpdateRate, double);
   ///@}
 
@@ -592,7 +597,7 @@ public:
    * zero opacity is skipped, and the skipping is lossless; above 0 it is lossy by request.
    * Composite and additive modes only (see the class description).
    */
-  vtkSetClampMacro(AlphaTestThreshold, double, 0.0, 1.0);
+  hvSetClampNumberMacro(AlphaTestThreshold, double, 0.0, 1.0);
   vtkGetMacro(AlphaTestThreshold, double);
   ///@}
 
@@ -617,7 +622,7 @@ public:
    * up to 5% of the light out, and more of it the finer the step, so that the error grew as the
    * step shrank). 1 turns early ray termination off.
    */
-  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  hvSetClampNumberMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
   ///@}
 
@@ -632,7 +637,7 @@ public:
    * TailOpacity). In [0, 1], default 1/16; 0 turns refinement off (one sample per step, as in
    * the paper).
    */
-  vtkSetClampMacro(RefinementThreshold, double, 0.0, 1.0);
+  hvSetClampNumberMacro(RefinementThreshold, double, 0.0, 1.0);
   vtkGetMacro(RefinementThreshold, double);
   ///@}
 
@@ -669,7 +674,7 @@ public:
    * tail (as is a value that is not a number). Applies to one-component composite rendering
    * (not to multi-component volumes).
    */
-  vtkSetClampMacro(TailOpacity, double, 0.0, 1.0);
+  hvSetClampNumberMacro(TailOpacity, double, 0.0, 1.0);
   vtkGetMacro(TailOpacity, double);
   ///@}
 

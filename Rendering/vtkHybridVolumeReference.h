@@ -28,6 +28,7 @@
 #define vtkHybridVolumeReference_h
 
 #include "hvRenderingModule.h" // For export macro
+#include "vtkHybridVolumeSetMacros.h" // For hvSetClampNumberMacro
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For the output
 
@@ -47,7 +48,7 @@ public:
    * The step as a fraction of the smallest voxel spacing in world space (default 1/16, the
    * optical model's; 1/64 where a figure needs the extra digit).
    */
-  vtkSetClampMacro(StepFraction, double, 1e-4, 1.0);
+  hvSetClampNumberMacro(StepFraction, double, 1e-4, 1.0);
   vtkGetMacro(StepFraction, double);
   ///@}
 

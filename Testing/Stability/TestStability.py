@@ -7,10 +7,13 @@ import sys
 import time
 
 import numpy as np
+from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonMath import vtkMatrix3x3
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
-from stability_scene import Checks, Scene, as_float, image_from_array, psnr, read
+from hybridvolume import vtkHybridVolumeReference
+from stability_scene import (Checks, Scene, _message_observer, as_float, image_from_array, psnr,
+                             read)
 
 checks = Checks()
 check = checks.check
@@ -394,6 +397,68 @@ def group_thin():
                           step_fraction=1.0 / 128.0)
 
 
+# --- settings that are not numbers ------------------------------------------------------------
+def group_settings():
+    """A floating-point setting given NaN (or, where it has no bounds, an infinity) is an error
+    and keeps its value: the frame is the one before, bit for bit. (vtkSetClampMacro would store
+    NaN, which the renderer read as another setting: a refinement threshold of NaN switched
+    refinement off, an early-termination opacity of NaN stopped every ray at once, a colour
+    window of NaN blanked the image, all without a message.) Infinities keep vtkSetClampMacro's
+    meaning: clamped to the bounds."""
+    nan, inf = float("nan"), float("inf")
+    # (setting, a valid value other than the default, the values refused)
+    cases = (("SampleDistance", 0.7, (nan,)),
+             ("InteractiveSampleDistance", 1.5, (nan,)),
+             ("ImageSampleDistance", 1.0, (nan,)),
+             ("MinimumImageSampleDistance", 1.5, (nan,)),
+             ("MaximumImageSampleDistance", 8.0, (nan,)),
+             ("PassOneSampleBound", 0.7, (nan,)),
+             ("InteractiveUpdateRate", 2.0, (nan,)),
+             ("AlphaTestThreshold", 0.01, (nan,)),
+             ("EarlyRayTerminationOpacity", 0.9, (nan,)),
+             ("RefinementThreshold", 1.0 / 24.0, (nan,)),
+             ("TailOpacity", 0.9, (nan,)),
+             ("FinalColorWindow", 0.8, (nan, inf, -inf)),
+             ("FinalColorLevel", 0.45, (nan, inf, -inf)))
+    for name, value, refused in cases:
+        scene = Scene(size=64)
+        scene.set_input(engine_piece())
+        scene.transfer_function("steep")
+        scene.oblique()
+        setter = getattr(scene.mapper, "Set" + name)
+        getter = getattr(scene.mapper, "Get" + name)
+        setter(value)
+        kept = getter()
+        before = scene.render()
+        for bad in refused:
+            errors = len(scene.errors)
+            mtime = scene.mapper.GetMTime()
+            setter(bad)
+            after = scene.render()
+            new_errors = scene.errors[errors:]
+            check(getter() == kept and scene.mapper.GetMTime() == mtime and len(new_errors) == 1 and
+                  name in new_errors[0] and np.array_equal(before, after),
+                  "%s = %s: an error (%d), the value kept (%s), the same frame"
+                  % (name, bad, len(new_errors), getter()))
+        if name.startswith("FinalColor"):
+            continue
+        # Infinities are clamped, as vtkSetClampMacro does.
+        setter(inf)
+        high = getter()
+        setter(-inf)
+        low = getter()
+        check(high == getattr(scene.mapper, "Get%sMaxValue" % name)() and
+              low == getattr(scene.mapper, "Get%sMinValue" % name)(),
+              "%s: +-inf clamped to [%g, %g]" % (name, low, high))
+    reference = vtkHybridVolumeReference()
+    errors = []
+    reference.AddObserver(vtkCommand.ErrorEvent, _message_observer(errors))
+    reference.SetStepFraction(0.125)
+    reference.SetStepFraction(nan)
+    check(reference.GetStepFraction() == 0.125 and len(errors) == 1,
+          "reference StepFraction = nan: an error, the value kept (%s)" % reference.GetStepFraction())
+
+
 GROUPS = {
     "nonfinite": group_nonfinite,
     "steps": group_steps,
@@ -402,6 +467,7 @@ GROUPS = {
     "views": group_views,
     "scalars": group_scalars,
     "thin": group_thin,
+    "settings": group_settings,
 }
 
 if __name__ == "__main__":
