@@ -671,7 +671,7 @@ public:
    * samples, so skipping stays lossless). In [0, 1], default 0.95 (the paper's termination
    * opacity): on the benchmark's shaded close-ups at 256x256 0.0-0.5 dB from the image without a
    * tail, for up to 40 % fewer samples where rays go far into semi-transparent material. 1: no
-   * tail (as is a value that is not a number). Applies to one-component composite rendering
+   * tail (a value that is not a number is refused). Applies to one-component composite rendering
    * (not to multi-component volumes).
    */
   hvSetClampNumberMacro(TailOpacity, double, 0.0, 1.0);

@@ -5,6 +5,8 @@
 
 #include "vtkSetGet.h"
 
+#include <cmath> // For std::isnan, std::isfinite
+
 /**
  * vtkSetClampMacro for a floating-point setting, refusing a value that is not a number:
  * vtkSetClampMacro stores NaN (it compares false with both bounds), and the renderer would then
@@ -15,7 +17,7 @@
 #define hvSetClampNumberMacro(name, type, min, max)                                               \
   virtual void Set##name(type _arg)                                                                \
   {                                                                                                \
-    if (_arg != _arg)                                                                              \
+    if (std::isnan(_arg))                                                                          \
     {                                                                                              \
       vtkErrorMacro(<< "Set" #name ": the value is not a number; " #name " stays "               \
                     << this->name << ".");                                                         \
@@ -39,7 +41,7 @@
 #define hvSetFiniteMacro(name, type)                                                               \
   virtual void Set##name(type _arg)                                                                \
   {                                                                                                \
-    if (!(_arg - _arg == _arg - _arg))                                                             \
+    if (!std::isfinite(_arg))                                                                      \
     {                                                                                              \
       vtkErrorMacro(<< "Set" #name ": the value " << _arg << " is not finite; " #name " stays "   \
                     << this->name << ".");                                                         \
