@@ -182,13 +182,19 @@ bool isFinite(const glm::dmat4& m)
 
 namespace
 {
+/// Whether the n numbers from v on are all finite.
+bool allFinite(const double* v, int n)
+{
+  return std::all_of(v, v + n, [](double x) { return std::isfinite(x); });
+}
+
 /// Why the mapper's cropping planes or clipping planes cannot define a kept region, or "".
 std::string findKeptRegionProblem(vtkVolumeMapper* mapper)
 {
   if (mapper->GetCropping())
   {
     const double* planes = mapper->GetCroppingRegionPlanes();
-    if (!std::all_of(planes, planes + 6, [](double p) { return std::isfinite(p); }))
+    if (!allFinite(planes, 6))
     {
       return "the cropping region planes are not finite (vtkVolumeMapper::"
              "SetCroppingRegionPlanes)";
@@ -208,6 +214,79 @@ std::string findKeptRegionProblem(vtkVolumeMapper* mapper)
       s << "clipping plane " << i << " of " << clipping->GetNumberOfItems()
         << " has a zero or non-finite normal or a non-finite origin (vtkPlane::SetNormal, "
            "SetOrigin)";
+      return s.str();
+    }
+  }
+  return std::string();
+}
+}
+
+namespace
+{
+/// The first node of `function` (vtkPiecewiseFunction or vtkColorTransferFunction: its
+/// GetNodeValue fields, `fields` of them) with a field that is not finite, as text; empty where
+/// there is none.
+template <typename Function, int fields>
+std::string nonFiniteNode(Function* function)
+{
+  for (int i = 0; function && i < function->GetSize(); ++i)
+  {
+    double node[fields];
+    function->GetNodeValue(i, node);
+    if (!allFinite(node, fields))
+    {
+      std::ostringstream s;
+      s << "node " << i << " (";
+      for (int f = 0; f < fields; ++f)
+      {
+        s << (f ? ", " : "") << node[f];
+      }
+      s << ")";
+      return s.str();
+    }
+  }
+  return std::string();
+}
+
+/// Numbers of the property's component c that are not finite: the nodes of its transfer
+/// functions, and, where it is shaded, its Phong coefficients. They would reach the image as
+/// some other setting (a NaN opacity node as a different opacity) or as NaN pixels.
+std::string findPropertyNumberProblem(vtkVolumeProperty* property, int c)
+{
+  auto problem = [c](const char* what, const std::string& node)
+  {
+    std::ostringstream s;
+    s << "the property's " << what << " (component " << c << ") has a value that is not finite: "
+      << node;
+    return s.str();
+  };
+  std::string node = nonFiniteNode<vtkPiecewiseFunction, 4>(property->GetScalarOpacity(c));
+  if (!node.empty())
+  {
+    return problem("scalar opacity function", node);
+  }
+  node = property->GetColorChannels(c) == 3
+    ? nonFiniteNode<vtkColorTransferFunction, 6>(property->GetRGBTransferFunction(c))
+    : nonFiniteNode<vtkPiecewiseFunction, 4>(property->GetGrayTransferFunction(c));
+  if (!node.empty())
+  {
+    return problem("color transfer function", node);
+  }
+  node = nonFiniteNode<vtkPiecewiseFunction, 4>(gradientOpacityOf(property, c));
+  if (!node.empty())
+  {
+    return problem("gradient opacity function", node);
+  }
+  if (property->GetShade(c))
+  {
+    const double phong[4] = { property->GetAmbient(c), property->GetDiffuse(c),
+      property->GetSpecular(c), property->GetSpecularPower(c) };
+    if (!allFinite(phong, 4))
+    {
+      std::ostringstream s;
+      s << "the property's Ambient, Diffuse, Specular and SpecularPower (component " << c
+        << ") must be finite where it is shaded; they are " << phong[0] << ", " << phong[1]
+        << ", " << phong[2] << ", " << phong[3];
       return s.str();
     }
   }
@@ -384,6 +463,11 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
     {
       return "the property's ScalarOpacityUnitDistance must be positive and finite";
     }
+    std::string numberProblem = findPropertyNumberProblem(property, c);
+    if (!numberProblem.empty())
+    {
+      return numberProblem;
+    }
   }
   return std::string();
 }
@@ -548,6 +632,46 @@ std::string findViewProblem(vtkRenderer* renderer, vtkVolume* volume)
   {
     return "the vtkVolume's matrix (position, orientation, scale, user matrix) is not finite or "
            "not invertible";
+  }
+  // The lights shade the volume (lightsOf): a number of a light that is on and not finite would
+  // shade it with NaN. (Where no component of the property is shaded, the lights are not used.)
+  vtkVolumeProperty* property = volume->GetProperty();
+  bool shaded = false;
+  for (int c = 0; property && c < VTK_MAX_VRCOMP; ++c)
+  {
+    shaded = shaded || property->GetShade(c);
+  }
+  if (!shaded)
+  {
+    return std::string();
+  }
+  vtkLightCollection* lights = renderer->GetLights();
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  for (int index = 0; vtkLight* light = lights->GetNextLight(it); ++index)
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    // Intensity, colours; position, focal point, cone angle, exponent and attenuation, which a
+    // headlight does not read (its position and focal point are the camera's, checked above).
+    double numbers[18];
+    numbers[0] = light->GetIntensity();
+    light->GetDiffuseColor(numbers + 1);
+    light->GetSpecularColor(numbers + 4);
+    light->GetTransformedPosition(numbers + 7);
+    light->GetTransformedFocalPoint(numbers + 10);
+    numbers[13] = light->GetConeAngle();
+    numbers[14] = light->GetExponent();
+    light->GetAttenuationValues(numbers + 15);
+    if (!allFinite(numbers, light->LightTypeIsHeadlight() ? 7 : 18))
+    {
+      std::ostringstream s;
+      s << "light " << index << " of the renderer has a number that is not finite (intensity, "
+        << "colours, position, focal point, cone angle, exponent or attenuation)";
+      return s.str();
+    }
   }
   return std::string();
 }

@@ -7,6 +7,7 @@ import sys
 import time
 
 import numpy as np
+import vtk
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonMath import vtkMatrix3x3
 from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -450,6 +451,78 @@ def group_settings():
         check(high == getattr(scene.mapper, "Get%sMaxValue" % name)() and
               low == getattr(scene.mapper, "Get%sMinValue" % name)(),
               "%s: +-inf clamped to [%g, %g]" % (name, low, high))
+    # Numbers of the property and of the lights that are not finite: an error naming them (the
+    # volume is not drawn), never NaN pixels or another setting's image (NaN ambient, diffuse or
+    # specular power and a light's NaN intensity drew NaN pixels; a NaN opacity or colour node,
+    # a NaN specular coefficient drew other images, silently); set back, the frame is the one
+    # before, bit for bit.
+    def light(**numbers):
+        def add(scene):
+            added = vtk.vtkLight()
+            added.SetLightTypeToSceneLight()
+            for name, value in numbers.items():
+                getattr(added, "Set" + name)(*value)
+            scene.renderer.AddLight(added)
+            return lambda: scene.renderer.RemoveLight(added)
+        return add
+
+    def setting(get, name, value):
+        def change(scene):
+            target = get(scene)
+            old = getattr(target, "Get" + name)()
+            getattr(target, "Set" + name)(value)
+            return lambda: getattr(target, "Set" + name)(old)
+        return change
+
+    def node(get, value):
+        def change(scene):
+            function = get(scene)
+            if len(value) == 4:
+                function.AddRGBPoint(*value)
+            else:
+                function.AddPoint(*value)
+            return lambda: function.RemovePoint(value[0])
+        return change
+
+    prop = lambda scene: scene.property  # noqa: E731
+    opacity = lambda scene: scene.property.GetScalarOpacity()  # noqa: E731
+    colour = lambda scene: scene.property.GetRGBTransferFunction()  # noqa: E731
+    gradient = lambda scene: scene.property.GetGradientOpacity()  # noqa: E731
+    for label, change, phrase in (
+            ("Ambient NaN", setting(prop, "Ambient", nan), "Ambient, Diffuse"),
+            ("Diffuse NaN", setting(prop, "Diffuse", nan), "Ambient, Diffuse"),
+            ("Specular NaN", setting(prop, "Specular", nan), "Ambient, Diffuse"),
+            ("SpecularPower NaN", setting(prop, "SpecularPower", nan), "Ambient, Diffuse"),
+            ("opacity node NaN", node(opacity, (1234.5, nan)), "scalar opacity function"),
+            ("colour node NaN", node(colour, (1234.5, nan, 0.5, 0.5)), "color transfer function"),
+            ("gradient opacity node NaN", node(gradient, (3.5, nan)), "gradient opacity function"),
+            ("light intensity NaN", light(Intensity=(nan,)), "light"),
+            ("light position NaN", light(Position=(nan, 0.0, 0.0)), "light")):
+        scene = Scene(size=64)
+        scene.set_input(engine_piece())
+        scene.transfer_function("smooth")
+        scene.oblique()
+        before = scene.render()
+        restore = change(scene)
+        scene.render()
+        errors = list(scene.errors)
+        image = scene.float_image()
+        restore()
+        after = scene.render()
+        check(len(errors) == 1 and phrase in errors[0] and (image.size == 0 or np.isfinite(image).all())
+              and np.array_equal(before, after) and len(scene.errors) == 1,
+              "%s: an error (%s), no NaN pixels, the frame back once set back"
+              % (label, errors[0].split("Cannot render: ")[-1].strip()[:90] if errors else "none"))
+    # Unshaded, the Phong coefficients and the lights are not used: no error.
+    scene = Scene(size=64)
+    scene.set_input(engine_piece())
+    scene.transfer_function("smooth", shade=False)
+    scene.oblique()
+    before = scene.render()
+    scene.property.SetAmbient(nan)
+    light(Intensity=(nan,))(scene)
+    check(np.array_equal(before, scene.render()) and not scene.errors,
+          "unshaded: NaN ambient and a NaN light unused, no error, the same frame")
     reference = vtkHybridVolumeReference()
     errors = []
     reference.AddObserver(vtkCommand.ErrorEvent, _message_observer(errors))
