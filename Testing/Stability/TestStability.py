@@ -7,13 +7,13 @@ import sys
 import time
 
 import numpy as np
-import vtk
 from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkCommonMath import vtkMatrix3x3
 from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkRenderingCore import vtkLight
 
 from hybridvolume import vtkHybridVolumeReference
-from stability_scene import (Checks, Scene, _message_observer, as_float, image_from_array, psnr,
+from stability_scene import (Checks, Scene, as_float, image_from_array, message_observer, psnr,
                              read)
 
 checks = Checks()
@@ -407,6 +407,14 @@ def group_settings():
     window of NaN blanked the image, all without a message.) Infinities keep vtkSetClampMacro's
     meaning: clamped to the bounds."""
     nan, inf = float("nan"), float("inf")
+
+    def small_scene(kind, shade=True):
+        scene = Scene(size=64)
+        scene.set_input(engine_piece())
+        scene.transfer_function(kind, shade=shade)
+        scene.oblique()
+        return scene
+
     # (setting, a valid value other than the default, the values refused)
     cases = (("SampleDistance", 0.7, (nan,)),
              ("InteractiveSampleDistance", 1.5, (nan,)),
@@ -422,10 +430,7 @@ def group_settings():
              ("FinalColorWindow", 0.8, (nan, inf, -inf)),
              ("FinalColorLevel", 0.45, (nan, inf, -inf)))
     for name, value, refused in cases:
-        scene = Scene(size=64)
-        scene.set_input(engine_piece())
-        scene.transfer_function("steep")
-        scene.oblique()
+        scene = small_scene("steep")
         setter = getattr(scene.mapper, "Set" + name)
         getter = getattr(scene.mapper, "Get" + name)
         setter(value)
@@ -458,7 +463,7 @@ def group_settings():
     # before, bit for bit.
     def light(**numbers):
         def add(scene):
-            added = vtk.vtkLight()
+            added = vtkLight()
             added.SetLightTypeToSceneLight()
             for name, value in numbers.items():
                 getattr(added, "Set" + name)(*value)
@@ -498,10 +503,7 @@ def group_settings():
             ("gradient opacity node NaN", node(gradient, (3.5, nan)), "gradient opacity function"),
             ("light intensity NaN", light(Intensity=(nan,)), "light"),
             ("light position NaN", light(Position=(nan, 0.0, 0.0)), "light")):
-        scene = Scene(size=64)
-        scene.set_input(engine_piece())
-        scene.transfer_function("smooth")
-        scene.oblique()
+        scene = small_scene("smooth")
         before = scene.render()
         restore = change(scene)
         scene.render()
@@ -509,15 +511,13 @@ def group_settings():
         image = scene.float_image()
         restore()
         after = scene.render()
-        check(len(errors) == 1 and phrase in errors[0] and (image.size == 0 or np.isfinite(image).all())
-              and np.array_equal(before, after) and len(scene.errors) == 1,
+        finite = image.size == 0 or np.isfinite(image).all()
+        check(len(errors) == 1 and phrase in errors[0] and finite and
+              np.array_equal(before, after) and len(scene.errors) == 1,
               "%s: an error (%s), no NaN pixels, the frame back once set back"
               % (label, errors[0].split("Cannot render: ")[-1].strip()[:90] if errors else "none"))
     # Unshaded, the Phong coefficients and the lights are not used: no error.
-    scene = Scene(size=64)
-    scene.set_input(engine_piece())
-    scene.transfer_function("smooth", shade=False)
-    scene.oblique()
+    scene = small_scene("smooth", shade=False)
     before = scene.render()
     scene.property.SetAmbient(nan)
     light(Intensity=(nan,))(scene)
@@ -525,11 +525,12 @@ def group_settings():
           "unshaded: NaN ambient and a NaN light unused, no error, the same frame")
     reference = vtkHybridVolumeReference()
     errors = []
-    reference.AddObserver(vtkCommand.ErrorEvent, _message_observer(errors))
+    reference.AddObserver(vtkCommand.ErrorEvent, message_observer(errors))
     reference.SetStepFraction(0.125)
     reference.SetStepFraction(nan)
     check(reference.GetStepFraction() == 0.125 and len(errors) == 1,
-          "reference StepFraction = nan: an error, the value kept (%s)" % reference.GetStepFraction())
+          "reference StepFraction = nan: an error, the value kept (%s)"
+          % reference.GetStepFraction())
 
 
 GROUPS = {

@@ -69,7 +69,8 @@ def as_float(image, scale=1.0):
     return out
 
 
-def _message_observer(store):
+def message_observer(store):
+    """A VTK observer that appends each event's message (error or warning text) to `store`."""
     @calldata_type(VTK_STRING)
     def callback(obj, event, message):
         store.append(message)
@@ -98,8 +99,8 @@ class Scene:
         self.window.AddRenderer(self.renderer)
         self.errors = []
         self.warnings = []
-        self.mapper.AddObserver(vtkCommand.ErrorEvent, _message_observer(self.errors))
-        self.mapper.AddObserver(vtkCommand.WarningEvent, _message_observer(self.warnings))
+        self.mapper.AddObserver(vtkCommand.ErrorEvent, message_observer(self.errors))
+        self.mapper.AddObserver(vtkCommand.WarningEvent, message_observer(self.warnings))
 
     def set_input(self, image):
         self.image = image
