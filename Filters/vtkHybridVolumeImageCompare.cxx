@@ -58,6 +58,24 @@ vtkHybridVolumeImageCompare::vtkHybridVolumeImageCompare()
 }
 
 //------------------------------------------------------------------------------
+void vtkHybridVolumeImageCompare::SetBadPixelThreshold(double threshold)
+{
+  if (std::isnan(threshold))
+  {
+    vtkErrorMacro(<< "SetBadPixelThreshold: the value is not a number; BadPixelThreshold stays "
+                  << this->BadPixelThreshold << ".");
+    return;
+  }
+  const double clamped = std::min(std::max(threshold, this->GetBadPixelThresholdMinValue()),
+    this->GetBadPixelThresholdMaxValue());
+  if (this->BadPixelThreshold != clamped)
+  {
+    this->BadPixelThreshold = clamped;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
 int vtkHybridVolumeImageCompare::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");

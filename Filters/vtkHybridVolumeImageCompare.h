@@ -40,8 +40,13 @@ public:
   ///@}
 
   ///@{
-  /// Threshold of a bad pixel, in 1/255 steps (default 2, the optical model's).
-  vtkSetClampMacro(BadPixelThreshold, double, 0.0, 255.0);
+  /// Threshold of a bad pixel, in 1/255 steps (default 2, the optical model's), clamped to
+  /// [0, 255] as vtkSetClampMacro does (infinities included). A value that is not a number is an
+  /// error and the threshold keeps its value (vtkSetClampMacro would store NaN, and no pixel would
+  /// then count as bad).
+  virtual void SetBadPixelThreshold(double threshold);
+  double GetBadPixelThresholdMinValue() { return 0.0; }
+  double GetBadPixelThresholdMaxValue() { return 255.0; }
   vtkGetMacro(BadPixelThreshold, double);
   ///@}
 

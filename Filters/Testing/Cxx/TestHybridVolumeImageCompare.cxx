@@ -1,5 +1,6 @@
 // vtkHybridVolumeImageCompare on images with known differences: one pixel off by 51/255 in one
-// channel, mixed unsigned char / float inputs, identical images, and the errors for bad input.
+// channel, mixed unsigned char / float inputs, identical images, the errors for bad input, and
+// the bad-pixel threshold's refusal of NaN.
 #include "vtkHybridVolumeImageCompare.h"
 
 #include "vtkCommand.h"
@@ -129,5 +130,41 @@ int TestHybridVolumeImageCompare(int, char*[])
   compare->Update();
   expect(errors->Count > 0 && errors->Last.find("unsigned short") != std::string::npos,
     "unsigned short scalars: error");
+
+  // The threshold (a filter of its own: the bad inputs above left an update extent behind): NaN
+  // is refused (one error naming it, the threshold and the result unchanged); infinities clamp to
+  // the bounds. Uniform offset 0.1 (25.5/255 in every channel) again.
+  vtkNew<vtkHybridVolumeImageCompare> thresholds;
+  vtkNew<ErrorCounter> thresholdErrors;
+  thresholds->AddObserver(vtkCommand::ErrorEvent, thresholdErrors);
+  thresholds->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, thresholdErrors);
+  thresholds->SetInputData(0, grey);
+  thresholds->SetInputData(1, white32);
+  thresholds->SetBadPixelThreshold(20.0);
+  thresholds->Update();
+  expect(thresholds->GetBadPixelFraction() == 1.0, "threshold 20/255: every pixel off by 25.5 is bad");
+  const vtkMTimeType before = thresholds->GetMTime();
+  thresholds->SetBadPixelThreshold(std::numeric_limits<double>::quiet_NaN());
+  expect(thresholdErrors->Count == 1 &&
+      thresholdErrors->Last.find("SetBadPixelThreshold") != std::string::npos &&
+      thresholdErrors->Last.find("not a number") != std::string::npos,
+    "NaN threshold: one error naming the setting");
+  expect(thresholds->GetBadPixelThreshold() == 20.0 && thresholds->GetMTime() == before,
+    "NaN threshold: the threshold and the MTime unchanged");
+  thresholds->Update();
+  expect(thresholds->GetBadPixelFraction() == 1.0, "NaN threshold: the same bad-pixel fraction");
+  thresholds->SetBadPixelThreshold(-std::numeric_limits<double>::infinity());
+  expect(thresholds->GetBadPixelThreshold() == thresholds->GetBadPixelThresholdMinValue(),
+    "-inf threshold: clamped to 0");
+  thresholds->SetBadPixelThreshold(40.0);
+  thresholds->Update();
+  expect(thresholds->GetBadPixelFraction() == 0.0, "threshold 40/255: no pixel off by 25.5 is bad");
+  thresholds->SetBadPixelThreshold(std::numeric_limits<double>::infinity());
+  expect(thresholds->GetBadPixelThreshold() == thresholds->GetBadPixelThresholdMaxValue() &&
+      thresholds->GetBadPixelThresholdMaxValue() == 255.0,
+    "+inf threshold: clamped to 255");
+  thresholds->Update();
+  expect(thresholds->GetBadPixelFraction() == 0.0, "threshold 255/255: no bad pixel");
+  expect(thresholdErrors->Count == 1, "infinite thresholds: no error");
   return failures == 0 ? 0 : 1;
 }
