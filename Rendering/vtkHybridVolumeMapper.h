@@ -737,7 +737,12 @@ public:
   /**
    * Statistics of the last frame. Times in seconds: pass 1 rendering (the paper's TexRnd), read
    * back of the depths (ZbOps, which includes reading the scene's depth), ray casting (RayCast),
-   * drawing the image into the window (Display) and the whole Render call (Total).
+   * drawing the image into the window (Display) and the whole Render call (Total). Display is the
+   * time of the OpenGL calls that hand the image back (texture upload, one quad); the OpenGL
+   * implementation may draw the quad after Render returns: with Mesa's llvmpipe at 512x512 the
+   * draw completes 2-3 ms later, inside the window's frame but not in Display or Total (a
+   * glFinish after the draw measured 2.5-3.0 ms for Display). Pass 1 ends with its read-back, so
+   * TexRnd and ZbOps include all of its drawing.
    */
   vtkGetMacro(LastPassOneTime, double);
   vtkGetMacro(LastReadBackTime, double);

@@ -170,7 +170,10 @@ def table1_section(report):
                "oracle: all samples over the oracle's (comparable across pass-1 modes, which "
                "cast different numbers of rays). Times in seconds; *frame*: the median still "
                "frame around Render(); the peers' columns are their median still frames at the "
-               "same step. Chart: `passes.png`.\n\n" % (view, voxels, size, size))
+               "same step. *Display* is the time of the OpenGL calls of the hand-back: llvmpipe "
+               "draws its quad after the mapper returns (2-3 ms at 512x512, measured with a "
+               "glFinish), which *frame* holds and *Total* does not. Chart: `passes.png`.\n\n"
+               % (view, voxels, size, size))
     peers = analysis.peers_run(report)
     headline_rows = []
     for run in selected:
@@ -209,7 +212,9 @@ def shares_section(report):
     if not rows:
         return ""
     return ("## Pass shares of our frame (%s, %g voxel)\n\nEach pass's time over the mapper's "
-            "whole Render call (GetLastTotalTime); the rest is set-up and bookkeeping.\n\n" % (
+            "whole Render call (GetLastTotalTime); the rest is set-up and bookkeeping. The quad "
+            "of the hand-back, which llvmpipe draws after the call returns, is not counted "
+            "(see Table 1).\n\n" % (
                 HEADLINE_RENDERER, analysis.table1_distance(report)) +
             markdown_table(["case", "TexRnd (pass 1)", "ZbOps (read-back)", "RayCast (pass 2)",
                             "Display", "Total s"], rows))
