@@ -68,7 +68,9 @@
  * not overlap). For independent components pass 1's brick faces bound the bricks where any
  * component is visible (lossless; the CullingFunction and AlphaTestThreshold apply to
  * one-component data only); pass 2 leaps over the bricks where every component is invisible
- * (lossless too) and does no step refinement;
+ * (lossless too), bisects a step where any component's opacity changes sharply across it
+ * (RefinementThreshold) and weighs each step by its self-attenuation as for one component
+ * (ShadingPointsPerStep), but has no tail (TailOpacity);
  * SCALAR_SLICES bounds are not used (they know component 0 only) and the preview shows
  * component 0.
  *
@@ -634,8 +636,9 @@ public:
    * by more than this times its length, down to 1/16 of the step. A steep transfer function
    * crossing the ray is located to a fraction of the step in about one sample per halving; the
    * transparent or level parts either side of it are one sub-step each. Not in the tail (see
-   * TailOpacity). In [0, 1], default 1/16; 0 turns refinement off (one sample per step, as in
-   * the paper).
+   * TailOpacity). Independent components: a step is bisected while any component's opacity
+   * (its own table) changes so across it. In [0, 1], default 1/16; 0 turns refinement off (one
+   * sample per step, as in the paper).
    */
   hvSetClampNumberMacro(RefinementThreshold, double, 0.0, 1.0);
   vtkGetMacro(RefinementThreshold, double);
@@ -652,9 +655,9 @@ public:
    * middle and the two Gauss-Legendre points for a transparent step, moving to the front as its
    * opacity grows; a colour that changes along the step is weighted the same way. It also
    * applies to the gradient opacity and to dependent colour components; independent components
-   * are shaded at each step's middle or Gauss-Legendre points (over each one's own gradient),
-   * with each step's mean colour. The sub-steps of a refined step (see RefinementThreshold)
-   * shorter than half the step are shaded at one point.
+   * are shaded likewise (each over its own gradient) at the points of the step's whole optical
+   * depth, every component's light being seen through all of them. The sub-steps of a refined
+   * step (see RefinementThreshold) shorter than half the step are shaded at one point.
    */
   vtkSetClampMacro(ShadingPointsPerStep, int, 1, 2);
   vtkGetMacro(ShadingPointsPerStep, int);

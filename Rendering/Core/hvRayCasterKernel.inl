@@ -7,6 +7,48 @@ constexpr int TileSize = 16;
 /// A refined step is halved at most this often (RayCastFrame::refinementThreshold): 1/16 of it.
 constexpr int MaxRefinementDepth = 4;
 
+/**
+ * Bisection of a step from point a (sample parameter ma) to b (mb), as the composite rays refine
+ * a step across which the opacity changes sharply: a part whose ends are sharp(from, to, width)
+ * (width in steps) is halved, down to 1/2^MaxRefinementDepth of the step, the middle's point
+ * from classify(m); every other part is integrate(from, to, mFrom, mTo, depth), in order along
+ * the ray, while go(). A surface is located in about one sample per halving, and the parts on
+ * either side of it, transparent or level, are one sub-step each.
+ */
+template <typename Point, typename Sharp, typename Classify, typename Integrate, typename Go>
+HV_ALWAYS_INLINE inline void bisectStep(const Point& a, double ma, const Point& b, double mb,
+  Sharp&& sharp, Classify&& classify, Integrate&& integrate, Go&& go)
+{
+  struct Part
+  {
+    Point to;   // the end of the part
+    double mTo; // its sample parameter
+    int depth;  // halvings from the whole step
+  };
+  // The parts still to integrate, the next one on top: at most one per depth, and the step.
+  Part pending[MaxRefinementDepth + 1];
+  int top = 0;
+  pending[top++] = Part{ b, mb, 0 };
+  Point from = a;
+  double mFrom = ma;
+  while (top > 0 && go())
+  {
+    Part& part = pending[top - 1];
+    const double width = part.mTo - mFrom;
+    if (part.depth < MaxRefinementDepth && sharp(from, part.to, width))
+    {
+      const double mMiddle = mFrom + 0.5 * width;
+      const int depth = ++part.depth; // (the second half's depth)
+      pending[top++] = Part{ classify(mMiddle), mMiddle, depth };
+      continue;
+    }
+    integrate(from, part.to, mFrom, part.mTo, part.depth);
+    from = part.to;
+    mFrom = part.mTo;
+    --top;
+  }
+}
+
 /// The part of one ray that pass 2 traverses, as world distances along the ray.
 struct Segment
 {
@@ -1384,45 +1426,28 @@ public:
         finite ? std::abs(table.opacity(b.x) - table.opacity(a.x)) * float(span) : 0.0f;
       if (refinement > 0.0f && change > refinement && acc.alpha < tail2)
       {
-        // Bisection: the step is halved where the opacities of its ends differ by more than
-        // the threshold (times the part's length, as for the step), each half again, down to
-        // 1/16 of the step; a part whose ends differ less is one sub-step, shaded at two points
-        // where it is half the step or more (as a whole step is), at one where it is shorter.
-        // A surface is located in a few samples (about one per halving), and the parts on
-        // either side of it, transparent or level, are one sub-step each.
-        struct Part
-        {
-          Point to;     // the end of the part
-          double mTo;   // its sample parameter
-          int depth;    // halvings from the whole step
-        };
-        // The parts still to integrate, the next one on top: at most one per depth, and the step.
-        Part pending[MaxRefinementDepth + 1];
-        int top = 0;
-        pending[top++] = Part{ b, mb, 0 };
-        Point from = a;
-        double mFrom = ma;
-        while (top > 0 && acc.alpha < termination)
-        {
-          Part& part = pending[top - 1];
-          const double width = part.mTo - mFrom;
-          if (part.depth < MaxRefinementDepth && from.x >= 0.0f && part.to.x >= 0.0f &&
-            std::abs(table.opacity(part.to.x) - table.opacity(from.x)) * float(width) > refinement)
+        // Bisection (bisectStep): a part whose ends' opacities differ by more than the
+        // threshold (times its length, as for the step) is halved; a part whose ends differ
+        // less is one sub-step, shaded at two points where it is half the step or more (as a
+        // whole step is), at one where it is shorter.
+        bisectStep(
+          a, ma, b, mb,
+          [&](const Point& from, const Point& to, double width)
           {
-            const double mMiddle = mFrom + 0.5 * width;
-            const int depth = ++part.depth; // (the second half's depth)
-            pending[top++] = Part{ classify(mMiddle), mMiddle, depth };
-            continue;
-          }
-          if (!empty(from, part.to))
+            return from.x >= 0.0f && to.x >= 0.0f &&
+              std::abs(table.opacity(to.x) - table.opacity(from.x)) * float(width) > refinement;
+          },
+          classify,
+          [&](const Point& from, const Point& to, double mFrom, double mTo, int depth)
           {
-            add(from, part.to, step * width, ShadingSpan{ mFrom + 0.5 * width, 0.5 * width },
-              part.depth <= 1, m);
-          }
-          from = part.to;
-          mFrom = part.mTo;
-          --top;
-        }
+            if (!empty(from, to))
+            {
+              const double width = mTo - mFrom;
+              add(from, to, step * width, ShadingSpan{ mFrom + 0.5 * width, 0.5 * width },
+                depth <= 1, m);
+            }
+          },
+          [&] { return acc.alpha < termination; });
       }
       else
       {
@@ -2121,10 +2146,11 @@ public:
   }
 
   /**
-   * Independent components: steps between samples as castRay takes them (no leaping, no
-   * refinement), each pre-integrated per component and shaded with that component's gradient
-   * and shading; the step's extinction is the weighted sum of the components' (-ln(1 - alpha)),
-   * its colour the extinction-weighted mean of theirs.
+   * Independent components: steps between samples as castRay takes them, each pre-integrated
+   * per component and shaded with that component's gradient and shading; the step's extinction
+   * is the weighted sum of the components' (-ln(1 - alpha)), its colour the extinction-weighted
+   * mean of theirs. A step across which any component's opacity changes sharply is bisected as
+   * castRay bisects one (refinementThreshold, each component's own table; no tail here).
    */
   template <typename T>
   void castComponentsRay(const Ray& ray, const glm::dvec3& origin, const glm::dvec3& direction,
@@ -2170,19 +2196,21 @@ public:
     Accumulator acc;
     long long firstVisible = -1;
     const PieceSteps* piecesSteps = nullptr;
-    auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
+    // One step or sub-step from point a (at sample parameter ma) to b (at mb). A whole step is
+    // shaded over its span (PieceSteps::shadingSpan), a sub-step of a refined one (`part`) over
+    // itself, at two points only where `pair` (as castRay's sub-steps).
+    const StepQuadrature& quadrature = StepQuadrature::instance();
+    auto integratePart = [&](const Point& a, const Point& b, double ma, double mb, long m,
+                           bool part, bool pair)
     {
       const double length = step * (mb - ma);
-      // Shaded at its middle, or at its two Gauss-Legendre points (the whole ray's step where a
-      // seam cuts it), with each component's mean colour: castRay's weighing by the step's
-      // self-attenuation (StepNodes) is not done here (the components' nodes would differ).
-      const ShadingSpan span = piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.5 * (mb - ma));
-      const bool two = this->Frame.shadingPoints == 2 && span.half > 0.0;
-      const double offset = two ? span.half * 0.57735026918962576 : 0.0; // 1 / sqrt(3)
-      const glm::vec3 p = position(span.middle - offset);
-      const glm::vec3 q = two ? position(span.middle + offset) : p;
-      double extinction = 0.0;
-      glm::dvec3 emission(0.0);
+      // Each component pre-integrated first: its opacity, optical depth and mean colour.
+      glm::vec4 classifiedOf[4];
+      double stepLengthOf[4];
+      bool visibleOf[4] = { false, false, false, false };
+      // The step's optical depth (the components' weighted depths, those with both ends finite).
+      double depth = 0.0;
+      bool anyVisible = false;
       for (int c = 0; c < count; ++c)
       {
         const TransferTable& table = *this->Frame.componentTables[c];
@@ -2194,7 +2222,16 @@ public:
           {
             continue; // transparent between the two values
           }
-          classified = table.integrate(a.x[c], b.x[c], a.e[c], b.e[c], length);
+          float alpha = 0.0f;
+          double componentDepth = 0.0;
+          if (!table.integrateOpacity(a.x[c], b.x[c], a.e[c], b.e[c], length, alpha,
+                componentDepth) ||
+            !(alpha > 0.0f))
+          {
+            continue;
+          }
+          classified = glm::vec4(table.meanColor(a.x[c], b.x[c], a.e[c], b.e[c]), alpha);
+          depth += this->Frame.componentWeights[c] * componentDepth;
         }
         else if (a.x[c] >= 0.0f || b.x[c] >= 0.0f)
         {
@@ -2208,6 +2245,56 @@ public:
         {
           continue;
         }
+        classifiedOf[c] = classified;
+        stepLengthOf[c] = stepLength;
+        visibleOf[c] = true;
+        anyVisible = true;
+      }
+      if (!anyVisible)
+      {
+        return;
+      }
+      // Weighed by the step's self-attenuation as castRay weighs it (StepNodes of the step's
+      // whole depth, every component's light seen through all of them): each component's colour
+      // shifted towards its front value, and the step shaded at the rule's nodes (its middle, or
+      // its two points with their weights; the whole ray's step where a seam cuts it).
+      const ShadingSpan span = part
+        ? ShadingSpan{ 0.5 * (ma + mb), 0.5 * (mb - ma) }
+        : piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.5 * (mb - ma));
+      StepNodes nodes;
+      if (depth * span.scale >= StepQuadrature::Negligible)
+      {
+        nodes = quadrature(depth);
+        for (int c = 0; c < count; ++c)
+        {
+          if (visibleOf[c] && a.x[c] >= 0.0f && b.x[c] >= 0.0f)
+          {
+            classifiedOf[c] = glm::vec4(this->Frame.componentTables[c]->shiftedColor(a.x[c],
+                                          b.x[c], glm::vec3(classifiedOf[c]), nodes.mean - 0.5f),
+              classifiedOf[c].a);
+          }
+        }
+        if (span.scale != 1.0)
+        {
+          nodes = quadrature(depth * span.scale);
+        }
+      }
+      const bool two = this->Frame.shadingPoints == 2 && pair && span.half > 0.0;
+      const double front = span.middle - span.half;
+      const double width = 2.0 * span.half;
+      const glm::vec3 p = position(front + width * (two ? nodes.front : nodes.mean));
+      const glm::vec3 q = two ? position(front + width * nodes.back) : p;
+      const float w = nodes.frontWeight;
+      double extinction = 0.0;
+      glm::dvec3 emission(0.0);
+      for (int c = 0; c < count; ++c)
+      {
+        if (!visibleOf[c])
+        {
+          continue;
+        }
+        glm::vec4 classified = classifiedOf[c];
+        const double stepLength = stepLengthOf[c];
         const SampledFunction* gradientOpacity = this->Frame.componentGradientOpacity[c];
         const ShadingParameters& shading = this->ComponentShading[c];
         glm::vec3 g(0.0f);
@@ -2231,9 +2318,8 @@ public:
           // As castRay's gradient opacity, over this component's own gradient.
           const float scale = this->ComponentGradientScale[c];
           const float factor = two
-            ? 0.5f *
-              (gradientOpacityFactor(*gradientOpacity, g, scale) +
-                gradientOpacityFactor(*gradientOpacity, h, scale))
+            ? w * gradientOpacityFactor(*gradientOpacity, g, scale) +
+              (1.0f - w) * gradientOpacityFactor(*gradientOpacity, h, scale)
             : gradientOpacityFactor(*gradientOpacity, g, scale);
           classified.a = scaleStepOpacity(
             classified.a, factor, stepLength, this->Frame.componentUnitDistance[c]);
@@ -2245,9 +2331,8 @@ public:
         glm::vec3 color(classified);
         if (shading.enabled)
         {
-          color = two ? 0.5f *
-              (this->shade(color, g, p, worldDirection, shading) +
-                this->shade(color, h, q, worldDirection, shading))
+          color = two ? w * this->shade(color, g, p, worldDirection, shading) +
+              (1.0f - w) * this->shade(color, h, q, worldDirection, shading)
                       : this->shade(color, g, p, worldDirection, shading);
         }
         const double tau = this->Frame.componentWeights[c] *
@@ -2264,6 +2349,39 @@ public:
       firstVisible = firstVisible < 0 ? m : firstVisible;
     };
     const float termination = this->Frame.earlyTerminationOpacity;
+    const float refinement = this->Frame.refinementThreshold;
+    // Whether some component's opacity differs between a and b (both finite for it) by more than
+    // the refinement threshold times `width` (in steps).
+    auto sharp = [&](const Point& a, const Point& b, double width)
+    {
+      for (int c = 0; c < count; ++c)
+      {
+        if (a.x[c] >= 0.0f && b.x[c] >= 0.0f &&
+          std::abs(this->Frame.componentTables[c]->opacity(b.x[c]) -
+            this->Frame.componentTables[c]->opacity(a.x[c])) * float(width) >
+            refinement)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    // A step between samples: whole, or bisected where sharp() (castRay's integrateVisible:
+    // halved, each half again while its ends stay sharp, down to 1/16 of the step; parts of half
+    // the step or more shaded at two points, shorter ones at one).
+    auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
+    {
+      if (!(refinement > 0.0f) || !sharp(a, b, mb - ma))
+      {
+        integratePart(a, b, ma, mb, m, false, true);
+        return;
+      }
+      bisectStep(
+        a, ma, b, mb, sharp, [&](double mMiddle) { return classify(mMiddle); },
+        [&](const Point& from, const Point& to, double mFrom, double mTo, int depth)
+        { integratePart(from, to, mFrom, mTo, m, true, depth <= 1); },
+        [&] { return acc.alpha < termination; });
+    };
     // Empty-space leaping: where sample m lies in a brick that is invisible for every
     // component, every step between two of the brick's samples is transparent for each (their
     // values lie in its ranges): the ray lands on the brick's last sample. Positions come from

@@ -225,6 +225,43 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
   {
     ++failures;
   }
+
+  // Steep opacities (each component's rising from 0 to 0.9 over 4 of its values; the ball shaded):
+  // surfaces inside the steps, which are bisected as one component's are (RefinementThreshold)
+  // and weighed by their self-attenuation. Against the reference, with refinement (the default)
+  // and without (threshold 0, one sample per step): clearly closer with; skipping lossless.
+  for (int c = 0; c < 2; ++c)
+  {
+    setComponent(property, c, 1.0, c == 0);
+    vtkNew<vtkPiecewiseFunction> steep;
+    steep->AddPoint(0.0, 0.0);
+    steep->AddPoint(c == 0 ? 98.0 : 118.0, 0.0);
+    steep->AddPoint(c == 0 ? 102.0 : 122.0, 0.9);
+    steep->AddPoint(255.0, 0.9);
+    property->SetScalarOpacity(c, steep);
+  }
+  vtkNew<vtkShortArray> steepValues;
+  vtkSmartPointer<vtkImageData> steepPair = makeImage(steepValues, { ball, ring });
+  const double threshold = mapper->GetRefinementThreshold();
+  double refined = 0.0;
+  render(steepPair, refined);
+  const vtkIdType refinedSamples = mapper->GetLastSamples();
+  hvtest::BoundedAndFull steepFrames;
+  hvtest::renderBoundedAndFull(window, mapper, steepFrames);
+  mapper->SetRefinementThreshold(0.0);
+  double unrefined = 0.0;
+  render(steepPair, unrefined);
+  const vtkIdType unrefinedSamples = mapper->GetLastSamples();
+  mapper->SetRefinementThreshold(threshold);
+  std::cout << "steep components: " << refined << " dB against the reference bisected ("
+            << refinedSamples << " samples), " << unrefined << " dB one sample per step ("
+            << unrefinedSamples << "), skipping "
+            << (steepFrames.identical() ? "lossless" : "NOT LOSSLESS") << "\n";
+  if (refined < 40.0 || !(refined >= unrefined + 4.0) || !(refinedSamples > unrefinedSamples) ||
+    !steepFrames.identical())
+  {
+    ++failures;
+  }
   volume->SetProperty(saved);
   return failures;
 }
