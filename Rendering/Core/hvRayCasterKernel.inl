@@ -2178,6 +2178,7 @@ public:
     {
       float x[4] = { -1.0f, -1.0f, -1.0f, -1.0f };
       double e[4] = { 0.0, 0.0, 0.0, 0.0 };
+      float opacity[4] = { 0.0f, 0.0f, 0.0f, 0.0f }; ///< the table's (refinement's test)
     };
     long long samples = 0;
     auto classify = [&](double m)
@@ -2189,7 +2190,11 @@ public:
       {
         const TransferTable& table = *this->Frame.componentTables[c];
         q.x[c] = table.coordinate(fields[c].sample(p));
-        q.e[c] = q.x[c] < 0.0f ? 0.0 : table.extinctionIntegral(q.x[c]);
+        if (q.x[c] >= 0.0f)
+        {
+          q.e[c] = table.extinctionIntegral(q.x[c]);
+          q.opacity[c] = table.opacity(q.x[c]);
+        }
       }
       return q;
     };
@@ -2357,9 +2362,7 @@ public:
       for (int c = 0; c < count; ++c)
       {
         if (a.x[c] >= 0.0f && b.x[c] >= 0.0f &&
-          std::abs(this->Frame.componentTables[c]->opacity(b.x[c]) -
-            this->Frame.componentTables[c]->opacity(a.x[c])) * float(width) >
-            refinement)
+          std::abs(b.opacity[c] - a.opacity[c]) * float(width) > refinement)
         {
           return true;
         }
