@@ -2201,10 +2201,10 @@ public:
     Accumulator acc;
     long long firstVisible = -1;
     const PieceSteps* piecesSteps = nullptr;
+    const StepQuadrature& quadrature = StepQuadrature::instance();
     // One step or sub-step from point a (at sample parameter ma) to b (at mb). A whole step is
     // shaded over its span (PieceSteps::shadingSpan), a sub-step of a refined one (`part`) over
     // itself, at two points only where `pair` (as castRay's sub-steps).
-    const StepQuadrature& quadrature = StepQuadrature::instance();
     auto integratePart = [&](const Point& a, const Point& b, double ma, double mb, long m,
                            bool part, bool pair)
     {
@@ -2380,7 +2380,7 @@ public:
         return;
       }
       bisectStep(
-        a, ma, b, mb, sharp, [&](double mMiddle) { return classify(mMiddle); },
+        a, ma, b, mb, sharp, classify,
         [&](const Point& from, const Point& to, double mFrom, double mTo, int depth)
         { integratePart(from, to, mFrom, mTo, m, true, depth <= 1); },
         [&] { return acc.alpha < termination; });
