@@ -642,6 +642,18 @@ bool vtkHybridVolumeMapper::UpdateTables(
     property->GetScalarOpacityUnitDistance(0), this->AverageIPScalarRange[0],
     this->AverageIPScalarRange[1]);
   const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  if (independent && this->CullingFunction)
+  {
+    this->WarnNoEffect("CullingFunction",
+      "with independent components pass 1 bounds the bricks where any component's own opacity "
+      "is not zero");
+  }
+  if (independent && this->AlphaTestThreshold > 0.0)
+  {
+    this->WarnNoEffect("AlphaTestThreshold",
+      "with independent components pass 1 bounds the bricks where any component's own opacity "
+      "is not zero");
+  }
   in.ComponentTables.resize(independent ? in.Data.components : 0);
   for (int c = 0; c < static_cast<int>(in.ComponentTables.size()); ++c)
   {

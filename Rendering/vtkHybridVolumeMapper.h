@@ -67,10 +67,11 @@
  * own mappers combine overlapping components by their own rule, and agree where components do
  * not overlap). For independent components pass 1's brick faces bound the bricks where any
  * component is visible (lossless; the CullingFunction and AlphaTestThreshold apply to
- * one-component data only); pass 2 leaps over the bricks where every component is invisible
- * (lossless too), bisects a step where any component's opacity changes sharply across it
- * (RefinementThreshold) and weighs each step by its self-attenuation as for one component
- * (ShadingPointsPerStep), but has no tail (TailOpacity);
+ * one-component data only: set with independent components, each is a warning); pass 2 leaps
+ * over the bricks where every component is invisible (lossless too), bisects a step where any
+ * component's opacity changes sharply across it (RefinementThreshold), weighs each step by its
+ * self-attenuation as for one component (ShadingPointsPerStep) and strides in the ray's tail
+ * (TailOpacity) as one component's ray does;
  * SCALAR_SLICES bounds are not used (they know component 0 only) and the preview shows
  * component 0.
  *
@@ -674,8 +675,8 @@ public:
    * samples, so skipping stays lossless). In [0, 1], default 0.95 (the paper's termination
    * opacity): on the benchmark's shaded close-ups at 256x256 0.0-0.5 dB from the image without a
    * tail, for up to 40 % fewer samples where rays go far into semi-transparent material. 1: no
-   * tail (a value that is not a number is refused). Applies to one-component composite rendering
-   * (not to multi-component volumes).
+   * tail (a value that is not a number is refused). Applies to composite rendering (one
+   * component, dependent and independent components).
    */
   hvSetClampNumberMacro(TailOpacity, double, 0.0, 1.0);
   vtkGetMacro(TailOpacity, double);

@@ -141,6 +141,29 @@ struct PieceSteps
   bool hasSamples() const { return this->endSample > this->firstSample; }
 };
 
+/**
+ * The tail of a composite ray (RayCastFrame::tailOpacity): from `first` on, one shading point per
+ * step, no refinement, and steps of 2 samples, 4 from `second` on and 8 from `third` on (what is
+ * left halved each time). A threshold that is not a number is no tail.
+ */
+struct TailStrides
+{
+  float first;
+  float second;
+  float third;
+  explicit TailStrides(float tailOpacity)
+    : first(tailOpacity < 1.0f ? tailOpacity : 1.0f)
+    , second(1.0f - 0.5f * (1.0f - first))
+    , third(1.0f - 0.25f * (1.0f - first))
+  {
+  }
+  /// The samples per step once the ray's opacity is `alpha`.
+  long operator()(float alpha) const
+  {
+    return alpha < this->first ? 1 : alpha < this->second ? 2 : alpha < this->third ? 4 : 8;
+  }
+};
+
 /// The sample parameter of ray distance t: sample m lies at entry + (m + 1/2 + shift) step.
 inline double sampleParameter(double t, double entry, double step, double shift)
 {
@@ -1265,15 +1288,10 @@ public:
     // short, and two points there measured no closer to the optical model.
     const bool twoPoints = this->Frame.shadingPoints == 2 &&
       (this->Shading.enabled || this->GradientOpacity || this->Frame.colorComponents > 0);
-    // The tail (RayCastFrame::tailOpacity): from tail2 on, one shading point per step, no
-    // refinement, and steps of 2 samples, 4 from tail4 on and 8 from tail8 on (what is left
-    // halved each time).
-    // (A threshold that is not a number is no tail.)
-    const float tail2 = this->Frame.tailOpacity < 1.0f ? this->Frame.tailOpacity : 1.0f;
-    const float tail4 = 1.0f - 0.5f * (1.0f - tail2);
-    const float tail8 = 1.0f - 0.25f * (1.0f - tail2);
-    auto strideOf = [tail2, tail4, tail8](float alpha) -> long
-    { return alpha < tail2 ? 1 : alpha < tail4 ? 2 : alpha < tail8 ? 4 : 8; };
+    // The tail (TailStrides): from tail2 on, one shading point per step, no refinement, and
+    // longer steps.
+    const TailStrides strideOf(this->Frame.tailOpacity);
+    const float tail2 = strideOf.first;
     // The last interior cell whose differences the ray's gradients read (most shading points,
     // and the sub-steps of a refined step, lie in the cell of the one before).
     typename Field<T>::GradientCache gradientCache;
@@ -2201,6 +2219,9 @@ public:
     Accumulator acc;
     long long firstVisible = -1;
     const PieceSteps* piecesSteps = nullptr;
+    // The tail, as castRay's (TailStrides): one shading point, no refinement, longer steps.
+    const TailStrides strideOf(this->Frame.tailOpacity);
+    const float tail2 = strideOf.first;
     const StepQuadrature& quadrature = StepQuadrature::instance();
     // One step or sub-step from point a (at sample parameter ma) to b (at mb). A whole step is
     // shaded over its span (PieceSteps::shadingSpan), a sub-step of a refined one (`part`) over
@@ -2284,7 +2305,8 @@ public:
           nodes = quadrature(depth * span.scale);
         }
       }
-      const bool two = this->Frame.shadingPoints == 2 && pair && span.half > 0.0;
+      const bool two =
+        this->Frame.shadingPoints == 2 && pair && span.half > 0.0 && acc.alpha < tail2;
       const double front = span.middle - span.half;
       const double width = 2.0 * span.half;
       const glm::vec3 p = position(front + width * (two ? nodes.front : nodes.mean));
@@ -2371,10 +2393,10 @@ public:
     };
     // A step between samples: whole, or bisected where sharp() (castRay's integrateVisible:
     // halved, each half again while its ends stay sharp, down to 1/16 of the step; parts of half
-    // the step or more shaded at two points, shorter ones at one).
+    // the step or more shaded at two points, shorter ones at one), not in the tail.
     auto integrateStep = [&](const Point& a, const Point& b, double ma, double mb, long m)
     {
-      if (!(refinement > 0.0f) || !sharp(a, b, mb - ma))
+      if (!(refinement > 0.0f) || !(acc.alpha < tail2) || !sharp(a, b, mb - ma))
       {
         integratePart(a, b, ma, mb, m, false, true);
         return;
@@ -2451,19 +2473,30 @@ public:
         static_cast<double>(firstSample), firstSample);
     }
     long nextCheck = firstSample;
-    for (long m = firstSample; m < endSample && acc.alpha < termination; ++m)
+    const long strideEnd = steps[piece].strideEnd;
+    for (long m = firstSample; m < endSample && acc.alpha < termination;)
     {
+      // In the tail, steps of `stride` samples while the step ends before strideEnd, so that a
+      // ray bounded by pass 1 takes the steps an unbounded one takes (castRay's rule; the
+      // piece's last samples are stepped one by one).
+      const long stride = strideOf(acc.alpha);
       if (leap && m >= nextCheck)
       {
+        // To the brick's last sample, in the tail to the last one of the stride's lattice that
+        // starts at m: the samples a ray that does not leap takes.
         const long land = leapFrom(m, nextCheck);
-        if (land > m)
+        const long landing = m + stride * ((land - m) / stride);
+        if (landing > m)
         {
-          m = land;
+          m = landing;
           current = classify(static_cast<double>(m));
         }
       }
       const double sm = static_cast<double>(m);
-      const double mNext = m + 1 >= endSample ? std::min(endParameter, sm + 1.0) : sm + 1.0;
+      const bool strided = stride > 1 && m + stride < strideEnd;
+      const double mNext = strided   ? static_cast<double>(m + stride)
+        : m + 1 >= endSample ? std::min(endParameter, sm + 1.0)
+                             : sm + 1.0;
       if (!(mNext > sm))
       {
         break;
@@ -2471,6 +2504,7 @@ public:
       const Point next = classify(mNext);
       integrateStep(current, next, sm, mNext, m);
       current = next;
+      m += strided ? stride : 1;
     }
     }
     stats.samples += samples;

@@ -230,6 +230,9 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
   // surfaces inside the steps, which are bisected as one component's are (RefinementThreshold)
   // and weighed by their self-attenuation. Against the reference, with refinement (the default)
   // and without (threshold 0, one sample per step): clearly closer with; skipping lossless.
+  // Behind the surfaces the rays' tail (TailOpacity, default 0.95) strides as one component's
+  // does: fewer samples than with no tail (1), as close to the reference within 1 dB, and
+  // skipping (which lands on the strides' samples) lossless.
   for (int c = 0; c < 2; ++c)
   {
     setComponent(property, c, 1.0, c == 0);
@@ -253,15 +256,57 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
   render(steepPair, unrefined);
   const vtkIdType unrefinedSamples = mapper->GetLastSamples();
   mapper->SetRefinementThreshold(threshold);
+  const double tail = mapper->GetTailOpacity();
+  mapper->SetTailOpacity(1.0);
+  double noTail = 0.0;
+  render(steepPair, noTail);
+  const vtkIdType noTailSamples = mapper->GetLastSamples();
+  mapper->SetTailOpacity(tail);
   std::cout << "steep components: " << refined << " dB against the reference bisected ("
             << refinedSamples << " samples), " << unrefined << " dB one sample per step ("
-            << unrefinedSamples << "), skipping "
-            << (steepFrames.identical() ? "lossless" : "NOT LOSSLESS") << "\n";
+            << unrefinedSamples << "), " << noTail << " dB with no tail (" << noTailSamples
+            << "), skipping " << (steepFrames.identical() ? "lossless" : "NOT LOSSLESS") << "\n";
   if (refined < 40.0 || !(refined >= unrefined + 4.0) || !(refinedSamples > unrefinedSamples) ||
-    !steepFrames.identical())
+    !steepFrames.identical() || !(refinedSamples < noTailSamples) || !(refined >= noTail - 1.0))
   {
     ++failures;
   }
+
+  // The culling function and the alpha test cull one component's values: with independent
+  // components each is a warning (once), and the image is the one without it.
+  window->Render();
+  const std::vector<unsigned char> plain = hvtest::readPixels(window);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  const unsigned long observer = mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  vtkNew<vtkPiecewiseFunction> cullEverything;
+  cullEverything->AddPoint(0.0, 0.0);
+  cullEverything->AddPoint(255.0, 0.0);
+  const char* settings[2] = { "AlphaTestThreshold", "CullingFunction" };
+  for (const char* setting : settings)
+  {
+    warnings->Clear();
+    const bool alphaTest = setting == settings[0];
+    if (alphaTest)
+    {
+      mapper->SetAlphaTestThreshold(0.95);
+    }
+    else
+    {
+      mapper->SetCullingFunction(cullEverything);
+    }
+    window->Render();
+    const std::string warning = warnings->GetWarning() ? warnings->GetWarningMessage() : "";
+    const bool same = hvtest::readPixels(window) == plain;
+    mapper->SetAlphaTestThreshold(0.0);
+    mapper->SetCullingFunction(nullptr);
+    std::cout << setting << " with independent components: "
+              << (same ? "the same image" : "ANOTHER IMAGE") << ", warning: " << warning;
+    if (!same || warning.find(setting) == std::string::npos)
+    {
+      ++failures;
+    }
+  }
+  mapper->RemoveObserver(observer);
   volume->SetProperty(saved);
   return failures;
 }

@@ -7,7 +7,9 @@
 // leap (slabs). Steps in the tail are not refined (a steep table: the refinement threshold changes
 // nothing with a tail from the first sample on, and does without a tail). The field is a row of
 // blobs along the view with empty space between them, so that rays are well into their tails when
-// they leap from one blob to the next.
+// they leap from one blob to the next. Independent components stride and leap in their tail by
+// the same rule: two components of the same field and table, each weighted 1/2 (the model's sum
+// is then the one component's), checked the same way.
 #include "hvTestCheck.h"
 #include "hvTestFields.h"
 #include "hvTestRender.h"
@@ -33,11 +35,12 @@ using hvtest::Render;
 using hvtest::largestDifference;
 
 /// Parallel rays from the side of `towardEye` (slightly oblique by default: steps do not stay
-/// in one plane of cells), the view `half` world units either side of the centre.
+/// in one plane of cells), the view `half` world units either side of the centre; with
+/// `components`, as two independent components (each the field and table, weight 1/2).
 Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& table,
   double step, float tail, bool leap, bool jitter,
   const glm::dvec3& towardEye = glm::dvec3(0.08, 0.05, 1.0), double half = 9.0,
-  float refinement = hv::RayCastFrame().refinementThreshold)
+  float refinement = hv::RayCastFrame().refinementThreshold, bool components = false)
 {
   hv::RayCastFrame frame;
   frame.volume = hv::VolumeView{ values.data(), hv::ScalarType::UInt8, glm::ivec3(N) };
@@ -66,6 +69,19 @@ Render render(const std::vector<std::uint8_t>& values, const hv::TransferTable& 
     visible = hv::rangeVisibility(grid.bins, table);
     frame.bricks = &grid;
     frame.rangeVisible = visible.data();
+  }
+  if (components)
+  {
+    frame.componentCount = 2;
+    for (int c = 0; c < 2; ++c)
+    {
+      frame.componentVolumes[c] = frame.volume;
+      frame.componentTables[c] = &table;
+      frame.componentWeights[c] = 0.5f;
+      frame.componentShading[c] = frame.shading;
+      frame.componentBricks[c] = leap ? &grid : nullptr;
+      frame.componentRangeVisible[c] = leap ? visible.data() : nullptr;
+    }
   }
   return hvtest::castRays(frame);
 }
@@ -98,9 +114,17 @@ int TestTail(int, char*[])
   const float tail = hv::RayCastFrame().tailOpacity;
   HV_CHECK(tail == 0.95f); // the documented default
 
-  const Render none = render(values, table, step, 1.0f, true, false);
-  const Render withTail = render(values, table, step, tail, true, false);
-  const Render tailNoLeap = render(values, table, step, tail, false, false);
+  for (const bool components : { false, true })
+  {
+  std::cout << (components ? "two independent components:\n" : "one component:\n");
+  auto cast = [&](float t, bool leap, bool jitter)
+  {
+    return render(values, table, step, t, leap, jitter, glm::dvec3(0.08, 0.05, 1.0), 9.0,
+      hv::RayCastFrame().refinementThreshold, components);
+  };
+  const Render none = cast(1.0f, true, false);
+  const Render withTail = cast(tail, true, false);
+  const Render tailNoLeap = cast(tail, false, false);
   std::cout << "samples: no tail " << none.stats.samples << ", tail " << withTail.stats.samples
             << ", tail without leaping " << tailNoLeap.stats.samples << "; bricks leapt "
             << withTail.stats.bricksLeapt << " (no tail " << none.stats.bricksLeapt << ")\n";
@@ -117,8 +141,7 @@ int TestTail(int, char*[])
 
   // A threshold that is not a number is no tail (a careless setting, not a crash or strides
   // from the first sample on).
-  HV_CHECK(largestDifference(
-             render(values, table, step, std::nanf(""), true, false).rgba, none.rgba) == 0.0f);
+  HV_CHECK(largestDifference(cast(std::nanf(""), true, false).rgba, none.rgba) == 0.0f);
 
   // What the tail changes is weighed by what is left of the ray there: at most 1 - tail.
   const float change = largestDifference(none.rgba, withTail.rgba);
@@ -137,8 +160,8 @@ int TestTail(int, char*[])
   {
     for (const bool jitter : { false, true })
     {
-      const Render a = render(values, table, step, t, true, jitter);
-      const Render b = render(values, table, step, t, false, jitter);
+      const Render a = cast(t, true, jitter);
+      const Render b = cast(t, false, jitter);
       std::cout << "tail " << t << (jitter ? ", jittered" : "") << ": samples " << a.stats.samples
                 << " (without leaping " << b.stats.samples << "), bricks leapt "
                 << a.stats.bricksLeapt << "\n";
@@ -147,6 +170,7 @@ int TestTail(int, char*[])
       HV_CHECK(t == tail || a.stats.samples < withTail.stats.samples);
       HV_CHECK(!jitter || largestDifference(a.rgba, withTail.rgba) > 0.0f);
     }
+  }
   }
 
   {
@@ -206,12 +230,19 @@ int TestTail(int, char*[])
     hv::TransferTable band;
     band.build(rgb.data(), alpha.data(), n, 0.0, 255.0, unit, 1.0);
     const glm::dvec3 fromFront(0.0, 0.0, -1.0); // the eye on the side of z = 0
-    const Render a = render(slabs, band, unit, 0.001f, true, true, fromFront, 20.0);
-    const Render b = render(slabs, band, unit, 0.001f, false, true, fromFront, 20.0);
-    std::cout << "slabs: samples " << a.stats.samples << " (without leaping " << b.stats.samples
-              << "), bricks leapt " << a.stats.bricksLeapt << "\n";
-    HV_CHECK(a.stats.bricksLeapt > 0);
-    HV_CHECK(largestDifference(a.rgba, b.rgba) == 0.0f);
+    for (const bool components : { false, true })
+    {
+      const float refinement = hv::RayCastFrame().refinementThreshold;
+      const Render a =
+        render(slabs, band, unit, 0.001f, true, true, fromFront, 20.0, refinement, components);
+      const Render b =
+        render(slabs, band, unit, 0.001f, false, true, fromFront, 20.0, refinement, components);
+      std::cout << (components ? "slabs, two components" : "slabs") << ": samples "
+                << a.stats.samples << " (without leaping " << b.stats.samples << "), bricks leapt "
+                << a.stats.bricksLeapt << "\n";
+      HV_CHECK(a.stats.bricksLeapt > 0);
+      HV_CHECK(largestDifference(a.rgba, b.rgba) == 0.0f);
+    }
   }
   return failures;
 }
