@@ -174,6 +174,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   hv::IntensityTable Intensity; // the intensity blend modes' c(v), a(v) and f' a(v)
   hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
   std::vector<hv::TransferTable> ComponentTables; // independent components: one each
+  hvvtk::DerivedScalars VectorScalars;           // VectorMode's one-component scalars
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
   std::vector<float> RangeOpacity;
@@ -980,7 +981,8 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   std::string problem = findContextProblem(ren ? ren->GetRenderWindow() : nullptr);
   if (problem.empty())
   {
-    problem = hvvtk::findInputProblem(this, vol, true, image, scalars);
+    problem =
+      hvvtk::findInputProblem(this, vol, true, image, scalars, this->Internals->VectorScalars);
   }
   if (problem.empty())
   {
@@ -1590,6 +1592,11 @@ void vtkHybridVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FinalColorWindow: " << this->FinalColorWindow << "\n";
   os << indent << "FinalColorLevel: " << this->FinalColorLevel << "\n";
   os << indent << "RequestedRenderMode: " << this->RequestedRenderMode << " (no effect)\n";
+  os << indent << "VectorMode: "
+     << (this->VectorMode == DISABLED ? "DISABLED"
+                                      : this->VectorMode == MAGNITUDE ? "MAGNITUDE" : "COMPONENT")
+     << "\n";
+  os << indent << "VectorComponent: " << this->VectorComponent << "\n";
   os << indent << "LastUsedRenderMode: " << this->LastUsedRenderMode << "\n";
   os << indent << "MaxMemoryInBytes: " << this->MaxMemoryInBytes << " (no effect)\n";
   os << indent << "MaxMemoryFraction: " << this->MaxMemoryFraction << " (no effect)\n";

@@ -142,7 +142,8 @@
  *   (a hashed per-pixel phase of each ray's sample lattice: deterministic, lossless skipping),
  *   IntermixIntersectingGeometry, FinalColorWindow / FinalColorLevel (on the hand-back),
  *   IsRenderSupported, GetLastUsedRenderMode and TimeToDraw (the frame's time, which vtkVolume
- *   takes as its estimated render time).
+ *   takes as its estimated render time), and vtkSmartVolumeMapper's VectorMode and
+ *   VectorComponent (the magnitude or one component of an array of several).
  * - Accepted without effect, each warning once when set away from its default:
  *   SetRequestedRenderMode (one method here), MaxMemoryInBytes, MaxMemoryFraction, UseDepthPass
  *   (pass 1 already bounds every ray), GlobalIlluminationReach, VolumetricScatteringBlending (no
@@ -362,6 +363,35 @@ public:
   void SetRequestedRenderModeToRayCast() { this->SetRequestedRenderMode(RayCastRenderMode); }
   void SetRequestedRenderModeToGPU() { this->SetRequestedRenderMode(GPURenderMode); }
   void SetRequestedRenderModeToOSPRay() { this->SetRequestedRenderMode(OSPRayRenderMode); }
+  ///@}
+
+  /// vtkSmartVolumeMapper's vector modes (the same values), for SetVectorMode.
+  enum VectorModeType
+  {
+    DISABLED = -1,
+    MAGNITUDE = 0,
+    COMPONENT = 1
+  };
+
+  ///@{
+  /**
+   * vtkSmartVolumeMapper's rendering of scalars with several components (ParaView's "Volume"
+   * uses it: the colour map's vector mode): DISABLED (the default) renders them as components
+   * (dependent or independent, the property says); MAGNITUDE renders their magnitude, the
+   * Euclidean norm over the components per voxel, as one-component data (the property's
+   * functions of component 0 over the magnitude's range); COMPONENT renders component
+   * VectorComponent alone, with the property's functions of component 0, where the property's
+   * components are independent (as vtkSmartVolumeMapper's, whose other components then weigh
+   * nothing), and dependent components as they are. One-component scalars are rendered as they
+   * are in every mode. The one-component copy is made once per change of the scalars or the mode
+   * (memory: one float, or double for double data, per voxel). Clamped as vtkSmartVolumeMapper
+   * clamps them: the mode to [DISABLED, COMPONENT], the component to [0, 3] (and to the
+   * scalars' last component when rendering).
+   */
+  vtkSetClampMacro(VectorMode, int, DISABLED, COMPONENT);
+  vtkGetMacro(VectorMode, int);
+  vtkSetClampMacro(VectorComponent, int, 0, 3);
+  vtkGetMacro(VectorComponent, int);
   ///@}
 
   /**
@@ -840,6 +870,8 @@ protected:
   float FinalColorWindow = 1.0f;
   float FinalColorLevel = 0.5f;
   int RequestedRenderMode = DefaultRenderMode;
+  int VectorMode = DISABLED;
+  int VectorComponent = 0;
   int LastUsedRenderMode = UndefinedRenderMode;
   vtkIdType MaxMemoryInBytes = 0;
   float MaxMemoryFraction = 0.75f;

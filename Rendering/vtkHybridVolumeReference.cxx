@@ -135,7 +135,9 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   }
   vtkImageData* image = nullptr;
   vtkDataArray* scalars = nullptr;
-  std::string problem = hvvtk::findInputProblem(mapper, volume, false, image, scalars);
+  hvvtk::DerivedScalars vectorScalars; // a vtkHybridVolumeMapper's VectorMode
+  std::string problem =
+    hvvtk::findInputProblem(mapper, volume, false, image, scalars, vectorScalars);
   if (problem.empty())
   {
     problem = hvvtk::findViewProblem(renderer, volume);

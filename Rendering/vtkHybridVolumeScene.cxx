@@ -6,6 +6,9 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkHybridVolumeMapper.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
@@ -294,8 +297,64 @@ std::string findPropertyNumberProblem(vtkVolumeProperty* property, int c)
 }
 }
 
+vtkDataArray* vectorModeScalars(vtkDataArray* scalars, bool independent, int mode, int component,
+  DerivedScalars& derived)
+{
+  const int components = scalars->GetNumberOfComponents();
+  if (components < 2 || (mode != 0 && !(mode == 1 && independent)))
+  {
+    return scalars;
+  }
+  component = mode == 1 ? std::min(std::max(component, 0), components - 1) : -1;
+  if (derived.array && derived.source == scalars && derived.sourceTime == scalars->GetMTime() &&
+    derived.mode == mode && derived.component == component)
+  {
+    return derived.array;
+  }
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  vtkSmartPointer<vtkDataArray> out;
+  const std::string name = scalars->GetName() ? scalars->GetName() : "";
+  if (mode == 1)
+  {
+    out = vtkSmartPointer<vtkDataArray>::Take(scalars->NewInstance());
+    out->SetNumberOfComponents(1);
+    out->SetNumberOfTuples(count);
+    out->CopyComponent(0, scalars, component);
+    out->SetName((name + " " + std::to_string(component)).c_str());
+  }
+  else
+  {
+    if (scalars->GetDataType() == VTK_DOUBLE)
+    {
+      out = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    else
+    {
+      out = vtkSmartPointer<vtkFloatArray>::New();
+    }
+    out->SetNumberOfTuples(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      double sum = 0.0;
+      for (int c = 0; c < components; ++c)
+      {
+        const double v = scalars->GetComponent(i, c);
+        sum += v * v;
+      }
+      out->SetComponent(i, 0, std::sqrt(sum));
+    }
+    out->SetName((name + " Magnitude").c_str());
+  }
+  derived.array = out;
+  derived.source = scalars;
+  derived.sourceTime = scalars->GetMTime();
+  derived.mode = mode;
+  derived.component = component;
+  return out;
+}
+
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
-  vtkImageData*& image, vtkDataArray*& scalars)
+  vtkImageData*& image, vtkDataArray*& scalars, DerivedScalars& derived)
 {
   image = nullptr;
   scalars = nullptr;
@@ -344,9 +403,14 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
       << dims[2] - 1 << " cells: at least 2 along each axis are needed";
     return s.str();
   }
-  const int components = scalars->GetNumberOfComponents();
   vtkVolumeProperty* volumeProperty = volume ? volume->GetProperty() : nullptr;
   const bool independent = !volumeProperty || volumeProperty->GetIndependentComponents();
+  if (auto* hybrid = vtkHybridVolumeMapper::SafeDownCast(mapper))
+  {
+    scalars = vectorModeScalars(
+      scalars, independent, hybrid->GetVectorMode(), hybrid->GetVectorComponent(), derived);
+  }
+  const int components = scalars->GetNumberOfComponents();
   if (components > 4 || (!independent && components != 1 && components != 2 && components != 4))
   {
     std::ostringstream s;

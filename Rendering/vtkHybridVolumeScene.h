@@ -36,6 +36,31 @@ glm::dmat4 toGlm(const vtkMatrix4x4* m);
 bool scalarTypeOf(int vtkType, hv::ScalarType& type);
 
 /**
+ * The one-component scalars of a vector mode (vtkSmartVolumeMapper's VectorMode, which
+ * vtkHybridVolumeMapper has too): kept with what they were made from, remade where that changed.
+ */
+struct DerivedScalars
+{
+  vtkSmartPointer<vtkDataArray> array;
+  vtkDataArray* source = nullptr;
+  vtkMTimeType sourceTime = 0;
+  int mode = -2;
+  int component = -1;
+};
+
+/**
+ * The scalars rendered for `scalars` under vector mode `mode` (-1 disabled, 0 magnitude,
+ * 1 component, as vtkSmartVolumeMapper numbers them): where they have several components, their
+ * magnitude (mode 0: the Euclidean norm over the components, in float, double for double data;
+ * not finite where a component is not) or, for independent components (mode 1), component
+ * `component` alone (clamped to the components), each a one-component array kept in `derived`;
+ * `scalars` themselves otherwise (one component, the mode disabled, dependent components in
+ * mode 1: VTK renders those as they are).
+ */
+vtkDataArray* vectorModeScalars(vtkDataArray* scalars, bool independent, int mode, int component,
+  DerivedScalars& derived);
+
+/**
  * The first reason why `mapper`'s input cannot be rendered with `volume`'s property, or an empty
  * string; updates the input and returns the image and its scalars. Supported: vtkImageData with
  * finite, non-zero spacing, a finite origin and an invertible direction matrix, and
@@ -45,10 +70,12 @@ bool scalarTypeOf(int vtkType, hv::ScalarType& type);
  * intensity and additive blending (and iso-surface blending with at least one iso value, where
  * `allowIsoSurface`; SLICE_BLEND is not supported), finite cropping planes and clipping planes
  * with finite, non-zero normals, 1D transfer functions (RGB or gray colour), gradient opacity
- * (any component) in composite blending, a constant one in the other modes.
+ * (any component) in composite blending, a constant one in the other modes. A
+ * vtkHybridVolumeMapper's vector mode applies first (vectorModeScalars, kept in `derived`): the
+ * scalars returned are those rendered.
  */
 std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool allowIsoSurface,
-  vtkImageData*& image, vtkDataArray*& scalars);
+  vtkImageData*& image, vtkDataArray*& scalars, DerivedScalars& derived);
 
 /// The core's blend mode of a vtkVolumeMapper blend mode; false for ISOSURFACE_BLEND (the core
 /// selects it by its iso values), SLICE_BLEND and unknown modes.

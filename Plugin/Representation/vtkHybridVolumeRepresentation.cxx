@@ -1,6 +1,7 @@
 #include "vtkHybridVolumeRepresentation.h"
 
 #include "vtkHybridVolumeMapper.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
@@ -10,6 +11,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkPVLODVolume.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolumeProperty.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVRenderView.h"
@@ -105,6 +107,16 @@ void vtkHybridVolumeRepresentation::UpdateMapperParameters()
   // Array, scalar mode, cropping planes, the actor's mapper and visibility (hidden until a
   // colour array is chosen), the property's component mode.
   this->Superclass::UpdateMapperParameters();
+  // The colour map's vector mode (Magnitude or a component of an array of several), handed to
+  // the mapper as the superclass hands it to vtkSmartVolumeMapper for "Volume": for independent
+  // components (Map Scalars without Multi Components Mapping), else component 0 (the dependent
+  // components as they are).
+  vtkHybridVolumeMapper* mapper = this->GetHybridVolumeMapper();
+  vtkColorTransferFunction* colors = this->Property->GetRGBTransferFunction(0);
+  const bool independent = this->Property->GetIndependentComponents() != 0 && colors;
+  mapper->SetVectorMode(
+    independent ? colors->GetVectorMode() : static_cast<int>(vtkHybridVolumeMapper::COMPONENT));
+  mapper->SetVectorComponent(independent ? colors->GetVectorComponent() : 0);
   if (!this->HasPiece)
   {
     // A process without data (more processes than pieces) draws nothing: no error, no image.

@@ -3,7 +3,8 @@ property of the representation reaching vtkHybridVolumeMapper and its vtkVolumeP
 image against its baseline and against the reference integrator on the view's own renderer
 (ParaView's light kit, colour map, opacity, ScalarOpacityUnitDistance, Shade), a light-kit change
 and another array (ColorBy) that must change the image and still match the reference, and the
-statistics read back as information properties.
+statistics read back as information properties, and an array of several components (its magnitude
+and one component, as ParaView's "Volume" renders them).
 
 pvpython TestHybridVolumeParaView.py --plugin HybridVolume.so --data DIR --baseline DIR
   [--make-baseline]
@@ -237,6 +238,47 @@ checks.check(hv.psnr(thick, scaled)[0] < 40.0, "ScalarOpacityUnitDistance 6 chan
 db, largest = hv.psnr(thick, hv.reference_pixels(view, display))
 checks.check(db >= 40.0, "unit distance 6: %.1f dB (max %d/255) against the reference"
              % (db, largest))
+
+# An array of several components: ParaView colours by its magnitude by default (the colour map's
+# vector mode), which "Volume" hands to vtkSmartVolumeMapper (VectorMode); the representation
+# hands it to this mapper. Its magnitude and one of its components ("X", with the property's
+# functions) each match the reference and ParaView's own "Volume" (unit distance 1: "Volume"
+# applies the display's unit distance to component 0 only).
+display.ScalarOpacityUnitDistance = 1.0
+pv.Hide(calc, view)
+vectors = pv.Calculator(Input=reader)
+vectors.Function = "iHat*scalars + jHat*0.5*scalars + kHat*20"
+vectors.ResultArrayName = "vec"
+vectors.ResultArrayType = "Float"
+vec_display = pv.Show(vectors, view)
+vec_display.SetRepresentationType("Hybrid Volume")
+vec_display.HybridVolumeInteractiveMode = "Never Preview"
+vec_display.ScalarOpacityUnitDistance = 1.0
+vector_images = {}
+for mode, label in (("Magnitude", "magnitude"), ("X", "component X")):
+    vec_display.SetRepresentationType("Hybrid Volume")
+    pv.ColorBy(vec_display, ("POINTS", "vec", mode))
+    vec_lut, _ = hv.set_transfer_functions("vec")
+    ours = hv.window_pixels(view)
+    vector_images[mode] = ours
+    vec_mapper = hv.hybrid_representation(vec_display).GetActor().GetMapper()
+    expected_mode = (0, 0) if mode == "Magnitude" else (1, 0)
+    checks.check((vec_mapper.GetVectorMode(), vec_mapper.GetVectorComponent()) == expected_mode,
+                 "ColorBy 'vec' %s: the mapper's VectorMode %d, VectorComponent %d"
+                 % (mode, vec_mapper.GetVectorMode(), vec_mapper.GetVectorComponent()))
+    db, largest = hv.psnr(ours, hv.reference_pixels(view, vec_display))
+    checks.check(db >= 40.0, "vectors, %s: %.1f dB (max %d/255) against the reference"
+                 % (label, db, largest))
+    vec_display.SetRepresentationType("Volume")
+    theirs = hv.window_pixels(view)
+    db, largest = hv.psnr(ours, theirs)
+    checks.check(db >= 45.0, "vectors, %s: ParaView's \"Volume\" %.1f dB (max %d/255) from ours"
+                 % (label, db, largest))
+checks.check(hv.psnr(vector_images["Magnitude"], vector_images["X"])[0] < 35.0,
+             "the vector mode matters: component X is %.1f dB from the magnitude"
+             % hv.psnr(vector_images["Magnitude"], vector_images["X"])[0])
+pv.Delete(vec_display)
+del vec_mapper
 
 # Representation and view deleted before the interpreter exits: the session's own teardown can
 # destroy the window before the representation that holds this script's references.

@@ -17,6 +17,7 @@ set(rendering_tests
   TestHybridVolumeRealData
   TestHybridVolumeScalarTypes
   TestHybridVolumeSettings
+  TestHybridVolumeVectorMode
   TestHybridVolumeViewports)
 set(rendering_test_sources)
 foreach (test IN LISTS rendering_tests)
@@ -86,6 +87,7 @@ endif ()
 hybridvolume_rendering_test(TestHybridVolumeScalarTypes TestHybridVolumeScalarTypes)
 hybridvolume_rendering_test(TestHybridVolumeCellData TestHybridVolumeCellData)
 hybridvolume_rendering_test(TestHybridVolumeComponents TestHybridVolumeComponents)
+hybridvolume_rendering_test(TestHybridVolumeVectorMode TestHybridVolumeVectorMode)
 hybridvolume_rendering_test(TestHybridVolumePassOneSampling TestHybridVolumePassOneSampling)
 foreach (case IN ITEMS composite iso preview slices inside)
   hybridvolume_rendering_test("TestHybridVolumeTransforms_${case}" TestHybridVolumeTransforms
