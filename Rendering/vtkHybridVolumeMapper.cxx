@@ -177,6 +177,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   hvvtk::DerivedScalars VectorScalars;           // VectorMode's one-component scalars
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
+  std::vector<float> IsoOpacities; // the scalar opacity at each iso value, in [0, 1]
   std::vector<float> RangeOpacity;
   hv::SampledFunction GradientOpacity; // empty: none, or a constant folded into the table
   hv::SampledFunction ComponentGradientOpacity[4]; // independent components', likewise
@@ -685,9 +686,11 @@ bool vtkHybridVolumeMapper::UpdateTables(
       step, property->GetScalarOpacityUnitDistance(0));
   }
 
-  // The iso values and their colours (iso-surface mode: pass 1 keeps the bricks that hold one).
+  // The iso values, their colours and opacities (iso-surface mode: pass 1 keeps the bricks that
+  // hold one).
   in.IsoValues.clear();
   in.IsoColors.clear();
+  in.IsoOpacities.clear();
   for (int i = 0; isoSurface && i < isoValues->GetNumberOfContours(); ++i)
   {
     const double value = isoValues->GetValue(i);
@@ -695,6 +698,8 @@ bool vtkHybridVolumeMapper::UpdateTables(
     double rgbAtIso[3];
     hvvtk::colorAt(property, value, rgbAtIso);
     in.IsoColors.emplace_back(rgbAtIso[0], rgbAtIso[1], rgbAtIso[2]);
+    const double alpha = opacity->GetValue(value);
+    in.IsoOpacities.push_back(alpha > 0.0 ? static_cast<float>(std::min(alpha, 1.0)) : 0.0f);
   }
   // Where a culling function or an alpha test culls more than the table does: the largest
   // opacity of each value bin of the culling function (the property's scalar opacity unless one
@@ -1134,6 +1139,7 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.jitter = this->UseJittering != 0;
   frame.isoValues = in.IsoValues.data();
   frame.isoColors = in.IsoColors.data();
+  frame.isoOpacities = in.IsoOpacities.data();
   frame.isoCount = static_cast<int>(in.IsoValues.size());
   frame.kept = hvvtk::keptRegion(this, in.Data);
   hvvtk::blendModeOf(this->BlendMode, frame.blendMode);

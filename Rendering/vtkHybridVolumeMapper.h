@@ -78,8 +78,10 @@
  * Blend modes: composite, iso-surface (vtkVolumeMapper::ISOSURFACE_BLEND with
  * the property's iso values: from the first hit, cells are walked until one whose corners span an
  * iso value; the exact intersection of the ray with the trilinear surface there is shaded with the
- * colour at the iso value and ends the ray, as in the paper's section 4 after Parker et al.;
- * several values: the nearest crossing), and the intensity modes, as the project's optical model
+ * colour at the iso value, with the scalar opacity at the iso value (opaque at 1, as the paper's
+ * surfaces; a value of opacity 0 is no surface), and ends the ray, as in the paper's section 4
+ * after Parker et al.; several values: the nearest crossing; VTK's GPU mapper composites every
+ * crossing along the ray instead), and the intensity modes, as the project's optical model
  * defines them (f the trilinear scalar over the ray inside the volume, u the property's
  * ScalarOpacityUnitDistance, c and a its colour and scalar opacity, a as given, without step
  * correction):

@@ -129,10 +129,13 @@ struct RayCastFrame
   /// instead of fine brick by fine brick: the same samples are taken, fewer bricks looked at.
   const FineOccupancy* fineOccupancy = nullptr;
 
-  /// Iso-surface mode (section 4): the nearest crossing of any iso value, shaded with its colour,
-  /// ends the ray at full opacity. isoCount = 0: composite mode.
+  /// Iso-surface mode (section 4; optical model, "Blend modes"): the nearest crossing of any iso
+  /// value, shaded with its colour, with its opacity (isoOpacities: the scalar opacity at the
+  /// value; nullptr: 1), ends the ray; a value of opacity 0 is no surface. isoCount = 0:
+  /// composite mode.
   const double* isoValues = nullptr;
   const glm::vec3* isoColors = nullptr;
+  const float* isoOpacities = nullptr;
   int isoCount = 0;
 
   /**

@@ -812,7 +812,8 @@ public:
     return glm::clamp(rgb, 0.0f, 1.0f);
   }
 
-  /// Iso-surface mode: cell traversal from the segment's start to the first crossing.
+  /// Iso-surface mode: cell traversal from the segment's start to the nearest crossing of an iso
+  /// value whose opacity is not zero, shaded, with that opacity (optical model, "Blend modes").
   template <typename T>
   void castIsoRay(const Field<T>& field, const Ray& ray, const glm::dvec3& origin,
     const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
@@ -825,9 +826,14 @@ public:
     ++stats.raysCast;
     // The nearest crossing inside the kept region: the pieces in order, the first that holds one.
     // The cells' walk stays within the samples' box: where the box reaches beyond it (cell
-    // data), the clamped rim holds no surface.
+    // data), the clamped rim holds no surface. A crossing of a value of opacity 0 is no surface:
+    // the walk goes on a millionth of a voxel past it (at most MaxIsoCrossings such crossings).
+    constexpr int MaxIsoCrossings = 256;
+    const double past = 1.0e-6 / std::max(glm::length(direction), 1e-300);
     IsoHit hit;
-    for (int i = 0; i < seg.pieceCount && !hit.found; ++i)
+    float opacity = 0.0f;
+    int crossings = 0;
+    for (int i = 0; i < seg.pieceCount && !hit.found && crossings < MaxIsoCrossings; ++i)
     {
       double start = std::max(seg.pieces[i].start, seg.start);
       double stop = seg.pieces[i].stop;
@@ -837,9 +843,24 @@ public:
       {
         continue;
       }
-      hit = firstIsoCrossing(
-        field, origin, direction, start, stop, this->Frame.isoValues, this->Frame.isoCount);
-      stats.cellsVisited += hit.cells;
+      while (crossings < MaxIsoCrossings && start < stop)
+      {
+        hit = firstIsoCrossing(
+          field, origin, direction, start, stop, this->Frame.isoValues, this->Frame.isoCount);
+        stats.cellsVisited += hit.cells;
+        if (!hit.found)
+        {
+          break;
+        }
+        ++crossings;
+        opacity = this->Frame.isoOpacities ? this->Frame.isoOpacities[hit.isoIndex] : 1.0f;
+        if (opacity > 0.0f)
+        {
+          break;
+        }
+        hit.found = false;
+        start = hit.t + past;
+      }
     }
     if (!hit.found)
     {
@@ -848,12 +869,13 @@ public:
     ++stats.samples;
     ++stats.oracleSamples;
     const glm::vec3 p(origin + hit.t * direction);
-    const glm::vec4 classified(this->Frame.isoColors[hit.isoIndex], 1.0f);
+    const glm::vec4 classified(this->Frame.isoColors[hit.isoIndex], opacity);
     const glm::vec3 color = this->sampleColor(field, p, classified, glm::vec3(ray.direction));
-    out[0] = color.r;
-    out[1] = color.g;
-    out[2] = color.b;
-    out[3] = 1.0f;
+    // Premultiplied, as the composite rays' pixels (for opacity 1 the colour itself).
+    out[0] = opacity * color.r;
+    out[1] = opacity * color.g;
+    out[2] = opacity * color.b;
+    out[3] = opacity;
     if (hitDistance)
     {
       *hitDistance = static_cast<float>(hit.t);

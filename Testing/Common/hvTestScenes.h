@@ -22,6 +22,7 @@
 #include "vtkTestUtilities.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkXMLImageDataReader.h"
@@ -100,15 +101,17 @@ inline vtkSmartPointer<vtkVolume> makeVolume(
   return volume;
 }
 
-/// Iso-surface blending at the data set's threshold plus 1% of its range.
+/// Iso-surface blending at the data set's threshold plus 1% of its range, the surface opaque.
 inline void makeIsoSurface(
   vtkImageData* image, vtkHybridVolumeMapper* mapper, vtkVolume* volume, const std::string& name)
 {
   double range[2];
   image->GetPointData()->GetScalars()->GetRange(range);
   const double threshold = vtkHybridVolumePresets::GetThreshold(name.c_str(), range[0], range[1]);
-  volume->GetProperty()->GetIsoSurfaceValues()->SetValue(
-    0, threshold + 0.01 * (range[1] - range[0]));
+  const double value = threshold + 0.01 * (range[1] - range[0]);
+  volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, value);
+  // Opaque (the paper's surfaces): a surface has the scalar opacity at its value.
+  volume->GetProperty()->GetScalarOpacity()->AddPoint(value, 1.0);
   mapper->SetBlendModeToIsoSurface();
 }
 

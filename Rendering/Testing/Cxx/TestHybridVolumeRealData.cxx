@@ -1,9 +1,14 @@
 // Regression image of a real data set rendered with vtkHybridVolumeMapper:
 //   --data aneurism|engine|cthead8  --tf steep|smooth|iso  --projection perspective|parallel
-// (--tf iso: ISOSURFACE_BLEND at the data set's threshold, the paper's Figure 7, left column).
+// (--tf iso: ISOSURFACE_BLEND at the data set's threshold, the paper's Figure 7, left column, with
+// opaque surfaces; then at opacity 0.5, half of each pixel).
 #include "hvTestScenes.h"
 
+#include "vtkPiecewiseFunction.h"
 #include "vtkRegressionTestImage.h"
+
+#include <algorithm>
+#include <cstdlib>
 
 int TestHybridVolumeRealData(int argc, char* argv[])
 {
@@ -55,6 +60,31 @@ int TestHybridVolumeRealData(int argc, char* argv[])
               << " not in (0, 1]\n";
     ++failures;
   }
+  const vtkIdType samples = mapper->GetLastSamples(); // (the regression image may reuse it)
   const int result = vtkRegressionTestImage(window);
+  if (iso)
+  {
+    // A surface has the scalar opacity at its value: at 0.5, every pixel half the opaque one's
+    // (the background is black; 8-bit rounding), the same samples.
+    const std::vector<unsigned char> opaque = hvtest::readPixels(window);
+    const double value = volume->GetProperty()->GetIsoSurfaceValues()->GetValue(0);
+    volume->GetProperty()->GetScalarOpacity()->AddPoint(value, 0.5);
+    window->Render();
+    const std::vector<unsigned char> half = hvtest::readPixels(window);
+    int worst = 0;
+    int lit = 0;
+    for (std::size_t i = 0; i < opaque.size(); ++i)
+    {
+      worst = std::max(worst, std::abs(2 * static_cast<int>(half[i]) - opaque[i]));
+      lit += opaque[i] > 100 ? 1 : 0;
+    }
+    std::cout << "iso opacity 0.5: largest |2 half - opaque| " << worst << " over " << lit
+              << " bright channels, samples " << mapper->GetLastSamples() << " (opaque " << samples
+              << ")\n";
+    if (worst > 2 || lit < 1000 || mapper->GetLastSamples() != samples)
+    {
+      ++failures;
+    }
+  }
   return (failures == 0 && result != vtkTesting::FAILED) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -1,12 +1,56 @@
 // Exact ray / trilinear iso-surface intersection: the cubic along a line, the bracketed first
 // root, planes of a linear field (exact depths), and grazing rays on a sphere's distance field
-// against brute-force sampling (no missed crossing).
+// against brute-force sampling (no missed crossing). The iso-surface ray (optical model, "Blend
+// modes"): the nearest crossing, shaded, with the opacity at its value (a surface of opacity 0.5
+// gives half the opaque pixel, premultiplied, bit for bit), a value of opacity 0 is no surface (the
+// one behind it is seen, as if alone), and no opacities is opaque.
 #include "hvIsoSurface.h"
+#include "hvRayCaster.h"
 #include "hvRayGeometry.h"
 #include "hvTestCheck.h"
+#include "hvTestRender.h"
+#include "hvTransferTable.h"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <random>
 #include <vector>
+
+namespace
+{
+/// Shaded iso-surface frames of the distance field of a sphere (n points per axis), seen from an
+/// oblique eye: `values` with `opacities` (nullptr: none given).
+hvtest::Render isoFrame(const std::vector<float>& distance, int n,
+  const std::vector<double>& values, const float* opacities)
+{
+  hv::RayCastFrame frame;
+  frame.volume = hv::VolumeView{ distance.data(), hv::ScalarType::Float32, glm::ivec3(n) };
+  const glm::dvec3 centre(0.5 * (n - 1));
+  const glm::dvec3 eye = centre + 400.0 * glm::normalize(glm::dvec3(0.3, 0.2, 1.0));
+  frame.worldToNdc = glm::ortho(-16.0, 16.0, -16.0, 16.0, 1.0, 1000.0) *
+    glm::lookAt(eye, centre, glm::dvec3(0, 1, 0));
+  frame.width = frame.height = 40;
+  hv::TransferTable table;
+  const std::vector<float> rgb(3 * 2, 0.5f);
+  const std::vector<float> alpha(2, 0.5f);
+  table.build(rgb.data(), alpha.data(), 2, 0.0, 30.0, 0.5, 1.0);
+  frame.table = &table;
+  frame.sampleDistance = 0.5;
+  frame.shading.enabled = true;
+  frame.shading.ambient = 0.2f;
+  frame.shading.diffuse = 0.7f;
+  frame.shading.specular = 0.3f;
+  frame.shading.specularPower = 16.0f;
+  // (One colour for every value: the frames of other value lists compare pixel for pixel.)
+  const std::vector<glm::vec3> colors(values.size(), glm::vec3(0.9f, 0.4f, 0.2f));
+  frame.isoValues = values.data();
+  frame.isoColors = colors.data();
+  frame.isoOpacities = opacities;
+  frame.isoCount = static_cast<int>(values.size());
+  frame.threads = 2;
+  return hvtest::castRays(frame);
+}
+}
 
 int TestIsoSurface(int, char*[])
 {
@@ -159,5 +203,50 @@ int TestIsoSurface(int, char*[])
   HV_CHECK(missed == 0);
   HV_CHECK(spurious == 0);
   HV_CHECK(worstGrazing <= 1.01e-3);
+
+  {
+    // The iso-surface ray's opacity. Spheres of radius 12 (outer) and 7 (inner) of a distance
+    // field.
+    const int n = 32;
+    std::vector<float> field(static_cast<std::size_t>(n) * n * n);
+    const glm::dvec3 middle(0.5 * (n - 1));
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+          field[i + n * (j + n * k)] = static_cast<float>(glm::length(glm::dvec3(i, j, k) - middle));
+    const float opaque[2] = { 1.0f, 1.0f };
+    const float half[2] = { 0.5f, 1.0f };
+    const float hidden[2] = { 0.0f, 1.0f };
+    const hvtest::Render outer = isoFrame(field, n, { 12.0 }, opaque);
+    const hvtest::Render outerHalf = isoFrame(field, n, { 12.0 }, half);
+    const hvtest::Render outerDefault = isoFrame(field, n, { 12.0 }, nullptr);
+    const hvtest::Render both = isoFrame(field, n, { 12.0, 7.0 }, hidden);
+    const hvtest::Render inner = isoFrame(field, n, { 7.0 }, opaque + 1);
+    int hits = 0;
+    int halves = 0;
+    int innerHits = 0;
+    for (std::size_t p = 0; p < outer.rgba.size() / 4; ++p)
+    {
+      const float* a = &outer.rgba[4 * p];
+      const float* b = &outerHalf.rgba[4 * p];
+      hits += a[3] == 1.0f ? 1 : 0;
+      innerHits += inner.rgba[4 * p + 3] == 1.0f ? 1 : 0;
+      halves += (a[3] == 0.0f && b[3] == 0.0f) ||
+          (a[3] == 1.0f && b[3] == 0.5f && b[0] == 0.5f * a[0] && b[1] == 0.5f * a[1] &&
+            b[2] == 0.5f * a[2])
+        ? 1
+        : 0;
+    }
+    std::cout << "iso opacity: " << hits << " pixels on the outer sphere, " << halves << " of "
+              << outer.rgba.size() / 4 << " half the opaque pixel at opacity 0.5; " << innerHits
+              << " on the inner sphere\n";
+    HV_CHECK(hits > 400);
+    HV_CHECK(halves == static_cast<int>(outer.rgba.size() / 4));
+    HV_CHECK(outerHalf.stats.samples == outer.stats.samples);
+    HV_CHECK(hvtest::largestDifference(outerDefault.rgba, outer.rgba) == 0.0f);
+    HV_CHECK(innerHits > 100 && innerHits < hits);
+    HV_CHECK(hvtest::largestDifference(both.rgba, inner.rgba) == 0.0f);
+    HV_CHECK(both.stats.samples == inner.stats.samples);
+  }
   return failures == 0 ? 0 : 1;
 }
