@@ -232,6 +232,14 @@ inline void compare(vtkImageData* a, vtkImageData* b, vtkHybridVolumeImageCompar
   filter->Update();
 }
 
+/// The PSNR of image `a` against `b` (dB, vtkHybridVolumeImageCompare; infinite where equal).
+inline double psnr(vtkImageData* a, vtkImageData* b)
+{
+  vtkNew<vtkHybridVolumeImageCompare> filter;
+  compare(a, b, filter);
+  return filter->GetPSNR();
+}
+
 /// One data set in its own window, with the presets, the oblique view and its reference image.
 struct Scene
 {

@@ -30,6 +30,8 @@
 
 namespace
 {
+using hvtest::psnr;
+
 constexpr int Cx = 14;
 constexpr int Cy = 12;
 constexpr int Cz = 10;
@@ -116,13 +118,6 @@ void setTransferFunctions(vtkVolumeProperty* property)
   property->SetScalarOpacityUnitDistance(1.5);
   property->ShadeOn();
   property->SetInterpolationTypeToLinear();
-}
-
-double psnr(vtkImageData* a, vtkImageData* b)
-{
-  vtkNew<vtkHybridVolumeImageCompare> compare;
-  hvtest::compare(a, b, compare);
-  return compare->GetPSNR();
 }
 
 bool sameBits(vtkFloatArray* a, vtkFloatArray* b)

@@ -22,6 +22,8 @@
 
 namespace
 {
+using hvtest::psnr;
+
 constexpr int Nx = 24;
 constexpr int Ny = 22;
 constexpr int Nz = 20;
@@ -53,12 +55,6 @@ vtkSmartPointer<vtkImageData> makeImage(
   return image;
 }
 
-double psnr(vtkImageData* a, vtkImageData* b)
-{
-  vtkNew<vtkHybridVolumeImageCompare> compare;
-  hvtest::compare(a, b, compare);
-  return compare->GetPSNR();
-}
 }
 
 double slab(int i, int j, int)

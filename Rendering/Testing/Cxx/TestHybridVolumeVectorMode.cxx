@@ -20,6 +20,8 @@
 
 namespace
 {
+using hvtest::psnr;
+
 constexpr int Nx = 24;
 constexpr int Ny = 22;
 constexpr int Nz = 20;
@@ -75,12 +77,6 @@ vtkSmartPointer<vtkImageData> makeImage(int component, double scale = 1.0)
   return image;
 }
 
-double psnr(vtkImageData* a, vtkImageData* b)
-{
-  vtkNew<vtkHybridVolumeImageCompare> compare;
-  hvtest::compare(a, b, compare);
-  return compare->GetPSNR();
-}
 }
 
 int TestHybridVolumeVectorMode(int, char*[])
