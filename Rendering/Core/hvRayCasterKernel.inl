@@ -92,6 +92,43 @@ struct ShadingSpan
 };
 
 /**
+ * The weighting of a step of optical depth `depth` by its self-attenuation, shaded over `span`
+ * (the rule of castRay and castComponentsRay): the StepNodes of the whole step's depth, with which
+ * `shift(nodes.mean - 1/2)` shifts the step's colours to the front, then those of the depth the
+ * span's length takes (span.scale: the part of a step that a seam cuts); a negligible depth has a
+ * transparent step's nodes and no shift.
+ */
+template <typename Shift>
+HV_ALWAYS_INLINE inline StepNodes weighStep(
+  const StepQuadrature& quadrature, double depth, const ShadingSpan& span, Shift&& shift)
+{
+  StepNodes nodes;
+  if (depth * span.scale >= StepQuadrature::Negligible)
+  {
+    nodes = quadrature(depth);
+    shift(nodes.mean - 0.5f);
+    if (span.scale != 1.0)
+    {
+      nodes = quadrature(depth * span.scale);
+    }
+  }
+  return nodes;
+}
+
+/// Where a step weighed by `nodes` is shaded over `span`: at the rule's two nodes (`two`: p
+/// and q, p's weight nodes.frontWeight) or at its mean (p = q). `position` maps a sample parameter
+/// to the point.
+template <typename Position>
+HV_ALWAYS_INLINE inline void shadingPoints(const ShadingSpan& span, const StepNodes& nodes, bool two,
+  const Position& position, glm::vec3& p, glm::vec3& q)
+{
+  const double front = span.middle - span.half;
+  const double width = 2.0 * span.half;
+  p = position(front + width * (two ? nodes.front : nodes.mean));
+  q = two ? position(front + width * nodes.back) : p;
+}
+
+/**
  * The lattice steps of one kept piece [kept, stop] of a traversal that starts at `start` (sample
  * m at entry + (m + 1/2 + shift) step; parameters in units of samples): samples [firstSample, endSample)
  * start steps, the last one ending at endParameter (the piece's end). Where the piece starts at or
@@ -1351,15 +1388,8 @@ public:
         const glm::vec3 mean = table.meanColor(a.x, b.x, a.e, b.e);
 #endif
         classified = glm::vec4(mean, alpha);
-        if (depth * span.scale >= StepQuadrature::Negligible)
-        {
-          nodes = quadrature(depth);
-          classified = glm::vec4(table.shiftedColor(a.x, b.x, mean, nodes.mean - 0.5f), alpha);
-          if (span.scale != 1.0)
-          {
-            nodes = quadrature(depth * span.scale);
-          }
-        }
+        nodes = weighStep(quadrature, depth, span, [&](float shift) HV_ALWAYS_INLINE
+          { classified = glm::vec4(table.shiftedColor(a.x, b.x, mean, shift), alpha); });
       }
       else
       {
@@ -1372,10 +1402,9 @@ public:
         return;
       }
       const bool two = twoPoints && pair && acc.alpha < tail2;
-      const double front = span.middle - span.half;
-      const double width = 2.0 * span.half;
-      const glm::vec3 p = position(front + width * (two ? nodes.front : nodes.mean));
-      const glm::vec3 q = two ? position(front + width * nodes.back) : p;
+      glm::vec3 p;
+      glm::vec3 q;
+      shadingPoints(span, nodes, two, position, p, q);
       const float w = nodes.frontWeight;
       if (this->GradientOpacity)
       {
@@ -2309,30 +2338,24 @@ public:
       const ShadingSpan span = part
         ? ShadingSpan{ 0.5 * (ma + mb), 0.5 * (mb - ma) }
         : piecesSteps->shadingSpan(ma, mb, 0.5 * (ma + mb), 0.5 * (mb - ma));
-      StepNodes nodes;
-      if (depth * span.scale >= StepQuadrature::Negligible)
-      {
-        nodes = quadrature(depth);
-        for (int c = 0; c < count; ++c)
+      const StepNodes nodes = weighStep(quadrature, depth, span,
+        [&](float shift)
         {
-          if (visibleOf[c] && a.x[c] >= 0.0f && b.x[c] >= 0.0f)
+          for (int c = 0; c < count; ++c)
           {
-            classifiedOf[c] = glm::vec4(this->Frame.componentTables[c]->shiftedColor(a.x[c],
-                                          b.x[c], glm::vec3(classifiedOf[c]), nodes.mean - 0.5f),
-              classifiedOf[c].a);
+            if (visibleOf[c] && a.x[c] >= 0.0f && b.x[c] >= 0.0f)
+            {
+              classifiedOf[c] = glm::vec4(this->Frame.componentTables[c]->shiftedColor(
+                                            a.x[c], b.x[c], glm::vec3(classifiedOf[c]), shift),
+                classifiedOf[c].a);
+            }
           }
-        }
-        if (span.scale != 1.0)
-        {
-          nodes = quadrature(depth * span.scale);
-        }
-      }
+        });
       const bool two =
         this->Frame.shadingPoints == 2 && pair && span.half > 0.0 && acc.alpha < tail2;
-      const double front = span.middle - span.half;
-      const double width = 2.0 * span.half;
-      const glm::vec3 p = position(front + width * (two ? nodes.front : nodes.mean));
-      const glm::vec3 q = two ? position(front + width * nodes.back) : p;
+      glm::vec3 p;
+      glm::vec3 q;
+      shadingPoints(span, nodes, two, position, p, q);
       const float w = nodes.frontWeight;
       double extinction = 0.0;
       glm::dvec3 emission(0.0);
