@@ -138,6 +138,13 @@ bool vtkHybridVolumeReference::Compute(vtkRenderer* renderer, vtkVolume* volume)
   hvvtk::DerivedScalars vectorScalars; // a vtkHybridVolumeMapper's VectorMode
   std::string problem =
     hvvtk::findInputProblem(mapper, volume, false, image, scalars, vectorScalars);
+  if (problem.empty() && scalars->GetNumberOfComponents() > 1 &&
+    mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    // (The mapper renders dependent components' maximum and minimum intensity; the optical
+    // model defines the intensity modes for one component.)
+    problem = "the optical model defines the intensity blend modes for one component only";
+  }
   if (problem.empty())
   {
     problem = hvvtk::findViewProblem(renderer, volume);

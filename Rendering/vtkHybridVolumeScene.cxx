@@ -496,10 +496,17 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "ISOSURFACE_BLEND is not supported with multi-component scalars";
   }
-  if (components > 1 && blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface)
+  // Dependent components in maximum or minimum intensity: the extremum of the opacity component,
+  // coloured by the components at its point (as vtkFixedPointVolumeRayCastMapper renders them).
+  const bool dependentExtremum = !independent &&
+    (blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
+  if (components > 1 && blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface &&
+    !dependentExtremum)
   {
-    return std::string("blend mode ") + blendModeName(blendMode) +
-      " is not supported with multi-component scalars: use COMPOSITE_BLEND";
+    return std::string("blend mode ") + blendModeName(blendMode) + " is not supported with " +
+      (independent ? "independent" : "dependent") + " components: use COMPOSITE_BLEND" +
+      (independent ? "" : ", MAXIMUM_INTENSITY_BLEND or MINIMUM_INTENSITY_BLEND");
   }
   if (isoSurface && property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {

@@ -2123,9 +2123,17 @@ public:
         return;
       }
       const glm::vec4 e = table->entry(table->coordinate(sign * best));
-      out[0] = e.r * e.a;
-      out[1] = e.g * e.a;
-      out[2] = e.b * e.a;
+      glm::vec3 rgb(e);
+      if (this->Frame.colorComponents > 0)
+      {
+        // Dependent components (`field` is the opacity component): the colour at the point of
+        // the extremum, as vtkFixedPointVolumeRayCastMapper takes it.
+        const double t = seg.entry + ((bestParameter + 0.5) + shift) * step;
+        rgb = this->dependentColor<T>(glm::vec3(origin + t * direction));
+      }
+      out[0] = rgb.r * e.a;
+      out[1] = rgb.g * e.a;
+      out[2] = rgb.b * e.a;
       out[3] = e.a;
       if (hitDistance && e.a > 0.0f)
       {

@@ -401,6 +401,43 @@ int TestHybridVolumeComponents(int, char*[])
         {
           ++failures;
         }
+
+        // Maximum intensity of dependent components: the opacity component's maximum, coloured
+        // by the components at its point, as vtkFixedPointVolumeRayCastMapper renders it (its
+        // samples are on its own step's lattice, the maximum's point as found there); not the
+        // colour function of the opacity component, and lossless skipping.
+        mapper->SetBlendModeToMaximumIntensity();
+        fixed->SetBlendModeToMaximumIntensity();
+        errors->Clear();
+        window->Render();
+        const std::string mipError = errors->GetError() ? errors->GetErrorMessage() : "";
+        vtkSmartPointer<vtkImageData> mip = hvtest::grabImage(window);
+        hvtest::BoundedAndFull mipFrames;
+        hvtest::renderBoundedAndFull(window, mapper, mipFrames);
+        volume->SetMapper(fixed);
+        window->Render();
+        vtkSmartPointer<vtkImageData> vtkMip = hvtest::grabImage(window);
+        volume->SetMapper(mapper);
+        // The opacity component alone (one component: the colour function over it).
+        vtkNew<vtkShortArray> opacityOnly;
+        vtkSmartPointer<vtkImageData> alone =
+          makeImage(opacityOnly, { [](int i, int j, int k) { return ball(i, j, k); } });
+        mapper->SetInputData(alone);
+        window->Render();
+        vtkSmartPointer<vtkImageData> aloneMip = hvtest::grabImage(window);
+        mapper->SetInputData(image);
+        mapper->SetBlendModeToComposite();
+        const double mipAgainstFixed = psnr(mip, vtkMip);
+        const double mipAgainstAlone = psnr(mip, aloneMip);
+        std::cout << "; maximum intensity: vtkFixedPointVolumeRayCastMapper against ours "
+                  << mipAgainstFixed << " dB, the opacity component alone " << mipAgainstAlone
+                  << " dB, skipping " << (mipFrames.identical() ? "lossless" : "NOT LOSSLESS")
+                  << " " << mipError;
+        if (!mipError.empty() || mipAgainstFixed < 35.0 ||
+          !(mipAgainstAlone < mipAgainstFixed - 6.0) || !mipFrames.identical())
+        {
+          ++failures;
+        }
       }
       std::cout << "\n";
     }
