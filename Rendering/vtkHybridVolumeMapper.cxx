@@ -174,6 +174,7 @@ struct vtkHybridVolumeMapper::vtkInternals
   hv::IntensityTable Intensity; // the intensity blend modes' c(v), a(v) and f' a(v)
   hv::TransferTable ColorTable; // dependent 2-component data: the colour of component 0
   std::vector<hv::TransferTable> ComponentTables; // independent components: one each
+  std::vector<hv::IntensityTable> ComponentIntensity; // and their intensity tables
   hvvtk::DerivedScalars VectorScalars;           // VectorMode's one-component scalars
   std::vector<double> IsoValues; // iso-surface mode: the property's iso values
   std::vector<glm::vec3> IsoColors;
@@ -447,16 +448,22 @@ void vtkHybridVolumeMapper::UpdateBrickVisibility(vtkVolume* vol)
   if (in.ComponentTables.size() > 1 && in.ComponentBricks.size() + 1 == in.ComponentTables.size())
   {
     // Independent components: a brick is visible where any component's table makes it so
-    // (the culling function and the alpha test apply to one component only).
+    // (the culling function and the alpha test apply to one component only); in maximum /
+    // minimum intensity where it may hold any component's extremum (extremumRangeVisibility:
+    // within the union each component's extremum is its whole ray's).
+    const bool extremum = mode == hv::BlendMode::MaximumIntensity ||
+      mode == hv::BlendMode::MinimumIntensity;
     in.ComponentLeapVisible.resize(in.ComponentTables.size());
-    in.ComponentLeapVisible[0] = hv::rangeVisibility(in.Bricks.bins, in.ComponentTables[0]);
-    in.PassOneVisible = hv::brickVisibility(in.Bricks.coarse, in.ComponentLeapVisible[0]);
-    for (std::size_t c = 1; c < in.ComponentTables.size(); ++c)
+    in.PassOneVisible.assign(in.Bricks.coarse.count(), 0);
+    for (std::size_t c = 0; c < in.ComponentTables.size(); ++c)
     {
-      const hv::BrickGrid& grid = in.ComponentBricks[c - 1];
+      const hv::BrickGrid& grid = c == 0 ? in.Bricks : in.ComponentBricks[c - 1];
       in.ComponentLeapVisible[c] = hv::rangeVisibility(grid.bins, in.ComponentTables[c]);
-      const std::vector<std::uint8_t> visible =
-        hv::brickVisibility(grid.coarse, in.ComponentLeapVisible[c]);
+      const std::vector<std::uint8_t> visible = hv::brickVisibility(grid.coarse,
+        extremum && c < in.ComponentIntensity.size()
+          ? hv::extremumRangeVisibility(
+              grid.bins, in.ComponentIntensity[c], mode == hv::BlendMode::MaximumIntensity)
+          : in.ComponentLeapVisible[c]);
       for (std::size_t b = 0; b < visible.size() && b < in.PassOneVisible.size(); ++b)
       {
         in.PassOneVisible[b] = in.PassOneVisible[b] || visible[b] ? 1 : 0;
@@ -657,6 +664,7 @@ bool vtkHybridVolumeMapper::UpdateTables(
       "is not zero");
   }
   in.ComponentTables.resize(independent ? in.Data.components : 0);
+  in.ComponentIntensity.resize(in.ComponentTables.size());
   for (int c = 0; c < static_cast<int>(in.ComponentTables.size()); ++c)
   {
     // Independent components: each its own colour and opacity over its own range.
@@ -673,6 +681,9 @@ bool vtkHybridVolumeMapper::UpdateTables(
     const std::vector<float> opacityFloat(alpha.begin(), alpha.end());
     in.ComponentTables[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
       range[0], range[1], step, property->GetScalarOpacityUnitDistance(c));
+    in.ComponentIntensity[c].build(colorFloat.data(), opacityFloat.data(), TransferTableSize,
+      range[0], range[1], property->GetScalarOpacityUnitDistance(c),
+      this->AverageIPScalarRange[0], this->AverageIPScalarRange[1]);
   }
   if (in.Data.components == 2 && !independent)
   {
@@ -1144,6 +1155,10 @@ void vtkHybridVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   frame.kept = hvvtk::keptRegion(this, in.Data);
   hvvtk::blendModeOf(this->BlendMode, frame.blendMode);
   frame.intensity = &in.Intensity;
+  for (int c = 0; c < static_cast<int>(in.ComponentIntensity.size()) && c < 4; ++c)
+  {
+    frame.componentIntensity[c] = &in.ComponentIntensity[c];
+  }
   if (this->UseEmptySpaceLeaping && independent &&
     in.ComponentLeapVisible.size() == static_cast<std::size_t>(in.Data.components) &&
     in.ComponentBricks.size() + 1 == in.ComponentLeapVisible.size())

@@ -88,9 +88,12 @@
  * - MAXIMUM_INTENSITY_BLEND / MINIMUM_INTENSITY_BLEND: v = max f (min f); the pixel is c(v) a(v)
  *   (premultiplied) with opacity a(v). The extremum is searched between the samples where they
  *   show a peak (a golden-section search of the true field), not just taken over the samples;
- *   dependent components: f the opacity component, c the components' colour at the extremum's
- *   point (as vtkFixedPointVolumeRayCastMapper renders them; independent components are an error
- *   in the intensity modes, as are dependent ones in the two below);
+ *   components, as vtkFixedPointVolumeRayCastMapper renders them: dependent ones f the opacity
+ *   component, c the components' colour at the extremum's point; independent ones each
+ *   component's extremum v_c, the pixel the sum of weight c_c(v_c) a_c(v_c) and its opacity that
+ *   of weight a_c(v_c), each clamped to 1 (pass 1 bounds the bricks that may hold any
+ *   component's extremum; no leaping inside them); components are an error in the two modes
+ *   below;
  * - ADDITIVE_BLEND: g = min(1, (1/u) integral of f' a(f) dt), f' the scalar normalised by the
  *   data's range to [0, 1]; grey g with opacity g (over a black background, VTK's GPU mapper's
  *   image with its step equal to u);

@@ -496,17 +496,16 @@ std::string findInputProblem(vtkVolumeMapper* mapper, vtkVolume* volume, bool al
   {
     return "ISOSURFACE_BLEND is not supported with multi-component scalars";
   }
-  // Dependent components in maximum or minimum intensity: the extremum of the opacity component,
-  // coloured by the components at its point (as vtkFixedPointVolumeRayCastMapper renders them).
-  const bool dependentExtremum = !independent &&
-    (blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
-      blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND);
-  if (components > 1 && blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface &&
-    !dependentExtremum)
+  // Components in maximum or minimum intensity, as vtkFixedPointVolumeRayCastMapper renders
+  // them: dependent ones the extremum of the opacity component, coloured by the components at its
+  // point; independent ones each component's extremum, their weighted colours added.
+  const bool extremum = blendMode == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+    blendMode == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+  if (components > 1 && blendMode != vtkVolumeMapper::COMPOSITE_BLEND && !isoSurface && !extremum)
   {
-    return std::string("blend mode ") + blendModeName(blendMode) + " is not supported with " +
-      (independent ? "independent" : "dependent") + " components: use COMPOSITE_BLEND" +
-      (independent ? "" : ", MAXIMUM_INTENSITY_BLEND or MINIMUM_INTENSITY_BLEND");
+    return std::string("blend mode ") + blendModeName(blendMode) +
+      " is not supported with multi-component scalars: use COMPOSITE_BLEND, "
+      "MAXIMUM_INTENSITY_BLEND or MINIMUM_INTENSITY_BLEND";
   }
   if (isoSurface && property->GetIsoSurfaceValues()->GetNumberOfContours() == 0)
   {

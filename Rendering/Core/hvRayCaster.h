@@ -167,6 +167,12 @@ struct RayCastFrame
   /// the composite rangeVisibility: a(v) = 0 over the range), as composite mode does.
   BlendMode blendMode = BlendMode::Composite;
   const IntensityTable* intensity = nullptr;
+  /// Independent components in maximum / minimum intensity (componentCount > 1): each
+  /// component's intensity table (component 0's may be `intensity`); each component's extremum
+  /// is found on its own (within pass 1's bounds, no leaping), and the pixel is the sum over the
+  /// components of weight a_c(v_c) c_c(v_c) (premultiplied), its opacity the sum of
+  /// weight a_c(v_c), each clamped to 1 (vtkFixedPointVolumeRayCastMapper's rule).
+  const IntensityTable* componentIntensity[4] = { nullptr, nullptr, nullptr, nullptr };
 
   /// Dependent components (VTK's definition): the colour comes not from `table` (which gives
   /// the opacity of `volume`, the opacity component) but from other components of the same

@@ -638,7 +638,11 @@ public:
         {
           continue;
         }
-        if (this->Frame.blendMode != BlendMode::Composite)
+        if (this->Frame.blendMode != BlendMode::Composite && this->Frame.componentCount > 1)
+        {
+          this->castIntensityComponentsRay<T>(origin, direction, seg, out, hitDistance, stats);
+        }
+        else if (this->Frame.blendMode != BlendMode::Composite)
         {
           this->castIntensityRay(field, origin, direction, seg, out, hitDistance, stats);
         }
@@ -1908,9 +1912,10 @@ public:
   template <typename T>
   void castIntensityRay(const Field<T>& field, const glm::dvec3& origin,
     const glm::dvec3& direction, const Segment& seg, float* out, float* hitDistance,
-    RayCastStatistics& stats) const
+    RayCastStatistics& stats, const IntensityTable* componentTable = nullptr) const
   {
-    const IntensityTable* table = this->Frame.intensity;
+    // (A component of independent ones: its own table, maximum / minimum only, no leaping.)
+    const IntensityTable* table = componentTable ? componentTable : this->Frame.intensity;
     const double step = this->Frame.sampleDistance;
     if (!table || table->empty())
     {
@@ -1996,7 +2001,7 @@ public:
         const float v = value(j);
         return std::isfinite(v) ? sign * v : -infinity;
       };
-      const BrickGrid* grid = this->Frame.bricks;
+      const BrickGrid* grid = componentTable ? nullptr : this->Frame.bricks;
       // Leaping: a brick is passed over where its range (plus the rounding of float samples,
       // far below this margin) cannot exceed the extremum so far; the extremum, and so the image,
       // is the one the ray would find without leaping (every skipped step's candidate is at most
@@ -2223,11 +2228,62 @@ public:
   }
 
   /**
+   * Maximum / minimum intensity of independent components (RayCastFrame::componentIntensity):
+   * each component's extremum along the ray (castIntensityRay on its own volume, table and
+   * bricks), the pixel the weighted sum of their premultiplied colours and opacities, clamped.
+   */
+  template <typename T>
+  void castIntensityComponentsRay(const glm::dvec3& origin, const glm::dvec3& direction,
+    const Segment& seg, float* out, float* hitDistance, RayCastStatistics& stats) const
+  {
+    const bool extremum = this->Frame.blendMode == BlendMode::MaximumIntensity ||
+      this->Frame.blendMode == BlendMode::MinimumIntensity;
+    if (!extremum)
+    {
+      return; // (the mapper refuses the other intensity modes for components)
+    }
+    const int count = std::min(this->Frame.componentCount, 4);
+    float sum[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    float nearest = std::numeric_limits<float>::infinity();
+    long long rays = stats.raysCast;
+    for (int c = 0; c < count; ++c)
+    {
+      const IntensityTable* table = this->Frame.componentIntensity[c];
+      const float weight = this->Frame.componentWeights[c];
+      if (!table || !(weight > 0.0f))
+      {
+        continue;
+      }
+      float pixel[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+      float depth = std::numeric_limits<float>::infinity();
+      // (No leaping inside pass 1's bounds: its per-brick extrema are component 0's.)
+      this->castIntensityRay(Field<T>(this->Frame.componentVolumes[c]), origin, direction, seg,
+        pixel, &depth, stats, table);
+      for (int i = 0; i < 4; ++i)
+      {
+        sum[i] += weight * pixel[i];
+      }
+      nearest = pixel[3] > 0.0f ? std::min(nearest, depth) : nearest;
+    }
+    // One ray, however many components it searched.
+    stats.raysCast = std::min(stats.raysCast, rays + 1);
+    for (int i = 0; i < 4; ++i)
+    {
+      out[i] = std::min(sum[i], 1.0f);
+    }
+    if (hitDistance && out[3] > 0.0f)
+    {
+      *hitDistance = nearest;
+    }
+  }
+
+  /**
    * Independent components: steps between samples as castRay takes them, each pre-integrated
    * per component and shaded with that component's gradient and shading; the step's extinction
    * is the weighted sum of the components' (-ln(1 - alpha)), its colour the extinction-weighted
    * mean of theirs. A step across which any component's opacity changes sharply is bisected as
-   * castRay bisects one (refinementThreshold, each component's own table; no tail here).
+   * castRay bisects one (refinementThreshold, each component's own table); the tail strides as
+   * castRay's (TailStrides).
    */
   template <typename T>
   void castComponentsRay(const Ray& ray, const glm::dvec3& origin, const glm::dvec3& direction,

@@ -4,8 +4,11 @@
 // (unsigned char), RGB from components 0-2 and the opacity from component 3. Each renders as its
 // reference (>= 40 dB) and, unshaded, as vtkFixedPointVolumeRayCastMapper does (which implements
 // both, within its known departures from the model: on these scenes it is 46-48 dB from the
-// reference, so ours must be within 40 dB of it). Skipping stays lossless. Independent components,
-// 3 components and 4 components of another type are errors (nothing drawn).
+// reference, so ours must be within 40 dB of it). Skipping stays lossless. Maximum intensity of
+// dependent and of independent components as that mapper renders it (no reference: the optical
+// model defines the intensity modes for one component). Independent components: their own
+// functions, weights, shading, tail, bisection and warnings. 3 dependent components, 4 of another
+// type than unsigned char and average intensity of components are errors (nothing drawn).
 #include "hvTestScenes.h"
 
 #include "vtkColorTransferFunction.h"
@@ -220,6 +223,59 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
     !(overlapFixed < apartFixed - 6.0))
   {
     ++failures;
+  }
+
+  // Maximum intensity of independent components: each component's maximum, their weighted
+  // colours and opacities added (vtkFixedPointVolumeRayCastMapper's rule), against that mapper;
+  // not component 0's alone; pass-1 bounds and leaping lossless; average intensity an error.
+  {
+    setComponent(property, 0, 1.0, false);
+    setComponent(property, 1, 0.7, false);
+    mapper->SetBlendModeToMaximumIntensity();
+    // (No reference: the optical model defines the intensity modes for one component.)
+    auto frame = [&](vtkImageData* image)
+    {
+      mapper->SetInputData(image);
+      window->Render();
+      return hvtest::grabImage(window);
+    };
+    errors->Clear();
+    vtkSmartPointer<vtkImageData> mip = frame(pair);
+    const std::string mipError = errors->GetError() ? errors->GetErrorMessage() : "";
+    hvtest::BoundedAndFull mipFrames;
+    hvtest::renderBoundedAndFull(window, mapper, mipFrames);
+    vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
+    fixed->SetInputData(pair);
+    fixed->SetAutoAdjustSampleDistances(0);
+    fixed->SetLockSampleDistanceToInputSpacing(0);
+    fixed->SetSampleDistance(0.1);
+    fixed->SetImageSampleDistance(1.0);
+    fixed->SetBlendModeToMaximumIntensity();
+    volume->SetMapper(fixed);
+    window->Render();
+    vtkSmartPointer<vtkImageData> vtkMip = hvtest::grabImage(window);
+    volume->SetMapper(mapper);
+    setComponent(property, 1, 0.0, false);
+    vtkSmartPointer<vtkImageData> firstOnly = frame(pair);
+    mapper->SetBlendModeToAverageIntensity();
+    errors->Clear();
+    window->Render();
+    const std::string averageError = errors->GetError() ? errors->GetErrorMessage() : "";
+    mapper->SetBlendModeToComposite();
+    const double mipAgainstFixed = psnr(mip, vtkMip);
+    const double mipAgainstFirst = psnr(mip, firstOnly);
+    std::cout << "independent components, maximum intensity: vtkFixedPointVolumeRayCastMapper "
+              << mipAgainstFixed << " dB from ours, component 0 alone " << mipAgainstFirst
+              << " dB, skipping " << (mipFrames.identical() ? "lossless" : "NOT LOSSLESS")
+              << " (pass-1 bounds: " << mipFrames.boundedSamples << " samples, "
+              << mipFrames.fullSamples << " entry to exit) " << mipError
+              << "; average intensity: " << averageError;
+    if (!mipError.empty() || mipAgainstFixed < 35.0 ||
+      !(mipAgainstFirst < mipAgainstFixed - 6.0) || !mipFrames.identical() ||
+      averageError.find("not supported with multi-component scalars") == std::string::npos)
+    {
+      ++failures;
+    }
   }
 
   // Steep opacities (each component's rising from 0 to 0.9 over 4 of its values; the ball shaded):
