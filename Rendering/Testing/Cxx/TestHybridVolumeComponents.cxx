@@ -27,6 +27,18 @@ namespace
 {
 using hvtest::psnr;
 
+/// VTK's fixed-point ray caster at full quality for `image`: one ray per pixel, a fine step.
+vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixedPointMapper(vtkImageData* image)
+{
+  auto fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+  fixed->SetInputData(image);
+  fixed->SetAutoAdjustSampleDistances(0);
+  fixed->SetLockSampleDistanceToInputSpacing(0);
+  fixed->SetSampleDistance(0.1);
+  fixed->SetImageSampleDistance(1.0);
+  return fixed;
+}
+
 constexpr int Nx = 24;
 constexpr int Ny = 22;
 constexpr int Nz = 20;
@@ -192,12 +204,7 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
   auto againstFixed = [&](vtkImageData* image, double& againstReference)
   {
     vtkSmartPointer<vtkImageData> ours = render(image, againstReference);
-    vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
-    fixed->SetInputData(image);
-    fixed->SetAutoAdjustSampleDistances(0);
-    fixed->SetLockSampleDistanceToInputSpacing(0);
-    fixed->SetSampleDistance(0.1);
-    fixed->SetImageSampleDistance(1.0);
+    vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed = fixedPointMapper(image);
     volume->SetMapper(fixed);
     window->Render();
     vtkSmartPointer<vtkImageData> vtkImage = hvtest::grabImage(window);
@@ -244,12 +251,7 @@ int independentComponents(vtkRenderWindow* window, vtkRenderer* renderer, vtkVol
     const std::string mipError = errors->GetError() ? errors->GetErrorMessage() : "";
     hvtest::BoundedAndFull mipFrames;
     hvtest::renderBoundedAndFull(window, mapper, mipFrames);
-    vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
-    fixed->SetInputData(pair);
-    fixed->SetAutoAdjustSampleDistances(0);
-    fixed->SetLockSampleDistanceToInputSpacing(0);
-    fixed->SetSampleDistance(0.1);
-    fixed->SetImageSampleDistance(1.0);
+    vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed = fixedPointMapper(pair);
     fixed->SetBlendModeToMaximumIntensity();
     volume->SetMapper(fixed);
     window->Render();
@@ -437,13 +439,7 @@ int TestHybridVolumeComponents(int, char*[])
       }
       if (!shade)
       {
-        // VTK's fixed-point ray caster, one ray per pixel, a fine step.
-        vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
-        fixed->SetInputData(image);
-        fixed->SetAutoAdjustSampleDistances(0);
-        fixed->SetLockSampleDistanceToInputSpacing(0);
-        fixed->SetSampleDistance(0.1);
-        fixed->SetImageSampleDistance(1.0);
+        vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> fixed = fixedPointMapper(image);
         volume->SetMapper(fixed);
         window->Render();
         vtkSmartPointer<vtkImageData> vtkImage = hvtest::grabImage(window);
