@@ -651,17 +651,15 @@ bool vtkHybridVolumeMapper::UpdateTables(
     property->GetScalarOpacityUnitDistance(0), this->AverageIPScalarRange[0],
     this->AverageIPScalarRange[1]);
   const bool independent = in.Data.components > 1 && property->GetIndependentComponents();
+  const char* independentBounds = "with independent components pass 1 bounds the bricks where "
+                                  "any component's own opacity is not zero";
   if (independent && this->CullingFunction)
   {
-    this->WarnNoEffect("CullingFunction",
-      "with independent components pass 1 bounds the bricks where any component's own opacity "
-      "is not zero");
+    this->WarnNoEffect("CullingFunction", independentBounds);
   }
   if (independent && this->AlphaTestThreshold > 0.0)
   {
-    this->WarnNoEffect("AlphaTestThreshold",
-      "with independent components pass 1 bounds the bricks where any component's own opacity "
-      "is not zero");
+    this->WarnNoEffect("AlphaTestThreshold", independentBounds);
   }
   in.ComponentTables.resize(independent ? in.Data.components : 0);
   in.ComponentIntensity.resize(in.ComponentTables.size());

@@ -168,7 +168,7 @@ struct RayCastFrame
   BlendMode blendMode = BlendMode::Composite;
   const IntensityTable* intensity = nullptr;
   /// Independent components in maximum / minimum intensity (componentCount > 1): each
-  /// component's intensity table (component 0's may be `intensity`); each component's extremum
+  /// component's intensity table (over that component's range); each component's extremum
   /// is found on its own (within pass 1's bounds, no leaping), and the pixel is the sum over the
   /// components of weight a_c(v_c) c_c(v_c) (premultiplied), its opacity the sum of
   /// weight a_c(v_c), each clamped to 1 (vtkFixedPointVolumeRayCastMapper's rule).

@@ -2128,13 +2128,13 @@ public:
         return;
       }
       const glm::vec4 e = table->entry(table->coordinate(sign * best));
+      const double bestDistance = seg.entry + ((bestParameter + 0.5) + shift) * step;
       glm::vec3 rgb(e);
       if (this->Frame.colorComponents > 0)
       {
         // Dependent components (`field` is the opacity component): the colour at the point of
         // the extremum, as vtkFixedPointVolumeRayCastMapper takes it.
-        const double t = seg.entry + ((bestParameter + 0.5) + shift) * step;
-        rgb = this->dependentColor<T>(glm::vec3(origin + t * direction));
+        rgb = this->dependentColor<T>(glm::vec3(origin + bestDistance * direction));
       }
       out[0] = rgb.r * e.a;
       out[1] = rgb.g * e.a;
@@ -2142,7 +2142,7 @@ public:
       out[3] = e.a;
       if (hitDistance && e.a > 0.0f)
       {
-        *hitDistance = static_cast<float>(seg.entry + ((bestParameter + 0.5) + shift) * step);
+        *hitDistance = static_cast<float>(bestDistance);
       }
       return;
     }
@@ -2229,8 +2229,9 @@ public:
 
   /**
    * Maximum / minimum intensity of independent components (RayCastFrame::componentIntensity):
-   * each component's extremum along the ray (castIntensityRay on its own volume, table and
-   * bricks), the pixel the weighted sum of their premultiplied colours and opacities, clamped.
+   * each component's extremum along the ray (castIntensityRay on its own volume and table, within
+   * pass 1's bounds), the pixel the weighted sum of their premultiplied colours and opacities,
+   * clamped.
    */
   template <typename T>
   void castIntensityComponentsRay(const glm::dvec3& origin, const glm::dvec3& direction,
